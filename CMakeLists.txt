@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.25)
+project(likeness VERSION 0.1.0 DESCRIPTION "Craniofacial reconstruction and growth modeller" LANGUAGES CXX)
+
+option(LIKENESS_CLI "Build the likeness command-line tool" ON)
+option(LIKENESS_TESTS "Build the Catch2 test suites" ON)
+option(LIKENESS_BENCH "Build the benchmark programs in tests/bench" ON)
+option(LIKENESS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# Compile options shared by every Likeness target (attached per target, no global flags).
+add_library(likeness_options INTERFACE)
+add_library(likeness::options ALIAS likeness_options)
+target_compile_features(likeness_options INTERFACE cxx_std_20)
+target_compile_options(likeness_options INTERFACE -Wall -Wextra -Wpedantic)
+if(LIKENESS_SANITIZE)
+  target_compile_options(likeness_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                    -fno-sanitize-recover=undefined)
+  target_link_options(likeness_options INTERFACE -fsanitize=address,undefined)
+endif()
+target_compile_definitions(likeness_options INTERFACE LIKENESS_VERSION="${PROJECT_VERSION}"
+                                                      LIKENESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+include(third_party/dependencies.cmake)
+add_subdirectory(src)
+
+if(LIKENESS_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+elseif(LIKENESS_BENCH)
+  add_subdirectory(tests/bench)
+endif()

@@ -1,0 +1,7 @@
+add_subdirectory(core)
+add_subdirectory(mesh)
+add_subdirectory(spline)
+add_subdirectory(fitting)
+if(LIKENESS_CLI)
+  add_subdirectory(cli)
+endif()

@@ -1,0 +1,5 @@
+add_executable(likeness
+  main.cpp
+  demo_command.cpp
+)
+target_link_libraries(likeness PRIVATE likeness::fitting likeness::spline likeness::mesh likeness::core CLI11::CLI11)

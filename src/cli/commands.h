@@ -1,0 +1,15 @@
+#pragma once
+// Each subcommand lives in its own file and registers itself on the app; parsing a subcommand
+// sets `run`, which main calls after all options (global ones included) are known.
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace likeness::cli {
+
+using Runner = std::function<int()>;
+
+void addDemoCommand(CLI::App& app, Runner& run);
+
+}  // namespace likeness::cli

@@ -1,0 +1,36 @@
+// likeness — the command line: batch reconstruction, variants, growth, CT import, evaluation.
+#include <cstdio>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/commands.h"
+#include "core/error.h"
+#include "core/log.h"
+
+int main(int argc, char** argv) {
+    CLI::App app{"likeness — craniofacial reconstruction and growth modeller (units: mm)"};
+    app.set_version_flag("--version", std::string("likeness ") + LIKENESS_VERSION);
+    app.require_subcommand(1);
+    bool verbose = false, quiet = false;
+    app.add_flag("-v,--verbose", verbose, "Print more detail");
+    app.add_flag("-q,--quiet", quiet, "Print errors only");
+    likeness::cli::Runner run;
+    likeness::cli::addDemoCommand(app, run);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e);
+    }
+    likeness::setLogLevel(quiet     ? likeness::LogLevel::Quiet
+                          : verbose ? likeness::LogLevel::Debug
+                                    : likeness::LogLevel::Info);
+    try {
+        return run ? run() : 0;
+    } catch (const likeness::Error& e) {
+        std::fprintf(stderr, "likeness: error: %s\n", e.what());
+        return 1;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "likeness: internal error: %s\n", e.what());
+        return 2;
+    }
+}

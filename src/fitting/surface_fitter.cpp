@@ -1,0 +1,372 @@
+// Multi-level fitting of seed 002 ("Interpolation of dowels" and Appendix A):
+//  - a plan of (level, DF) steps; at each step the residual at every bound constraint is scaled by
+//    the step's displacement fraction and fitted at that level; what remains goes to the next step;
+//  - the scattered route distributes each step by equations 6–8 (positions) and then 10–11 (the u
+//    and v partials, toward their projections onto the target tangent plane, keeping their length);
+//  - the least-norm route solves, per step, for the smallest displacement of the level's unknowns
+//    meeting every position row and moving each partial to the same projected target;
+//  - the last step iterates until the largest residual is within tolerance or the iteration cap.
+#include "fitting/surface_fitter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+
+#include "core/error.h"
+#include "core/stopwatch.h"
+#include "fitting/least_norm_solver.h"
+#include "fitting/scattered_update.h"
+
+namespace likeness::fitting {
+namespace {
+
+double angleDeg(const Vec3& a, const Vec3& b) {
+    return std::acos(std::clamp(a.dot(b), -1.0, 1.0)) * 180.0 / std::numbers::pi;
+}
+
+// Appendix A: the partial projected onto the target tangent plane is the required partial.
+// Returns required - current = -(partial . n) n, the smallest change that puts the partial in the
+// plane. (Rescaling the projection back to the partial's length, one reading of the seed's
+// "normalized", makes the target follow the surface, and the interleaved passes then cycle
+// instead of converging where few unknowns act, e.g. next to the crown.)
+Vec3 tangentCorrection(const Vec3& partial, const Vec3& normal) { return -partial.dot(normal) * normal; }
+
+// Share of a point's basis weight carried by unknowns of the level (1 on level 0 and inside a
+// refined region; less at its rim and beside the locked crown rows, where few unknowns act).
+double coverage(int level, const spline::DofStencil& s) {
+    if (level == 0) return s.count > 0 ? 1.0 : 0.0;
+    double sum = 0.0;
+    for (int e = 0; e < s.count; ++e) sum += s.w[e];
+    return sum;
+}
+
+void validateConstraints(std::vector<Constraint>& cs) {
+    for (std::size_t k = 0; k < cs.size(); ++k) {
+        Constraint& c = cs[k];
+        const std::string where = "constraint " + std::to_string(k);
+        if (!(c.weight > 0.0) || !std::isfinite(c.weight)) throw Error(where + ": weight must be positive");
+        if (!c.uv.allFinite() || !c.target.allFinite()) throw Error(where + ": (u,v) and target must be finite");
+        if (c.uv.y() < 0.0 || c.uv.y() > 1.0) throw Error(where + ": v = " + std::to_string(c.uv.y()) + " is outside [0, 1]");
+        if (c.normal) {
+            const double len = c.normal->norm();
+            if (!(len > 0.0) || !std::isfinite(len)) throw Error(where + ": target normal has no direction");
+            *c.normal /= len;
+        }
+    }
+}
+
+}  // namespace
+
+struct SurfaceFitter::LevelCache {
+    int level = 0;
+    std::vector<int> members;                 // constraint indices bound to this level
+    std::vector<spline::DofStencil> stencils; // per member
+    std::vector<const spline::DofStencil*> rows;
+    std::vector<int> tangentMembers;          // positions in `members` with a target normal
+    std::vector<const spline::DofStencil*> tangentRows;
+    ScatteredUpdate update;
+    // Least-norm route.
+    bool solverBuilt = false;
+    bool coupled = false;
+    std::vector<int> compactDofs;
+    LeastNormSolver solver;
+};
+
+SurfaceFitter::SurfaceFitter(const spline::HierarchicalSurface& base, std::vector<Constraint> constraints, FitPlan plan,
+                             FitOptions options)
+    : constraints_(std::move(constraints)), plan_(std::move(plan)), options_(options) {
+    validateConstraints(constraints_);
+    setBase(base);
+}
+
+SurfaceFitter::~SurfaceFitter() = default;
+SurfaceFitter::SurfaceFitter(SurfaceFitter&&) noexcept = default;
+SurfaceFitter& SurfaceFitter::operator=(SurfaceFitter&&) noexcept = default;
+
+void SurfaceFitter::setBase(const spline::HierarchicalSurface& base) {
+    plan_.validate(base.levelCount());
+    base_ = base;
+    surface_ = base;
+    caches_.clear();
+    caches_.resize(base.levelCount());
+    finalExtra_.clear();
+    finalBuilt_ = false;
+    finest_.clear();
+    const spline::SurfaceDomain& fd = base.flattened().domain();
+    for (const Constraint& c : constraints_) finest_.push_back(spline::makeStencil(fd, c.uv.x(), c.uv.y()));
+    current_.assign(constraints_.size(), {});
+}
+
+void SurfaceFitter::setTargets(const std::vector<Vec3>& targets) {
+    if (targets.size() != constraints_.size())
+        throw Error("refit: " + std::to_string(targets.size()) + " targets for " + std::to_string(constraints_.size()) +
+                    " constraints");
+    for (std::size_t k = 0; k < targets.size(); ++k) {
+        if (!targets[k].allFinite()) throw Error("refit: target " + std::to_string(k) + " is not finite");
+        constraints_[k].target = targets[k];
+    }
+}
+
+void SurfaceFitter::setNormals(const std::vector<std::optional<Vec3>>& normals) {
+    if (normals.size() != constraints_.size())
+        throw Error("refit: " + std::to_string(normals.size()) + " normals for " + std::to_string(constraints_.size()) +
+                    " constraints");
+    for (std::size_t k = 0; k < normals.size(); ++k) constraints_[k].normal = normals[k];
+    validateConstraints(constraints_);
+    for (auto& c : caches_) c.reset();  // tangent membership and rows change
+    finalExtra_.clear();
+    finalBuilt_ = false;
+}
+
+std::unique_ptr<SurfaceFitter::LevelCache> SurfaceFitter::makeCache(int level, const std::vector<int>& candidates) const {
+    auto cache = std::make_unique<LevelCache>();
+    LevelCache& c = *cache;
+    c.level = level;
+    for (int k : candidates) {
+        spline::DofStencil s = base_.dofStencil(level, constraints_[k].uv.x(), constraints_[k].uv.y());
+        if (coverage(level, s) < options_.minimumCoverage) continue;  // outside or at the rim of the region
+        c.members.push_back(k);
+        c.stencils.push_back(s);
+    }
+    for (std::size_t m = 0; m < c.members.size(); ++m) {
+        c.rows.push_back(&c.stencils[m]);
+        if (constraints_[c.members[m]].normal) {
+            c.tangentMembers.push_back(static_cast<int>(m));
+            c.tangentRows.push_back(&c.stencils[m]);
+        }
+    }
+    return cache;
+}
+
+SurfaceFitter::LevelCache& SurfaceFitter::cacheFor(int level) {
+    auto& slot = caches_[level];
+    if (!slot) {
+        std::vector<int> bound;
+        for (std::size_t k = 0; k < constraints_.size(); ++k)
+            if (plan_.bindsToLevel(constraints_[k].dataSet, level)) bound.push_back(static_cast<int>(k));
+        slot = makeCache(level, bound);
+    }
+    return *slot;
+}
+
+std::vector<SurfaceFitter::LevelCache*> SurfaceFitter::finalGroups() {
+    LevelCache& last = cacheFor(plan_.steps.back().level);
+    if (!finalBuilt_) {
+        // Constraints the last level cannot move (outside its region, or data sets not bound to it)
+        // iterate at the finest planned level that can.
+        std::vector<bool> covered(constraints_.size(), false);
+        for (int k : last.members) covered[k] = true;
+        std::map<int, std::vector<int>> byLevel;
+        for (std::size_t k = 0; k < constraints_.size(); ++k) {
+            if (covered[k]) continue;
+            for (auto it = plan_.steps.rbegin(); it != plan_.steps.rend(); ++it) {
+                if (it->level == last.level || !plan_.bindsToLevel(constraints_[k].dataSet, it->level)) continue;
+                const spline::DofStencil st = base_.dofStencil(it->level, constraints_[k].uv.x(), constraints_[k].uv.y());
+                if (coverage(it->level, st) < options_.minimumCoverage) continue;
+                byLevel[it->level].push_back(static_cast<int>(k));
+                break;
+            }
+        }
+        finalExtra_.clear();
+        for (auto& [level, ks] : byLevel) finalExtra_.push_back(makeCache(level, ks));
+        finalBuilt_ = true;
+    }
+    std::vector<LevelCache*> groups;
+    for (auto& g : finalExtra_) groups.push_back(g.get());
+    groups.push_back(&last);
+    return groups;
+}
+
+void SurfaceFitter::evaluateMembers(const std::vector<int>& members) {
+    const spline::TensorSurface& flat = surface_.flattened();
+    for (int k : members) current_[k] = flat.evaluate(finest_[k]);
+}
+
+void SurfaceFitter::scatteredStep(LevelCache& c, double fraction) {
+    const int dofCount = surface_.dofCount(c.level);
+    std::vector<Vec3> deltas(c.members.size());
+    std::vector<double> weights(c.members.size());
+    std::vector<int> dofs;
+    std::vector<Vec3> moves;
+    evaluateMembers(c.members);
+    for (std::size_t m = 0; m < c.members.size(); ++m) {
+        const Constraint& k = constraints_[c.members[m]];
+        deltas[m] = fraction * (k.target - current_[c.members[m]].position);
+        weights[m] = k.weight;
+    }
+    c.update.compute(c.rows, BasisKind::Position, deltas, weights, dofCount, dofs, moves);
+    surface_.addDisplacements(c.level, dofs, moves);
+    if (!options_.fitTangents || c.tangentMembers.empty()) return;
+
+    const std::size_t nt = c.tangentMembers.size();
+    deltas.resize(nt);
+    weights.resize(nt);
+    std::vector<int> tangentIds(nt);
+    for (std::size_t t = 0; t < nt; ++t) tangentIds[t] = c.members[c.tangentMembers[t]];
+    for (BasisKind kind : {BasisKind::DerivativeU, BasisKind::DerivativeV}) {
+        evaluateMembers(tangentIds);
+        for (std::size_t t = 0; t < nt; ++t) {
+            const Constraint& k = constraints_[tangentIds[t]];
+            const Vec3& partial = kind == BasisKind::DerivativeU ? current_[tangentIds[t]].du : current_[tangentIds[t]].dv;
+            deltas[t] = fraction * tangentCorrection(partial, *k.normal);
+            weights[t] = k.weight;
+        }
+        c.update.compute(c.tangentRows, kind, deltas, weights, dofCount, dofs, moves);
+        surface_.addDisplacements(c.level, dofs, moves);
+    }
+}
+
+void SurfaceFitter::leastNormStep(LevelCache& c, double fraction) {
+    // Rows, all on the same scalar basis so x, y and z solve together: one per position
+    // (B_u B_v), and per target normal one for each partial (dB_u B_v / cellsU, B_u dB_v / cellsV),
+    // asking it to move to its projection onto the target tangent plane (as in the scattered route).
+    const spline::SurfaceDomain& d = surface_.domain(c.level);
+    const bool tangents = options_.fitTangents && !c.tangentMembers.empty();
+    const std::size_t m = c.members.size();
+    const std::size_t nt = tangents ? c.tangentMembers.size() : 0;
+    if (!c.solverBuilt || c.coupled != tangents) {
+        std::vector<int> compactOf(surface_.dofCount(c.level), -1);
+        c.compactDofs.clear();
+        for (const auto& st : c.stencils)
+            for (int e = 0; e < st.count; ++e)
+                if (compactOf[st.dof[e]] < 0) {
+                    compactOf[st.dof[e]] = static_cast<int>(c.compactDofs.size());
+                    c.compactDofs.push_back(st.dof[e]);
+                }
+        std::vector<Eigen::Triplet<double>> triplets;
+        for (std::size_t r = 0; r < m; ++r) {
+            const double sw = std::sqrt(constraints_[c.members[r]].weight);
+            const auto& st = c.stencils[r];
+            for (int e = 0; e < st.count; ++e)
+                if (st.w[e] != 0.0) triplets.emplace_back(r, compactOf[st.dof[e]], sw * st.w[e]);
+        }
+        for (std::size_t t = 0; t < nt; ++t) {
+            const int r = c.tangentMembers[t];
+            const double sw = std::sqrt(constraints_[c.members[r]].weight);
+            const auto& st = c.stencils[r];
+            const Eigen::Index rowU = static_cast<Eigen::Index>(m + 2 * t);
+            for (int e = 0; e < st.count; ++e) {
+                if (st.wu[e] != 0.0) triplets.emplace_back(rowU, compactOf[st.dof[e]], sw * st.wu[e] / d.cellsU);
+                if (st.wv[e] != 0.0) triplets.emplace_back(rowU + 1, compactOf[st.dof[e]], sw * st.wv[e] / d.cellsV);
+            }
+        }
+        LeastNormSolver::Sparse J(static_cast<Eigen::Index>(m + 2 * nt), static_cast<Eigen::Index>(c.compactDofs.size()));
+        J.setFromTriplets(triplets.begin(), triplets.end());
+        c.solver.factorize(J, options_.damping);
+        c.coupled = tangents;
+        c.solverBuilt = true;
+    }
+    if (!c.solver.ready()) return;  // reported through the residuals
+    evaluateMembers(c.members);
+    Eigen::MatrixXd rhs(static_cast<Eigen::Index>(m + 2 * nt), 3);
+    for (std::size_t r = 0; r < m; ++r) {
+        const Constraint& k = constraints_[c.members[r]];
+        rhs.row(r) = (std::sqrt(k.weight) * fraction * (k.target - current_[c.members[r]].position)).transpose();
+    }
+    for (std::size_t t = 0; t < nt; ++t) {
+        const int id = c.members[c.tangentMembers[t]];
+        const Constraint& k = constraints_[id];
+        const double sw = std::sqrt(k.weight);
+        rhs.row(m + 2 * t) = (sw * fraction / d.cellsU * tangentCorrection(current_[id].du, *k.normal)).transpose();
+        rhs.row(m + 2 * t + 1) = (sw * fraction / d.cellsV * tangentCorrection(current_[id].dv, *k.normal)).transpose();
+    }
+    const Eigen::MatrixXd x = c.solver.solve(rhs);
+    std::vector<Vec3> moves(c.compactDofs.size());
+    for (std::size_t a = 0; a < moves.size(); ++a) moves[a] = x.row(static_cast<Eigen::Index>(a)).transpose();
+    surface_.addDisplacements(c.level, c.compactDofs, moves);
+}
+
+FitResult SurfaceFitter::fit() {
+    Stopwatch total;
+    surface_ = base_;
+    FitResult result;
+    bool lastConverged = true;
+    // Residual statistics of `groups`' members; true when all are within tolerance.
+    auto measure = [&](const std::vector<LevelCache*>& groups, StepStatistics& st, bool after) {
+        double maxD = 0.0, sumD = 0.0, maxA = 0.0;
+        std::size_t n = 0;
+        for (const LevelCache* c : groups) {
+            evaluateMembers(c->members);
+            for (int k : c->members) {
+                const double dist = (current_[k].position - constraints_[k].target).norm();
+                maxD = std::max(maxD, dist);
+                sumD += dist;
+                ++n;
+                if (options_.fitTangents && constraints_[k].normal)
+                    maxA = std::max(maxA, angleDeg(current_[k].normal, *constraints_[k].normal));
+            }
+        }
+        if (!after) {
+            st.maxBefore = maxD;
+            return false;
+        }
+        st.maxAfter = maxD;
+        st.meanAfter = n == 0 ? 0.0 : sumD / n;
+        st.maxAngleAfterDeg = maxA;
+        return maxD <= options_.tolerance && maxA <= options_.normalToleranceDeg;
+    };
+    auto pass = [&](LevelCache& c, double fraction) {
+        if (c.members.empty()) return;
+        if (options_.route == FitRoute::Scattered)
+            scatteredStep(c, fraction);
+        else
+            leastNormStep(c, fraction);
+    };
+    for (std::size_t s = 0; s < plan_.steps.size(); ++s) {
+        Stopwatch t;
+        const FitStep& step = plan_.steps[s];
+        const bool last = s + 1 == plan_.steps.size();
+        const std::vector<LevelCache*> groups = last ? finalGroups() : std::vector<LevelCache*>{&cacheFor(step.level)};
+        StepStatistics st;
+        st.level = step.level;
+        st.displacementFraction = step.displacementFraction;
+        for (const LevelCache* c : groups) st.constraints += static_cast<int>(c->members.size());
+        if (st.constraints > 0) {
+            measure(groups, st, false);
+            // The last step completes the fit: its DF applies to the first pass, then it iterates.
+            const int cap = last ? std::max(1, options_.maxIterations) : 1;
+            for (int it = 0; it < cap; ++it) {
+                if (it > 0 && measure(groups, st, true)) break;
+                for (LevelCache* c : groups) pass(*c, it == 0 && c->level == step.level ? step.displacementFraction : 1.0);
+                ++st.iterations;
+            }
+            const bool ok = measure(groups, st, true);
+            if (last) lastConverged = ok;
+        }
+        result.iterations += st.iterations;
+        st.timeMs = t.elapsedMs();
+        result.steps.push_back(st);
+    }
+    result.converged = lastConverged;
+    result = summarise(std::move(result));
+    result.timeMs = total.elapsedMs();
+    return result;
+}
+
+FitResult SurfaceFitter::summarise(FitResult r) const {
+    const spline::TensorSurface& flat = surface_.flattened();
+    r.residuals.resize(constraints_.size());
+    double sum = 0.0;
+    for (std::size_t k = 0; k < constraints_.size(); ++k) {
+        const spline::SurfacePoint sp = flat.evaluate(finest_[k]);
+        ConstraintResidual& cr = r.residuals[k];
+        cr.distance = (sp.position - constraints_[k].target).norm();
+        cr.normalAngleDeg = constraints_[k].normal ? angleDeg(sp.normal, *constraints_[k].normal) : -1.0;
+        r.maxResidual = std::max(r.maxResidual, cr.distance);
+        if (options_.fitTangents) r.maxNormalAngleDeg = std::max(r.maxNormalAngleDeg, cr.normalAngleDeg);
+        sum += cr.distance;
+    }
+    r.meanResidual = constraints_.empty() ? 0.0 : sum / constraints_.size();
+    return r;
+}
+
+FitResult fitSurface(spline::HierarchicalSurface& surface, const std::vector<Constraint>& constraints,
+                     const FitPlan& plan, const FitOptions& options) {
+    SurfaceFitter fitter(surface, constraints, plan, options);
+    FitResult r = fitter.fit();
+    surface = fitter.surface();
+    return r;
+}
+
+}  // namespace likeness::fitting

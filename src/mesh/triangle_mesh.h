@@ -1,0 +1,44 @@
+#pragma once
+// The triangle mesh every module exchanges: positions in mm, optional per-vertex normals and
+// (u,v) surface parameters, and triangles as vertex-index triples.
+
+#include <cstdint>
+#include <vector>
+
+#include "core/types.h"
+
+namespace likeness::mesh {
+
+struct AxisBox {
+    Vec3 min = Vec3::Constant(std::numeric_limits<double>::infinity());
+    Vec3 max = Vec3::Constant(-std::numeric_limits<double>::infinity());
+
+    void extend(const Vec3& p) {
+        min = min.cwiseMin(p);
+        max = max.cwiseMax(p);
+    }
+    Vec3 size() const { return max - min; }
+    bool empty() const { return !(min.x() <= max.x()); }
+};
+
+struct TriangleMesh {
+    std::vector<Vec3> positions;          // #V, mm
+    std::vector<Vec3> normals;            // #V unit normals, or empty
+    std::vector<Vec2> uvs;                // #V surface parameters (u,v), or empty
+    std::vector<Eigen::Vector3i> faces;   // #F, counter-clockwise seen from outside
+
+    std::size_t vertexCount() const { return positions.size(); }
+    std::size_t faceCount() const { return faces.size(); }
+
+    AxisBox bounds() const;
+    // Sum of triangle areas, mm².
+    double area() const;
+    // Signed enclosed volume (divergence theorem), mm³; positive for an outward-oriented closed mesh.
+    double signedVolume() const;
+    // Replaces `normals` with area-weighted face-normal averages (unit length; zero where undefined).
+    void computeVertexNormals();
+    // Checks indices are in range and arrays have matching sizes; throws Error with `context` otherwise.
+    void validate(const std::string& context) const;
+};
+
+}  // namespace likeness::mesh

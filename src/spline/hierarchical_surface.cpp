@@ -1,0 +1,354 @@
+// Hierarchical B-splines (Forsey & Bartels, "Hierarchical B-spline refinement", 1988), the surface
+// model of seed 002 ("Generic head model"): offsets referenced to the local frame of the coarser
+// level, and exact refinement so that every level can be flattened to one tensor surface.
+#include "spline/hierarchical_surface.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "core/error.h"
+
+namespace likeness::spline {
+namespace {
+
+Mat3 localFrame(const SurfacePoint& sp) {
+    Vec3 e1 = sp.du;
+    const double l1 = e1.norm();
+    e1 = l1 > 0.0 ? Vec3(e1 / l1) : Vec3::UnitX();
+    Vec3 e2 = sp.dv - sp.dv.dot(e1) * e1;
+    const double l2 = e2.norm();
+    e2 = l2 > 0.0 ? Vec3(e2 / l2) : e1.unitOrthogonal();
+    Mat3 r;
+    r.col(0) = e1;
+    r.col(1) = e2;
+    r.col(2) = e1.cross(e2);
+    return r;
+}
+
+double ringAngle(int column, int cellsU) { return 2.0 * std::numbers::pi * column / cellsU; }
+
+}  // namespace
+
+HierarchicalSurface::HierarchicalSurface(const TensorSurface& level0) : domain0_(level0.domain()) {
+    const SurfaceDomain& d = domain0_;
+    d.validate();
+    const auto& net = level0.controlPoints();
+    if (!d.closedCrown) {
+        dofs0_ = net;
+    } else {
+        const int cols = d.columns();
+        dofs0_.assign(net.begin(), net.begin() + static_cast<std::ptrdiff_t>(freeRows()) * cols);
+        Vec3 pole = Vec3::Zero(), center = Vec3::Zero(), a = Vec3::Zero(), b = Vec3::Zero();
+        const Vec3* ring = &net[static_cast<std::size_t>(d.cellsV) * cols];
+        const Vec3* top = &net[static_cast<std::size_t>(d.cellsV + 1) * cols];
+        for (int i = 0; i < cols; ++i) {
+            pole += top[i] / cols;
+            center += ring[i] / cols;
+        }
+        for (int i = 0; i < cols; ++i) {
+            const double th = ringAngle(i, d.cellsU);
+            a += (2.0 / cols) * std::cos(th) * (ring[i] - center);
+            b += (2.0 / cols) * std::sin(th) * (ring[i] - center);
+        }
+        dofs0_.insert(dofs0_.end(), {pole, center, a, b});
+    }
+    cumulative_.emplace_back(d, netFromUnknowns());
+    overlays_.resize(1);
+}
+
+int HierarchicalSurface::freeRows() const { return domain0_.closedCrown ? domain0_.cellsV : domain0_.rows(); }
+
+std::vector<Vec3> HierarchicalSurface::netFromUnknowns() const {
+    const SurfaceDomain& d = domain0_;
+    if (!d.closedCrown) return dofs0_;
+    const int cols = d.columns();
+    const std::size_t nFree = static_cast<std::size_t>(d.cellsV) * cols;
+    std::vector<Vec3> net(dofs0_.begin(), dofs0_.begin() + static_cast<std::ptrdiff_t>(nFree));
+    const Vec3& pole = dofs0_[nFree];
+    const Vec3& center = dofs0_[nFree + 1];
+    const Vec3& a = dofs0_[nFree + 2];
+    const Vec3& b = dofs0_[nFree + 3];
+    for (int i = 0; i < cols; ++i) {
+        const double th = ringAngle(i, d.cellsU);
+        net.push_back(center + std::cos(th) * a + std::sin(th) * b);
+    }
+    for (int i = 0; i < cols; ++i) net.push_back(pole);
+    return net;
+}
+
+void HierarchicalSurface::rebuildFrom(int level) {
+    for (int l = std::max(level, 0); l < levelCount(); ++l) {
+        if (l == 0) {
+            cumulative_[0].controlPoints() = netFromUnknowns();
+            continue;
+        }
+        const TensorSurface& parent = cumulative_[l - 1];
+        TensorSurface fine = parent.subdivided();
+        Overlay& ov = overlays_[l];
+        const SurfaceDomain& fd = fine.domain();
+        for (std::size_t s = 0; s < ov.storage.size(); ++s) {
+            const auto [i, j] = fd.logicalIndex(ov.storage[s]);
+            const auto [u, v] = fd.greville(i, j);
+            ov.frame[s] = localFrame(parent.evaluate(u, v));
+            ov.world[s] = ov.frame[s] * ov.offset[s];
+            fine.controlPoints()[ov.storage[s]] += ov.world[s];
+        }
+        cumulative_[l] = std::move(fine);
+    }
+}
+
+void HierarchicalSurface::updateActiveSlots(int level) {
+    Overlay& ov = overlays_[level];
+    const SurfaceDomain& pd = domain(level - 1);
+    const SurfaceDomain fd = pd.refined();
+    std::vector<int> newSlotOf(fd.size(), -1);
+    Overlay next;
+    next.refined = ov.refined;
+    auto refinedCell = [&](int cu, int cv) {
+        if (cv < 0 || cv >= pd.cellsV) return true;  // outside the domain: no constraint
+        if (pd.periodicU)
+            cu = ((cu % pd.cellsU) + pd.cellsU) % pd.cellsU;
+        else if (cu < 0 || cu >= pd.cellsU)
+            return true;
+        return ov.refined[static_cast<std::size_t>(cv) * pd.cellsU + cu] != 0;
+    };
+    auto floorHalf = [](int k) { return k >= 0 ? k / 2 : -((-k + 1) / 2); };
+    const int lastRow = fd.closedCrown ? fd.cellsV - 2 : fd.cellsV + 1;  // crown rows locked
+    const int iMin = fd.periodicU ? 0 : -1, iMax = fd.periodicU ? fd.cellsU - 1 : fd.cellsU + 1;
+    for (int j = -1; j <= lastRow; ++j) {
+        for (int i = iMin; i <= iMax; ++i) {
+            // Support of B(t - k) is fine cells k-2..k+1, i.e. parent cells floor((k-2)/2)..floor((k+1)/2).
+            bool inside = true;
+            for (int cv = floorHalf(j - 2); cv <= floorHalf(j + 1) && inside; ++cv)
+                for (int cu = floorHalf(i - 2); cu <= floorHalf(i + 1) && inside; ++cu) inside = refinedCell(cu, cv);
+            if (!inside) continue;
+            const int st = fd.storageIndex(i, j);
+            const int old = ov.slotOf.empty() ? -1 : ov.slotOf[st];
+            newSlotOf[st] = static_cast<int>(next.storage.size());
+            next.storage.push_back(st);
+            next.offset.push_back(old >= 0 ? ov.offset[old] : Vec3::Zero());
+            next.world.push_back(Vec3::Zero());
+            next.frame.push_back(Mat3::Identity());
+        }
+    }
+    next.slotOf = std::move(newSlotOf);
+    ov = std::move(next);
+}
+
+void HierarchicalSurface::refine(int parentLevel, const std::vector<std::array<int, 2>>& cells) {
+    if (parentLevel < 0 || parentLevel >= levelCount())
+        throw Error("refine: level " + std::to_string(parentLevel) + " does not exist (the surface has " +
+                    std::to_string(levelCount()) + " levels)");
+    const SurfaceDomain pd = domain(parentLevel);  // a copy: adding a level reallocates
+    const int level = parentLevel + 1;
+    if (level == levelCount()) {
+        cumulative_.push_back(cumulative_.back().subdivided());
+        overlays_.emplace_back();
+        overlays_[level].refined.assign(static_cast<std::size_t>(pd.cellsU) * pd.cellsV, 0);
+    }
+    for (const auto& c : cells) {
+        if (c[0] < 0 || c[0] >= pd.cellsU || c[1] < 0 || c[1] >= pd.cellsV)
+            throw Error("refine: cell (" + std::to_string(c[0]) + ", " + std::to_string(c[1]) +
+                        ") is outside level " + std::to_string(parentLevel) + "'s " + std::to_string(pd.cellsU) +
+                        "x" + std::to_string(pd.cellsV) + " cells");
+        overlays_[level].refined[static_cast<std::size_t>(c[1]) * pd.cellsU + c[0]] = 1;
+    }
+    updateActiveSlots(level);
+    rebuildFrom(level);
+}
+
+void HierarchicalSurface::refineAll(int parentLevel) {
+    if (parentLevel < 0 || parentLevel >= levelCount())
+        throw Error("refine: level " + std::to_string(parentLevel) + " does not exist");
+    const SurfaceDomain& pd = domain(parentLevel);
+    std::vector<std::array<int, 2>> cells;
+    for (int cv = 0; cv < pd.cellsV; ++cv)
+        for (int cu = 0; cu < pd.cellsU; ++cu) cells.push_back({cu, cv});
+    refine(parentLevel, cells);
+}
+
+std::vector<std::array<int, 2>> HierarchicalSurface::refinedCells(int level) const {
+    std::vector<std::array<int, 2>> cells;
+    const SurfaceDomain& pd = domain(level - 1);
+    for (int cv = 0; cv < pd.cellsV; ++cv)
+        for (int cu = 0; cu < pd.cellsU; ++cu)
+            if (overlays_[level].refined[static_cast<std::size_t>(cv) * pd.cellsU + cu]) cells.push_back({cu, cv});
+    return cells;
+}
+
+int HierarchicalSurface::slot(int level, int i, int j) const {
+    const SurfaceDomain& d = domain(level);
+    if (j < -1 || j > d.cellsV + 1) return -1;
+    if (!d.periodicU && (i < -1 || i > d.cellsU + 1)) return -1;
+    if (d.closedCrown && j == d.cellsV + 1) return -1;  // mirrored row is locked
+    return overlays_[level].slotOf[d.storageIndex(i, j)];
+}
+
+bool HierarchicalSurface::isActive(int level, int i, int j) const {
+    if (level == 0) {
+        const SurfaceDomain& d = domain(0);
+        return j >= -1 && j <= d.cellsV + 1 && (d.periodicU || (i >= -1 && i <= d.cellsU + 1)) &&
+               !(d.closedCrown && j == d.cellsV + 1);
+    }
+    return slot(level, i, j) >= 0;
+}
+
+std::vector<std::array<int, 2>> HierarchicalSurface::activeControlPoints(int level) const {
+    std::vector<std::array<int, 2>> out;
+    for (int st : overlays_[level].storage) out.push_back(domain(level).logicalIndex(st));
+    return out;
+}
+
+TensorSurface HierarchicalSurface::levelContribution(int level) const {
+    if (level == 0) return cumulative_[0];
+    TensorSurface t(domain(level));
+    const Overlay& ov = overlays_[level];
+    for (std::size_t s = 0; s < ov.storage.size(); ++s) t.controlPoints()[ov.storage[s]] = ov.world[s];
+    return t;
+}
+
+Vec3 HierarchicalSurface::controlPoint(int level, int i, int j) const { return cumulative_[level].controlPoint(i, j); }
+
+void HierarchicalSurface::moveControlPoint(int level, int i, int j, const Vec3& delta) {
+    if (!isActive(level, i, j))
+        throw Error("control point (" + std::to_string(i) + ", " + std::to_string(j) + ") of level " +
+                    std::to_string(level) + " is not editable (outside the refined region or locked at the crown)");
+    if (level > 0) {
+        const int s = slot(level, i, j);
+        addDisplacements(level, {s}, {delta});
+        return;
+    }
+    const SurfaceDomain& d = domain(0);
+    const int cols = d.columns();
+    const int st = d.storageIndex(i, j);
+    const int row = st / cols, col = st % cols;
+    if (!d.closedCrown || row < d.cellsV) {
+        addDisplacements(0, {st}, {delta});
+        return;
+    }
+    const int base = d.cellsV * cols;
+    if (row == d.cellsV + 1) {
+        addDisplacements(0, {base}, {delta});  // the pole
+        return;
+    }
+    // Ring point: P = M + cos A + sin B; the least-norm change of (M, A, B) moving it by delta.
+    const double th = ringAngle(col, d.cellsU);
+    addDisplacements(0, {base + 1, base + 2, base + 3}, {delta / 2.0, std::cos(th) * delta / 2.0, std::sin(th) * delta / 2.0});
+}
+
+Vec3 HierarchicalSurface::offset(int level, int i, int j) const {
+    const int s = level > 0 ? slot(level, i, j) : -1;
+    if (s < 0) throw Error("control point (" + std::to_string(i) + ", " + std::to_string(j) + ") of level " +
+                           std::to_string(level) + " has no offset");
+    return overlays_[level].offset[s];
+}
+
+void HierarchicalSurface::setOffset(int level, int i, int j, const Vec3& localOffset) {
+    setOffsets(level, {{i, j}}, {localOffset});
+}
+
+void HierarchicalSurface::setOffsets(int level, const std::vector<std::array<int, 2>>& points,
+                                     const std::vector<Vec3>& localOffsets) {
+    assert(points.size() == localOffsets.size());
+    for (std::size_t k = 0; k < points.size(); ++k) {
+        const int s = level > 0 ? slot(level, points[k][0], points[k][1]) : -1;
+        if (s < 0)
+            throw Error("control point (" + std::to_string(points[k][0]) + ", " + std::to_string(points[k][1]) +
+                        ") of level " + std::to_string(level) + " is not active");
+        overlays_[level].offset[s] = localOffsets[k];
+    }
+    rebuildFrom(level);
+}
+
+Mat3 HierarchicalSurface::frame(int level, int i, int j) const {
+    const int s = level > 0 ? slot(level, i, j) : -1;
+    if (s < 0) throw Error("control point (" + std::to_string(i) + ", " + std::to_string(j) + ") of level " +
+                           std::to_string(level) + " has no frame");
+    return overlays_[level].frame[s];
+}
+
+void HierarchicalSurface::transform(const RigidTransform& motion) {
+    const SurfaceDomain& d = domain(0);
+    const std::size_t nPoints = d.closedCrown ? dofs0_.size() - 2 : dofs0_.size();  // A, B are vectors
+    for (std::size_t k = 0; k < dofs0_.size(); ++k)
+        dofs0_[k] = k < nPoints ? motion.apply(dofs0_[k]) : motion.applyToVector(dofs0_[k]);
+    rebuildFrom(0);
+}
+
+int HierarchicalSurface::dofCount(int level) const {
+    return level == 0 ? static_cast<int>(dofs0_.size()) : static_cast<int>(overlays_[level].storage.size());
+}
+
+DofStencil HierarchicalSurface::dofStencil(int level, double u, double v) const {
+    const SurfaceDomain& d = domain(level);
+    const Stencil st = makeStencil(d, u, v);
+    DofStencil ds;
+    auto add = [&](int dof, double scale, int k) {
+        for (int m = 0; m < ds.count; ++m)
+            if (ds.dof[m] == dof) {
+                ds.w[m] += scale * st.w[k];
+                ds.wu[m] += scale * st.wu[k];
+                ds.wv[m] += scale * st.wv[k];
+                return;
+            }
+        const int m = ds.count++;
+        ds.dof[m] = dof;
+        ds.w[m] = scale * st.w[k];
+        ds.wu[m] = scale * st.wu[k];
+        ds.wv[m] = scale * st.wv[k];
+    };
+    if (level > 0) {
+        const Overlay& ov = overlays_[level];
+        for (int k = 0; k < st.count; ++k)
+            if (const int s = ov.slotOf[st.index[k]]; s >= 0) add(s, 1.0, k);
+        return ds;
+    }
+    const int cols = d.columns();
+    for (int k = 0; k < st.count; ++k) {
+        const int row = st.index[k] / cols, col = st.index[k] % cols;
+        if (!d.closedCrown || row < d.cellsV) {
+            add(st.index[k], 1.0, k);
+            continue;
+        }
+        const int base = d.cellsV * cols;
+        if (row == d.cellsV + 1) {
+            add(base, 1.0, k);
+        } else {
+            const double th = ringAngle(col, d.cellsU);
+            add(base + 1, 1.0, k);
+            add(base + 2, std::cos(th), k);
+            add(base + 3, std::sin(th), k);
+        }
+    }
+    return ds;
+}
+
+void HierarchicalSurface::addDisplacements(int level, const std::vector<int>& dofs, const std::vector<Vec3>& deltas) {
+    assert(dofs.size() == deltas.size());
+    if (level == 0) {
+        for (std::size_t k = 0; k < dofs.size(); ++k) dofs0_[dofs[k]] += deltas[k];
+        rebuildFrom(0);
+        return;
+    }
+    Overlay& ov = overlays_[level];
+    auto& net = cumulative_[level].controlPoints();
+    for (std::size_t k = 0; k < dofs.size(); ++k) {
+        const int s = dofs[k];
+        ov.offset[s] += ov.frame[s].transpose() * deltas[k];
+        ov.world[s] += deltas[k];
+        net[ov.storage[s]] += deltas[k];
+    }
+    if (level + 1 < levelCount()) rebuildFrom(level + 1);
+}
+
+void HierarchicalSurface::setLevel0Unknowns(const std::vector<Vec3>& values) {
+    if (values.size() != dofs0_.size())
+        throw Error("level 0 has " + std::to_string(dofs0_.size()) + " unknowns, got " + std::to_string(values.size()));
+    dofs0_ = values;
+    rebuildFrom(0);
+}
+
+}  // namespace likeness::spline

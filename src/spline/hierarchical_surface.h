@@ -1,0 +1,117 @@
+#pragma once
+// A hierarchical B-spline surface (H-spline, Forsey & Bartels), the generic head of seed 002.
+//
+// Level 0 is a uniform bicubic control net. Level L+1 halves the knot spacing of level L over a
+// region (a set of level-L knot cells) and stores, sparsely, an offset per control point in the
+// local frame (orthonormalised du, dv, normal) of the level-L surface at that control point's
+// Greville parameter. Moving coarse control points therefore carries finer detail along.
+//
+// The surface is S = S_0 + sum_{L>=1} sum_k B^L_k R_k o_k. Because uniform cubic refinement is
+// exact, it is kept flattened per level: cumulative(L) is the single tensor surface through level
+// L (refine cumulative(L-1), add the world displacements R_k o_k), so evaluation costs one
+// 16-term tensor evaluation whatever the number of levels.
+//
+// Closed crown: the pole row of level 0 is one point C, and the row below it is an ellipse
+// P_i = M + cos(th_i) A + sin(th_i) B (th_i = 2 pi i / cellsU), so the ring is planar and centrally
+// symmetric and the pole has a well-defined tangent plane (spanned by A, B). Level 0's unknowns
+// are therefore the free rows plus C, M, A, B. On finer levels the two rows at the pole are locked
+// (offsets stay zero), which keeps the closure: the crown is shaped at level 0.
+
+#include <array>
+#include <vector>
+
+#include "core/types.h"
+#include "spline/tensor_surface.h"
+
+namespace likeness::spline {
+
+// The fittable unknowns ("degrees of freedom") acting at one parameter on one level, with the
+// weights that map a world-space displacement of each unknown to a displacement of the surface
+// point and of its partials. Level 0: control points / crown unknowns; level L >= 1: active
+// control points, whose displacement is expressed in world space (converted to offsets).
+struct DofStencil {
+    int count = 0;
+    std::array<int, 16> dof{};
+    std::array<double, 16> w{}, wu{}, wv{};
+};
+
+class HierarchicalSurface {
+public:
+    HierarchicalSurface() = default;
+    // Level 0 from a control net; with a closed crown the two crown rows are projected onto the
+    // closure form (pole: mean; ring: least-squares ellipse).
+    explicit HierarchicalSurface(const TensorSurface& level0);
+
+    // ===== Structure =====
+    int levelCount() const { return static_cast<int>(cumulative_.size()); }
+    const SurfaceDomain& domain(int level) const { return cumulative_[level].domain(); }
+    // Adds level parentLevel+1 if needed and marks `cells` (level-parentLevel knot cells, (cu, cv))
+    // as refined; newly active control points get zero offsets (the surface does not change).
+    void refine(int parentLevel, const std::vector<std::array<int, 2>>& cells);
+    void refineAll(int parentLevel);
+    // Cells of level-1 refined into `level` (level >= 1), sorted.
+    std::vector<std::array<int, 2>> refinedCells(int level) const;
+    // Whether control point (i,j) of `level` can be edited/fitted. Level 0: always.
+    bool isActive(int level, int i, int j) const;
+    // Logical indices of the active control points of `level` >= 1, in slot order.
+    std::vector<std::array<int, 2>> activeControlPoints(int level) const;
+
+    // ===== Evaluation =====
+    SurfacePoint evaluate(double u, double v) const { return flattened().evaluate(u, v); }
+    // The surface through `level` as one tensor surface; flattened() is the finest.
+    const TensorSurface& cumulative(int level) const { return cumulative_[level]; }
+    const TensorSurface& flattened() const { return cumulative_.back(); }
+    // Level `level`'s own world-space contribution as a tensor surface on its domain (level 0: its
+    // control net; finer levels: R_k o_k at active points, zero elsewhere). Summing the evaluations
+    // of all levels gives the surface; used to check the flattening.
+    TensorSurface levelContribution(int level) const;
+
+    // ===== Editing =====
+    // World position of control point (i,j) in the cumulative net of `level`.
+    Vec3 controlPoint(int level, int i, int j) const;
+    // Moves control point (i,j) of `level` by a world-space delta (crown points of level 0 move their
+    // crown unknowns by the smallest change that moves that point by `delta`). Throws Error when the
+    // point is not active.
+    void moveControlPoint(int level, int i, int j, const Vec3& delta);
+    // Offset of an active point of level >= 1 in its local frame (x: du, y: dv, z: normal), mm.
+    Vec3 offset(int level, int i, int j) const;
+    void setOffset(int level, int i, int j, const Vec3& localOffset);
+    // Sets many offsets at once (one update of the finer levels).
+    void setOffsets(int level, const std::vector<std::array<int, 2>>& points, const std::vector<Vec3>& localOffsets);
+    // Columns: orthonormalised du, dv and the normal of level-1 at the point's Greville parameter.
+    Mat3 frame(int level, int i, int j) const;
+    // Moves level 0 rigidly; all detail rides along.
+    void transform(const RigidTransform& motion);
+
+    // ===== Unknowns for fitting =====
+    int dofCount(int level) const;
+    DofStencil dofStencil(int level, double u, double v) const;
+    // Adds world-space displacements to unknowns of `level` and updates everything finer.
+    void addDisplacements(int level, const std::vector<int>& dofs, const std::vector<Vec3>& deltas);
+    // Level 0 unknowns (free control points, then C, M, A, B with a closed crown).
+    const std::vector<Vec3>& level0Unknowns() const { return dofs0_; }
+    void setLevel0Unknowns(const std::vector<Vec3>& values);
+
+private:
+    struct Overlay {
+        std::vector<std::uint8_t> refined;  // parent cells, index cv * parentCellsU + cu
+        std::vector<int> slotOf;            // storage index -> slot, -1 when inactive
+        std::vector<int> storage;           // slot -> storage index
+        std::vector<Vec3> offset;           // slot -> local offset
+        std::vector<Vec3> world;            // slot -> R * offset
+        std::vector<Mat3> frame;            // slot -> R
+    };
+
+    int freeRows() const;
+    std::vector<Vec3> netFromUnknowns() const;
+    void rebuildFrom(int level);
+    void updateActiveSlots(int level);
+    int slot(int level, int i, int j) const;
+
+    SurfaceDomain domain0_;
+    std::vector<Vec3> dofs0_;
+    std::vector<TensorSurface> cumulative_;
+    std::vector<Overlay> overlays_;  // index = level; overlays_[0] unused
+};
+
+}  // namespace likeness::spline

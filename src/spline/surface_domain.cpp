@@ -1,0 +1,100 @@
+#include "spline/surface_domain.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <string>
+
+#include "core/error.h"
+#include "spline/cubic_basis.h"
+
+namespace likeness::spline {
+namespace {
+
+int wrap(int i, int n) {
+    const int r = i % n;
+    return r < 0 ? r + n : r;
+}
+
+// Cell index and local coordinate of knot-unit parameter t on `cells` cells.
+void locate(double t, int cells, bool periodic, int& cell, double& s) {
+    if (periodic) {
+        double f = std::floor(t);
+        cell = static_cast<int>(f);
+        s = t - f;
+        if (s >= 1.0) {  // guard rounding of t just below an integer
+            s -= 1.0;
+            ++cell;
+        }
+        cell = wrap(cell, cells);
+        return;
+    }
+    cell = std::clamp(static_cast<int>(std::floor(t)), 0, cells - 1);
+    s = t - cell;
+}
+
+}  // namespace
+
+int SurfaceDomain::storageIndex(int i, int j) const {
+    assert(j >= -1 && j <= cellsV + 1);
+    if (closedCrown && j == cellsV + 1) {
+        j = cellsV - 1;
+        i += cellsU / 2;
+    }
+    const int col = periodicU ? wrap(i, cellsU) : i + 1;
+    assert(col >= 0 && col < columns());
+    return (j + 1) * columns() + col;
+}
+
+std::array<int, 2> SurfaceDomain::logicalIndex(int storage) const {
+    const int col = storage % columns();
+    const int row = storage / columns();
+    return {periodicU ? col : col - 1, row - 1};
+}
+
+std::array<double, 2> SurfaceDomain::greville(int i, int j) const {
+    double u = static_cast<double>(i) / cellsU;
+    if (periodicU) u -= std::floor(u);
+    return {u, static_cast<double>(j) / cellsV};
+}
+
+SurfaceDomain SurfaceDomain::refined() const {
+    SurfaceDomain d = *this;
+    d.cellsU *= 2;
+    d.cellsV *= 2;
+    return d;
+}
+
+void SurfaceDomain::validate() const {
+    if (cellsU < (periodicU ? 4 : 1) || cellsV < 2)
+        throw Error("surface domain: needs at least " + std::string(periodicU ? "4" : "1") +
+                    " cells around and 2 cells up, got " + std::to_string(cellsU) + "x" + std::to_string(cellsV));
+    if (closedCrown && (!periodicU || cellsU % 2 != 0 || cellsU < 8))
+        throw Error("surface domain: a closed crown needs periodic u and an even number of cells around (>= 8), got " +
+                    std::to_string(cellsU));
+}
+
+Stencil makeStencil(const SurfaceDomain& d, double u, double v) {
+    int cu, cv;
+    double su, sv;
+    locate(u * d.cellsU, d.cellsU, d.periodicU, cu, su);
+    locate(v * d.cellsV, d.cellsV, false, cv, sv);
+    const CubicWeights bu = cubicWeights(su);
+    const CubicWeights bv = cubicWeights(sv);
+    Stencil st;
+    for (int b = 0; b < 4; ++b) {
+        const int j = cv - 1 + b;
+        for (int a = 0; a < 4; ++a) {
+            const int i = cu - 1 + a;
+            const int k = st.count++;
+            st.index[k] = d.storageIndex(i, j);
+            st.w[k] = bu.value[a] * bv.value[b];
+            st.wu[k] = bu.d1[a] * bv.value[b] * d.cellsU;
+            st.wv[k] = bu.value[a] * bv.d1[b] * d.cellsV;
+            st.wuv[k] = bu.d1[a] * bv.d1[b] * d.cellsU * d.cellsV;
+        }
+    }
+    return st;
+}
+
+}  // namespace likeness::spline
