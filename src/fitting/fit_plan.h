@@ -40,6 +40,7 @@ struct FitOptions {
     double tolerance = 0.01;            // mm: largest position residual at the end
     double normalToleranceDeg = 0.5;    // largest angle between surface and target normals at the end
     int maxIterations = 200;            // cap on iterations of the last step
+    double stallTolerance = 1e-4;       // stop iterating when an iteration improves the largest residual less than this share
     bool fitTangents = true;            // use target normals where given (Appendix A)
     double damping = 1e-10;             // least-norm route: Tikhonov term relative to the mean diagonal
     // A constraint is fitted at a level >= 1 only where that level's unknowns carry at least this

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numbers>
 
@@ -326,8 +327,14 @@ FitResult SurfaceFitter::fit() {
             measure(groups, st, false);
             // The last step completes the fit: its DF applies to the first pass, then it iterates.
             const int cap = last ? std::max(1, options_.maxIterations) : 1;
+            double previous = std::numeric_limits<double>::infinity();
             for (int it = 0; it < cap; ++it) {
-                if (it > 0 && measure(groups, st, true)) break;
+                if (it > 0) {
+                    if (measure(groups, st, true)) break;
+                    // Stalled (e.g. more constraints than the level can meet): stop, not converged.
+                    if (st.maxAfter > previous * (1.0 - options_.stallTolerance)) break;
+                    previous = st.maxAfter;
+                }
                 for (LevelCache* c : groups) pass(*c, it == 0 && c->level == step.level ? step.displacementFraction : 1.0);
                 ++st.iterations;
             }

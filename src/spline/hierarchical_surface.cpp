@@ -89,10 +89,18 @@ void HierarchicalSurface::rebuildFrom(int level) {
         TensorSurface fine = parent.subdivided();
         Overlay& ov = overlays_[l];
         const SurfaceDomain& fd = fine.domain();
+        // Frames are needed for points that carry an offset; the others get theirs when first
+        // moved (frameFor), which keeps a coarse edit or fit step from evaluating every point.
+        std::fill(ov.frameValid.begin(), ov.frameValid.end(), 0);
         for (std::size_t s = 0; s < ov.storage.size(); ++s) {
+            if (ov.offset[s] == Vec3::Zero()) {
+                ov.world[s].setZero();
+                continue;
+            }
             const auto [i, j] = fd.logicalIndex(ov.storage[s]);
             const auto [u, v] = fd.greville(i, j);
             ov.frame[s] = localFrame(parent.evaluate(u, v));
+            ov.frameValid[s] = 1;
             ov.world[s] = ov.frame[s] * ov.offset[s];
             fine.controlPoints()[ov.storage[s]] += ov.world[s];
         }
@@ -132,6 +140,7 @@ void HierarchicalSurface::updateActiveSlots(int level) {
             next.offset.push_back(old >= 0 ? ov.offset[old] : Vec3::Zero());
             next.world.push_back(Vec3::Zero());
             next.frame.push_back(Mat3::Identity());
+            next.frameValid.push_back(0);
         }
     }
     next.slotOf = std::move(newSlotOf);
@@ -267,7 +276,25 @@ Mat3 HierarchicalSurface::frame(int level, int i, int j) const {
     const int s = level > 0 ? slot(level, i, j) : -1;
     if (s < 0) throw Error("control point (" + std::to_string(i) + ", " + std::to_string(j) + ") of level " +
                            std::to_string(level) + " has no frame");
-    return overlays_[level].frame[s];
+    return computeFrame(level, s);
+}
+
+Mat3 HierarchicalSurface::computeFrame(int level, int s) const {
+    const Overlay& ov = overlays_[level];
+    if (ov.frameValid[s]) return ov.frame[s];
+    const SurfaceDomain& fd = domain(level);
+    const auto [i, j] = fd.logicalIndex(ov.storage[s]);
+    const auto [u, v] = fd.greville(i, j);
+    return localFrame(cumulative_[level - 1].evaluate(u, v));
+}
+
+const Mat3& HierarchicalSurface::frameFor(int level, int s) {
+    Overlay& ov = overlays_[level];
+    if (!ov.frameValid[s]) {
+        ov.frame[s] = computeFrame(level, s);
+        ov.frameValid[s] = 1;
+    }
+    return ov.frame[s];
 }
 
 void HierarchicalSurface::transform(const RigidTransform& motion) {
@@ -337,7 +364,7 @@ void HierarchicalSurface::addDisplacements(int level, const std::vector<int>& do
     auto& net = cumulative_[level].controlPoints();
     for (std::size_t k = 0; k < dofs.size(); ++k) {
         const int s = dofs[k];
-        ov.offset[s] += ov.frame[s].transpose() * deltas[k];
+        ov.offset[s] += frameFor(level, s).transpose() * deltas[k];
         ov.world[s] += deltas[k];
         net[ov.storage[s]] += deltas[k];
     }

@@ -99,8 +99,12 @@ private:
         std::vector<int> storage;           // slot -> storage index
         std::vector<Vec3> offset;           // slot -> local offset
         std::vector<Vec3> world;            // slot -> R * offset
-        std::vector<Mat3> frame;            // slot -> R
+        std::vector<Mat3> frame;            // slot -> R, where frameValid
+        std::vector<std::uint8_t> frameValid;
     };
+
+    Mat3 computeFrame(int level, int slot) const;
+    const Mat3& frameFor(int level, int slot);
 
     int freeRows() const;
     std::vector<Vec3> netFromUnknowns() const;
