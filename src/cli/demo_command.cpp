@@ -38,14 +38,7 @@ double relief(double u, double v) {
 
 // The relief applied along the head's normal: point and normal of the target shape at (u,v).
 std::pair<Vec3, Vec3> targetShape(const spline::HierarchicalSurface& head, double u, double v) {
-    auto point = [&](double uu, double vv) {
-        const spline::SurfacePoint sp = head.evaluate(uu, vv);
-        return Vec3(sp.position + relief(uu, vv) * sp.normal);
-    };
-    const double h = 1e-5;
-    const Vec3 pu = (point(u + h, v) - point(u - h, v)) / (2 * h);
-    const Vec3 pv = (point(u, v + h) - point(u, v - h)) / (2 * h);
-    return {point(u, v), pu.cross(pv).normalized()};
+    return spline::displacedPoint(head, relief, u, v);
 }
 
 int runDemo(const DemoOptions& o) {

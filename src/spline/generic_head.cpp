@@ -11,6 +11,18 @@ Vec3 headRingDirection(double u) {
     return Vec3(-std::sin(th), 0.0, -std::cos(th));
 }
 
+std::pair<Vec3, Vec3> displacedPoint(const HierarchicalSurface& surface,
+                                     const std::function<double(double, double)>& height, double u, double v) {
+    auto point = [&](double uu, double vv) {
+        const SurfacePoint sp = surface.evaluate(uu, vv);
+        return Vec3(sp.position + height(uu, vv) * sp.normal);
+    };
+    const double h = 1e-5;
+    const Vec3 pu = (point(u + h, v) - point(u - h, v)) / (2 * h);
+    const Vec3 pv = (point(u, v + h) - point(u, v - h)) / (2 * h);
+    return {point(u, v), pu.cross(pv).normalized()};
+}
+
 HierarchicalSurface makeGenericHead(const GenericHeadOptions& o) {
     SurfaceDomain d;
     d.cellsU = o.cellsU;

@@ -6,6 +6,9 @@
 // Axes (mm): +Y up, +Z anterior (the face), +X the subject's left. u = 0 is at the back of the
 // head, u = 0.5 at the front; du x dv points outward.
 
+#include <functional>
+#include <utility>
+
 #include "spline/hierarchical_surface.h"
 
 namespace likeness::spline {
@@ -21,6 +24,12 @@ struct GenericHeadOptions {
 };
 
 HierarchicalSurface makeGenericHead(const GenericHeadOptions& options = {});
+
+// A shape given as a height field over a surface: the point S(u,v) + height(u,v) N(u,v) and its
+// unit normal (by central differences of the displaced point, step 1e-5 in u and v). Used to make
+// demo, test and benchmark targets with consistent positions and tangent planes.
+std::pair<Vec3, Vec3> displacedPoint(const HierarchicalSurface& surface,
+                                     const std::function<double(double, double)>& height, double u, double v);
 
 // Direction of the horizontal ring at angle parameter u (unit vector in the xz plane).
 Vec3 headRingDirection(double u);

@@ -66,14 +66,7 @@ std::vector<Vec2> randomParameters(int n, unsigned seed) {
 
 // Point and unit normal of the target shape (head + relief along the head's normal) at (u,v).
 std::pair<Vec3, Vec3> targetShape(const spline::HierarchicalSurface& head, double u, double v) {
-    auto point = [&](double uu, double vv) {
-        const spline::SurfacePoint sp = head.evaluate(uu, vv);
-        return Vec3(sp.position + relief(uu, vv) * sp.normal);
-    };
-    const double h = 1e-5;
-    const Vec3 pu = (point(u + h, v) - point(u - h, v)) / (2 * h);
-    const Vec3 pv = (point(u, v + h) - point(u, v - h)) / (2 * h);
-    return {point(u, v), pu.cross(pv).normalized()};
+    return spline::displacedPoint(head, relief, u, v);
 }
 
 std::vector<fitting::Constraint> makeConstraints(const spline::HierarchicalSurface& head, const std::vector<Vec2>& uvs,
