@@ -6,4 +6,4 @@ add_library(likeness_fitting
   surface_fitter.cpp
 )
 add_library(likeness::fitting ALIAS likeness_fitting)
-target_link_libraries(likeness_fitting PUBLIC likeness::spline)
+target_link_libraries(likeness_fitting PUBLIC likeness::spline PRIVATE TBB::tbb)

@@ -22,35 +22,40 @@ const std::array<double, 16>& basisOf(const spline::DofStencil& s, BasisKind kin
 
 }  // namespace
 
-void ScatteredUpdate::compute(const std::vector<const spline::DofStencil*>& rows, BasisKind kind,
-                              const std::vector<Vec3>& deltas, const std::vector<double>& weights, int dofCount,
-                              std::vector<int>& dofs, std::vector<Vec3>& displacements) {
-    numerator_.resize(dofCount, Vec3::Zero());
-    denominator_.resize(dofCount, 0.0);
-    dofs.clear();
-    displacements.clear();
-    for (std::size_t k = 0; k < rows.size(); ++k) {
-        const spline::DofStencil& s = *rows[k];
-        const auto& b = basisOf(s, kind);
-        double sumSq = 0.0;
-        for (int m = 0; m < s.count; ++m) sumSq += b[m] * b[m];
-        if (sumSq <= 0.0) continue;
-        const Vec3 perUnit = deltas[k] / sumSq;  // eq. 6 without the basis factor
-        for (int m = 0; m < s.count; ++m) {
-            const double bb = b[m] * b[m];
-            if (bb == 0.0) continue;
-            const int a = s.dof[m];
-            if (denominator_[a] == 0.0) dofs.push_back(a);
-            numerator_[a] += (weights[k] * bb * b[m]) * perUnit;  // W numerator times eq. 6
-            denominator_[a] += weights[k] * bb;                   // eq. 8 denominator
-        }
+void ScatteredUpdate::begin(int dofCount) {
+    if (numerator_.size() < static_cast<std::size_t>(dofCount)) {
+        numerator_.resize(dofCount, Vec3::Zero());
+        denominator_.resize(dofCount, 0.0);
     }
-    displacements.reserve(dofs.size());
-    for (int a : dofs) {
-        displacements.push_back(numerator_[a] / denominator_[a]);
+    touched_.clear();
+}
+
+void ScatteredUpdate::add(const spline::DofStencil& s, BasisKind kind, const Vec3& delta, double weight) {
+    const auto& b = basisOf(s, kind);
+    double sumSq = 0.0;
+    for (int m = 0; m < s.count; ++m) sumSq += b[m] * b[m];
+    if (sumSq <= 0.0) return;
+    const Vec3 perUnit = delta / sumSq;  // eq. 6 without the basis factor
+    for (int m = 0; m < s.count; ++m) {
+        const double bb = b[m] * b[m];
+        if (bb == 0.0) continue;
+        const int a = s.dof[m];
+        if (denominator_[a] == 0.0) touched_.push_back(a);
+        numerator_[a] += (weight * bb * b[m]) * perUnit;  // W numerator times eq. 6
+        denominator_[a] += weight * bb;                   // eq. 8 denominator
+    }
+}
+
+void ScatteredUpdate::finish(std::vector<int>& dofs, std::vector<Vec3>& displacements) {
+    dofs.assign(touched_.begin(), touched_.end());
+    displacements.resize(dofs.size());
+    for (std::size_t k = 0; k < dofs.size(); ++k) {
+        const int a = dofs[k];
+        displacements[k] = numerator_[a] / denominator_[a];
         numerator_[a].setZero();
         denominator_[a] = 0.0;
     }
+    touched_.clear();
 }
 
 }  // namespace likeness::fitting

@@ -12,17 +12,21 @@ namespace likeness::fitting {
 
 enum class BasisKind { Position, DerivativeU, DerivativeV };
 
-// Reusable accumulation buffers for one level (sized to its unknowns).
+// Accumulates one pass over a level's unknowns; reusable (its buffers keep their size).
 class ScatteredUpdate {
 public:
-    // rows[k] with requested change deltas[k] and weight weights[k]; `kind` picks the basis
-    // (B_u B_v, dB_u/du B_v or B_u dB_v/dv). Outputs the unknowns touched and their displacements.
-    void compute(const std::vector<const spline::DofStencil*>& rows, BasisKind kind, const std::vector<Vec3>& deltas,
-                 const std::vector<double>& weights, int dofCount, std::vector<int>& dofs, std::vector<Vec3>& displacements);
+    // Starts a pass over a level with `dofCount` unknowns.
+    void begin(int dofCount);
+    // Adds a row: at `row` the surface (kind Position) or a partial should change by `delta`;
+    // `weight` > 0 weighs it against rows sharing unknowns.
+    void add(const spline::DofStencil& row, BasisKind kind, const Vec3& delta, double weight);
+    // The touched unknowns and their displacements; clears the buffers for the next pass.
+    void finish(std::vector<int>& dofs, std::vector<Vec3>& displacements);
 
 private:
     std::vector<Vec3> numerator_;
     std::vector<double> denominator_;
+    std::vector<int> touched_;
 };
 
 }  // namespace likeness::fitting

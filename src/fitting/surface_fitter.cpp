@@ -19,6 +19,9 @@
 #include "fitting/least_norm_solver.h"
 #include "fitting/scattered_update.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 namespace likeness::fitting {
 namespace {
 
@@ -62,10 +65,8 @@ void validateConstraints(std::vector<Constraint>& cs) {
 struct SurfaceFitter::LevelCache {
     int level = 0;
     std::vector<int> members;                 // constraint indices bound to this level
-    std::vector<spline::DofStencil> stencils; // per member
-    std::vector<const spline::DofStencil*> rows;
+    std::vector<spline::DofStencil> stencils; // per member, when few enough to keep (else recomputed)
     std::vector<int> tangentMembers;          // positions in `members` with a target normal
-    std::vector<const spline::DofStencil*> tangentRows;
     ScatteredUpdate update;
     // Least-norm route.
     bool solverBuilt = false;
@@ -94,8 +95,10 @@ void SurfaceFitter::setBase(const spline::HierarchicalSurface& base) {
     finalExtra_.clear();
     finalBuilt_ = false;
     finest_.clear();
-    const spline::SurfaceDomain& fd = base.flattened().domain();
-    for (const Constraint& c : constraints_) finest_.push_back(spline::makeStencil(fd, c.uv.x(), c.uv.y()));
+    if (constraints_.size() <= kStencilCacheLimit) {
+        const spline::SurfaceDomain& fd = base.flattened().domain();
+        for (const Constraint& c : constraints_) finest_.push_back(spline::makeStencil(fd, c.uv.x(), c.uv.y()));
+    }
     current_.assign(constraints_.size(), {});
 }
 
@@ -124,18 +127,28 @@ std::unique_ptr<SurfaceFitter::LevelCache> SurfaceFitter::makeCache(int level, c
     auto cache = std::make_unique<LevelCache>();
     LevelCache& c = *cache;
     c.level = level;
-    for (int k : candidates) {
-        spline::DofStencil s = base_.dofStencil(level, constraints_[k].uv.x(), constraints_[k].uv.y());
-        if (coverage(level, s) < options_.minimumCoverage) continue;  // outside or at the rim of the region
-        c.members.push_back(k);
-        c.stencils.push_back(s);
-    }
-    for (std::size_t m = 0; m < c.members.size(); ++m) {
-        c.rows.push_back(&c.stencils[m]);
-        if (constraints_[c.members[m]].normal) {
-            c.tangentMembers.push_back(static_cast<int>(m));
-            c.tangentRows.push_back(&c.stencils[m]);
+    const bool keep = candidates.size() <= kStencilCacheLimit;
+    std::vector<spline::DofStencil> stencils(keep ? candidates.size() : 0);
+    std::vector<std::uint8_t> member(candidates.size(), 0);
+    auto body = [&](std::size_t begin, std::size_t end) {
+        for (std::size_t q = begin; q < end; ++q) {
+            const Vec2& uv = constraints_[candidates[q]].uv;
+            const spline::DofStencil s = base_.dofStencil(level, uv.x(), uv.y());
+            member[q] = coverage(level, s) >= options_.minimumCoverage;  // not outside or at the rim
+            if (keep) stencils[q] = s;
         }
+    };
+    if (candidates.size() < 4096)
+        body(0, candidates.size());
+    else
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, candidates.size(), 2048),
+                          [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
+    for (std::size_t q = 0; q < candidates.size(); ++q) {
+        if (!member[q]) continue;
+        const int k = candidates[q];
+        if (constraints_[k].normal) c.tangentMembers.push_back(static_cast<int>(c.members.size()));
+        c.members.push_back(k);
+        if (keep) c.stencils.push_back(stencils[q]);
     }
     return cache;
 }
@@ -179,46 +192,93 @@ std::vector<SurfaceFitter::LevelCache*> SurfaceFitter::finalGroups() {
     return groups;
 }
 
-void SurfaceFitter::evaluateMembers(const std::vector<int>& members) {
+spline::SurfacePoint SurfaceFitter::evaluateAt(int k, bool withNormal) const {
     const spline::TensorSurface& flat = surface_.flattened();
-    for (int k : members) current_[k] = flat.evaluate(finest_[k]);
+    if (!finest_.empty()) return flat.evaluate(finest_[k], withNormal);
+    const Vec2& uv = constraints_[k].uv;
+    return flat.evaluate(spline::makeStencil(flat.domain(), uv.x(), uv.y()), withNormal);
 }
 
-void SurfaceFitter::scatteredStep(LevelCache& c, double fraction) {
+void SurfaceFitter::evaluateMembers(const std::vector<int>& members, bool withNormals) {
+    auto body = [&](std::size_t begin, std::size_t end) {
+        for (std::size_t m = begin; m < end; ++m) current_[members[m]] = evaluateAt(members[m], withNormals);
+    };
+    if (members.size() < 4096) {
+        body(0, members.size());
+        return;
+    }
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, members.size(), 2048),
+                      [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
+}
+
+template <typename Body>
+void SurfaceFitter::forRows(const LevelCache& c, const std::vector<int>& positions, Body body) {
+    // body(position in `positions`, stencil). Large sets compute their stencils in parallel chunks.
+    if (!c.stencils.empty()) {
+        for (std::size_t t = 0; t < positions.size(); ++t) body(t, c.stencils[positions[t]]);
+        return;
+    }
+    constexpr std::size_t kChunk = 16384;
+    chunk_.resize(std::min(kChunk, positions.size()));
+    for (std::size_t start = 0; start < positions.size(); start += kChunk) {
+        const std::size_t end = std::min(positions.size(), start + kChunk);
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(start, end, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
+            for (std::size_t t = r.begin(); t < r.end(); ++t) {
+                const Vec2& uv = constraints_[c.members[positions[t]]].uv;
+                chunk_[t - start] = base_.dofStencil(c.level, uv.x(), uv.y());
+            }
+        });
+        for (std::size_t t = start; t < end; ++t) body(t, chunk_[t - start]);
+    }
+}
+
+const spline::DofStencil& SurfaceFitter::rowOf(const LevelCache& c, std::size_t m, spline::DofStencil& scratch) const {
+    if (!c.stencils.empty()) return c.stencils[m];
+    const Vec2& uv = constraints_[c.members[m]].uv;
+    scratch = base_.dofStencil(c.level, uv.x(), uv.y());
+    return scratch;
+}
+
+double SurfaceFitter::scatteredStep(LevelCache& c, double fraction) {
     const int dofCount = surface_.dofCount(c.level);
-    std::vector<Vec3> deltas(c.members.size());
-    std::vector<double> weights(c.members.size());
     std::vector<int> dofs;
     std::vector<Vec3> moves;
-    evaluateMembers(c.members);
-    for (std::size_t m = 0; m < c.members.size(); ++m) {
-        const Constraint& k = constraints_[c.members[m]];
-        deltas[m] = fraction * (k.target - current_[c.members[m]].position);
-        weights[m] = k.weight;
+    evaluateMembers(c.members, false);
+    double maxBefore = 0.0;
+    c.update.begin(dofCount);
+    if (allPositions_.size() < c.members.size()) {
+        allPositions_.resize(c.members.size());
+        for (std::size_t m = 0; m < allPositions_.size(); ++m) allPositions_[m] = static_cast<int>(m);
     }
-    c.update.compute(c.rows, BasisKind::Position, deltas, weights, dofCount, dofs, moves);
+    const std::vector<int> positions(allPositions_.begin(), allPositions_.begin() + static_cast<std::ptrdiff_t>(c.members.size()));
+    forRows(c, positions, [&](std::size_t m, const spline::DofStencil& row) {
+        const Constraint& k = constraints_[c.members[m]];
+        const Vec3 residual = k.target - current_[c.members[m]].position;
+        maxBefore = std::max(maxBefore, residual.norm());
+        c.update.add(row, BasisKind::Position, fraction * residual, k.weight);
+    });
+    c.update.finish(dofs, moves);
     surface_.addDisplacements(c.level, dofs, moves);
-    if (!options_.fitTangents || c.tangentMembers.empty()) return;
+    if (!options_.fitTangents || c.tangentMembers.empty()) return maxBefore;
 
-    const std::size_t nt = c.tangentMembers.size();
-    deltas.resize(nt);
-    weights.resize(nt);
-    std::vector<int> tangentIds(nt);
-    for (std::size_t t = 0; t < nt; ++t) tangentIds[t] = c.members[c.tangentMembers[t]];
+    std::vector<int> tangentIds(c.tangentMembers.size());
+    for (std::size_t t = 0; t < tangentIds.size(); ++t) tangentIds[t] = c.members[c.tangentMembers[t]];
     for (BasisKind kind : {BasisKind::DerivativeU, BasisKind::DerivativeV}) {
-        evaluateMembers(tangentIds);
-        for (std::size_t t = 0; t < nt; ++t) {
+        evaluateMembers(tangentIds, false);
+        c.update.begin(dofCount);
+        forRows(c, c.tangentMembers, [&](std::size_t t, const spline::DofStencil& row) {
             const Constraint& k = constraints_[tangentIds[t]];
-            const Vec3& partial = kind == BasisKind::DerivativeU ? current_[tangentIds[t]].du : current_[tangentIds[t]].dv;
-            deltas[t] = fraction * tangentCorrection(partial, *k.normal);
-            weights[t] = k.weight;
-        }
-        c.update.compute(c.tangentRows, kind, deltas, weights, dofCount, dofs, moves);
+            const spline::SurfacePoint& sp = current_[tangentIds[t]];
+            const Vec3& partial = kind == BasisKind::DerivativeU ? sp.du : sp.dv;
+            c.update.add(row, kind, fraction * tangentCorrection(partial, *k.normal), k.weight);
+        });
+        c.update.finish(dofs, moves);
         surface_.addDisplacements(c.level, dofs, moves);
     }
+    return maxBefore;
 }
 
-void SurfaceFitter::leastNormStep(LevelCache& c, double fraction) {
+double SurfaceFitter::leastNormStep(LevelCache& c, double fraction) {
     // Rows, all on the same scalar basis so x, y and z solve together: one per position
     // (B_u B_v), and per target normal one for each partial (dB_u B_v / cellsU, B_u dB_v / cellsV),
     // asking it to move to its projection onto the target tangent plane (as in the scattered route).
@@ -229,23 +289,26 @@ void SurfaceFitter::leastNormStep(LevelCache& c, double fraction) {
     if (!c.solverBuilt || c.coupled != tangents) {
         std::vector<int> compactOf(surface_.dofCount(c.level), -1);
         c.compactDofs.clear();
-        for (const auto& st : c.stencils)
+        spline::DofStencil scratch;
+        for (std::size_t r = 0; r < m; ++r) {
+            const auto& st = rowOf(c, r, scratch);
             for (int e = 0; e < st.count; ++e)
                 if (compactOf[st.dof[e]] < 0) {
                     compactOf[st.dof[e]] = static_cast<int>(c.compactDofs.size());
                     c.compactDofs.push_back(st.dof[e]);
                 }
+        }
         std::vector<Eigen::Triplet<double>> triplets;
         for (std::size_t r = 0; r < m; ++r) {
             const double sw = std::sqrt(constraints_[c.members[r]].weight);
-            const auto& st = c.stencils[r];
+            const auto& st = rowOf(c, r, scratch);
             for (int e = 0; e < st.count; ++e)
                 if (st.w[e] != 0.0) triplets.emplace_back(r, compactOf[st.dof[e]], sw * st.w[e]);
         }
         for (std::size_t t = 0; t < nt; ++t) {
             const int r = c.tangentMembers[t];
             const double sw = std::sqrt(constraints_[c.members[r]].weight);
-            const auto& st = c.stencils[r];
+            const auto& st = rowOf(c, r, scratch);
             const Eigen::Index rowU = static_cast<Eigen::Index>(m + 2 * t);
             for (int e = 0; e < st.count; ++e) {
                 if (st.wu[e] != 0.0) triplets.emplace_back(rowU, compactOf[st.dof[e]], sw * st.wu[e] / d.cellsU);
@@ -258,8 +321,10 @@ void SurfaceFitter::leastNormStep(LevelCache& c, double fraction) {
         c.coupled = tangents;
         c.solverBuilt = true;
     }
-    if (!c.solver.ready()) return;  // reported through the residuals
-    evaluateMembers(c.members);
+    evaluateMembers(c.members, false);
+    double maxBefore = 0.0;
+    for (int k : c.members) maxBefore = std::max(maxBefore, (constraints_[k].target - current_[k].position).norm());
+    if (!c.solver.ready()) return maxBefore;  // reported through the residuals
     Eigen::MatrixXd rhs(static_cast<Eigen::Index>(m + 2 * nt), 3);
     for (std::size_t r = 0; r < m; ++r) {
         const Constraint& k = constraints_[c.members[r]];
@@ -276,6 +341,7 @@ void SurfaceFitter::leastNormStep(LevelCache& c, double fraction) {
     std::vector<Vec3> moves(c.compactDofs.size());
     for (std::size_t a = 0; a < moves.size(); ++a) moves[a] = x.row(static_cast<Eigen::Index>(a)).transpose();
     surface_.addDisplacements(c.level, c.compactDofs, moves);
+    return maxBefore;
 }
 
 FitResult SurfaceFitter::fit() {
@@ -283,12 +349,12 @@ FitResult SurfaceFitter::fit() {
     surface_ = base_;
     FitResult result;
     bool lastConverged = true;
-    // Residual statistics of `groups`' members; true when all are within tolerance.
-    auto measure = [&](const std::vector<LevelCache*>& groups, StepStatistics& st, bool after) {
+    // Residual statistics of `groups`' members after a pass; true when all are within tolerance.
+    auto measure = [&](const std::vector<LevelCache*>& groups, StepStatistics& st) {
         double maxD = 0.0, sumD = 0.0, maxA = 0.0;
         std::size_t n = 0;
         for (const LevelCache* c : groups) {
-            evaluateMembers(c->members);
+            evaluateMembers(c->members, options_.fitTangents && !c->tangentMembers.empty());
             for (int k : c->members) {
                 const double dist = (current_[k].position - constraints_[k].target).norm();
                 maxD = std::max(maxD, dist);
@@ -298,21 +364,14 @@ FitResult SurfaceFitter::fit() {
                     maxA = std::max(maxA, angleDeg(current_[k].normal, *constraints_[k].normal));
             }
         }
-        if (!after) {
-            st.maxBefore = maxD;
-            return false;
-        }
         st.maxAfter = maxD;
         st.meanAfter = n == 0 ? 0.0 : sumD / n;
         st.maxAngleAfterDeg = maxA;
         return maxD <= options_.tolerance && maxA <= options_.normalToleranceDeg;
     };
     auto pass = [&](LevelCache& c, double fraction) {
-        if (c.members.empty()) return;
-        if (options_.route == FitRoute::Scattered)
-            scatteredStep(c, fraction);
-        else
-            leastNormStep(c, fraction);
+        if (c.members.empty()) return 0.0;
+        return options_.route == FitRoute::Scattered ? scatteredStep(c, fraction) : leastNormStep(c, fraction);
     };
     for (std::size_t s = 0; s < plan_.steps.size(); ++s) {
         Stopwatch t;
@@ -324,21 +383,31 @@ FitResult SurfaceFitter::fit() {
         st.displacementFraction = step.displacementFraction;
         for (const LevelCache* c : groups) st.constraints += static_cast<int>(c->members.size());
         if (st.constraints > 0) {
-            measure(groups, st, false);
             // The last step completes the fit: its DF applies to the first pass, then it iterates.
             const int cap = last ? std::max(1, options_.maxIterations) : 1;
             double previous = std::numeric_limits<double>::infinity();
+            bool measured = false, ok = false;
             for (int it = 0; it < cap; ++it) {
                 if (it > 0) {
-                    if (measure(groups, st, true)) break;
+                    ok = measure(groups, st);
+                    if (ok) {
+                        measured = true;
+                        break;
+                    }
                     // Stalled (e.g. more constraints than the level can meet): stop, not converged.
-                    if (st.maxAfter > previous * (1.0 - options_.stallTolerance)) break;
+                    if (st.maxAfter > previous * (1.0 - options_.stallTolerance)) {
+                        measured = true;
+                        break;
+                    }
                     previous = st.maxAfter;
                 }
-                for (LevelCache* c : groups) pass(*c, it == 0 && c->level == step.level ? step.displacementFraction : 1.0);
+                for (LevelCache* c : groups) {
+                    const double before = pass(*c, it == 0 && c->level == step.level ? step.displacementFraction : 1.0);
+                    if (it == 0) st.maxBefore = std::max(st.maxBefore, before);
+                }
                 ++st.iterations;
             }
-            const bool ok = measure(groups, st, true);
+            if (!measured) ok = measure(groups, st);
             if (last) lastConverged = ok;
         }
         result.iterations += st.iterations;
@@ -352,11 +421,10 @@ FitResult SurfaceFitter::fit() {
 }
 
 FitResult SurfaceFitter::summarise(FitResult r) const {
-    const spline::TensorSurface& flat = surface_.flattened();
     r.residuals.resize(constraints_.size());
     double sum = 0.0;
     for (std::size_t k = 0; k < constraints_.size(); ++k) {
-        const spline::SurfacePoint sp = flat.evaluate(finest_[k]);
+        const spline::SurfacePoint sp = evaluateAt(static_cast<int>(k), true);
         ConstraintResidual& cr = r.residuals[k];
         cr.distance = (sp.position - constraints_[k].target).norm();
         cr.normalAngleDeg = constraints_[k].normal ? angleDeg(sp.normal, *constraints_[k].normal) : -1.0;

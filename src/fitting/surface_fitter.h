@@ -51,9 +51,17 @@ private:
     // The groups the last step iterates: its own level's constraints, plus those it cannot move,
     // each at the finest planned level that can.
     std::vector<LevelCache*> finalGroups();
-    void evaluateMembers(const std::vector<int>& members);
-    void scatteredStep(LevelCache& cache, double fraction);
-    void leastNormStep(LevelCache& cache, double fraction);
+    // Per-constraint stencils are kept up to this many constraints, recomputed beyond (memory).
+    static constexpr std::size_t kStencilCacheLimit = 8192;
+    spline::SurfacePoint evaluateAt(int constraint, bool withNormal) const;
+    const spline::DofStencil& rowOf(const LevelCache& cache, std::size_t member, spline::DofStencil& scratch) const;
+    // Fills current_ for `members` (normals only when asked: the passes need positions and partials).
+    void evaluateMembers(const std::vector<int>& members, bool withNormals);
+    // One pass at the cache's level; returns the largest position residual before it.
+    double scatteredStep(LevelCache& cache, double fraction);
+    double leastNormStep(LevelCache& cache, double fraction);
+    template <typename Body>
+    void forRows(const LevelCache& cache, const std::vector<int>& positions, Body body);
     FitResult summarise(FitResult result) const;
 
     spline::HierarchicalSurface base_;
@@ -61,12 +69,14 @@ private:
     std::vector<Constraint> constraints_;
     FitPlan plan_;
     FitOptions options_;
-    std::vector<spline::Stencil> finest_;  // per constraint, on the finest level's domain
+    std::vector<spline::Stencil> finest_;  // per constraint on the finest domain (small sets only)
     std::vector<std::unique_ptr<LevelCache>> caches_;
     std::vector<std::unique_ptr<LevelCache>> finalExtra_;
     bool finalBuilt_ = false;
     // Per-constraint evaluation scratch.
     std::vector<spline::SurfacePoint> current_;
+    std::vector<spline::DofStencil> chunk_;  // stencils of large sets, computed a chunk at a time
+    std::vector<int> allPositions_;          // 0, 1, 2, ... (member positions)
 };
 
 // One-shot: fits `surface` in place and returns the result.

@@ -86,7 +86,8 @@ void HierarchicalSurface::rebuildFrom(int level) {
             continue;
         }
         const TensorSurface& parent = cumulative_[l - 1];
-        TensorSurface fine = parent.subdivided();
+        TensorSurface& fine = cumulative_[l];
+        parent.subdivideInto(fine);
         Overlay& ov = overlays_[l];
         const SurfaceDomain& fd = fine.domain();
         // Frames are needed for points that carry an offset; the others get theirs when first
@@ -104,7 +105,6 @@ void HierarchicalSurface::rebuildFrom(int level) {
             ov.world[s] = ov.frame[s] * ov.offset[s];
             fine.controlPoints()[ov.storage[s]] += ov.world[s];
         }
-        cumulative_[l] = std::move(fine);
     }
 }
 
@@ -327,10 +327,16 @@ DofStencil HierarchicalSurface::dofStencil(int level, double u, double v) const 
         ds.wu[m] = scale * st.wu[k];
         ds.wv[m] = scale * st.wv[k];
     };
-    if (level > 0) {
+    if (level > 0) {  // distinct storage points: no merging needed
         const Overlay& ov = overlays_[level];
         for (int k = 0; k < st.count; ++k)
-            if (const int s = ov.slotOf[st.index[k]]; s >= 0) add(s, 1.0, k);
+            if (const int s = ov.slotOf[st.index[k]]; s >= 0) {
+                const int m = ds.count++;
+                ds.dof[m] = s;
+                ds.w[m] = st.w[k];
+                ds.wu[m] = st.wu[k];
+                ds.wv[m] = st.wv[k];
+            }
         return ds;
     }
     const int cols = d.columns();

@@ -81,17 +81,36 @@ Stencil makeStencil(const SurfaceDomain& d, double u, double v) {
     locate(v * d.cellsV, d.cellsV, false, cv, sv);
     const CubicWeights bu = cubicWeights(su);
     const CubicWeights bv = cubicWeights(sv);
+    const int cols = d.columns();
+    // Stored columns of the four u neighbours, and of their mirror images across the crown.
+    int col[4], mirrored[4];
+    for (int a = 0; a < 4; ++a) {
+        const int i = cu - 1 + a;
+        col[a] = d.periodicU ? wrap(i, d.cellsU) : i + 1;
+        mirrored[a] = d.periodicU ? wrap(i + d.cellsU / 2, d.cellsU) : col[a];
+    }
+    double wu[4], wv[4];
+    for (int a = 0; a < 4; ++a) {
+        wu[a] = bu.d1[a] * d.cellsU;
+        wv[a] = bv.d1[a] * d.cellsV;
+    }
     Stencil st;
+    st.count = 16;
     for (int b = 0; b < 4; ++b) {
-        const int j = cv - 1 + b;
+        int j = cv - 1 + b;
+        const int* cs = col;
+        if (d.closedCrown && j == d.cellsV + 1) {
+            j = d.cellsV - 1;
+            cs = mirrored;
+        }
+        const int rowBase = (j + 1) * cols;
         for (int a = 0; a < 4; ++a) {
-            const int i = cu - 1 + a;
-            const int k = st.count++;
-            st.index[k] = d.storageIndex(i, j);
+            const int k = 4 * b + a;
+            st.index[k] = rowBase + cs[a];
             st.w[k] = bu.value[a] * bv.value[b];
-            st.wu[k] = bu.d1[a] * bv.value[b] * d.cellsU;
-            st.wv[k] = bu.value[a] * bv.d1[b] * d.cellsV;
-            st.wuv[k] = bu.d1[a] * bv.d1[b] * d.cellsU * d.cellsV;
+            st.wu[k] = wu[a] * bv.value[b];
+            st.wv[k] = bu.value[a] * wv[b];
+            st.wuv[k] = wu[a] * wv[b];
         }
     }
     return st;

@@ -31,7 +31,7 @@ TensorSurface::TensorSurface(const SurfaceDomain& domain, std::vector<Vec3> cont
                     std::to_string(domain_.size()));
 }
 
-SurfacePoint TensorSurface::evaluate(const Stencil& st) const {
+SurfacePoint TensorSurface::evaluate(const Stencil& st, bool withNormal) const {
     SurfacePoint sp;
     Vec3 duv = Vec3::Zero();
     for (int k = 0; k < st.count; ++k) {
@@ -39,9 +39,9 @@ SurfacePoint TensorSurface::evaluate(const Stencil& st) const {
         sp.position += st.w[k] * p;
         sp.du += st.wu[k] * p;
         sp.dv += st.wv[k] * p;
-        duv += st.wuv[k] * p;
+        if (withNormal) duv += st.wuv[k] * p;
     }
-    sp.normal = surfaceNormal(sp.du, sp.dv, duv);
+    if (withNormal) sp.normal = surfaceNormal(sp.du, sp.dv, duv);
     return sp;
 }
 
@@ -128,55 +128,60 @@ void TensorSurface::evaluateGrid(const std::vector<double>& us, const std::vecto
 
 namespace {
 
-// One curve of control points refined: input n+3 (open) or n (periodic) points, output 2n+3 or 2n.
-// Logical index k of the output: even 2i -> (P[i-1] + 6 P[i] + P[i+1]) / 8; odd 2i+1 -> (P[i] + P[i+1]) / 2.
-template <typename Get>
-void refineCurve(int cells, bool periodic, Get get, std::vector<Vec3>& out) {
+// Refines one curve of control points: get(i) for logical i; output logical k (even 2i ->
+// (P[i-1] + 6 P[i] + P[i+1]) / 8, odd 2i+1 -> (P[i] + P[i+1]) / 2) goes to put(slot, value).
+// Periodic: cells points in, 2 cells out. Open: logical -1..cells+1 in, -1..2cells+1 out (slot k+1).
+template <typename Get, typename Put>
+void refineCurve(int cells, bool periodic, Get get, Put put) {
     if (periodic) {
-        out.resize(2 * cells);
         for (int i = 0; i < cells; ++i) {
-            out[2 * i] = (get(i - 1) + 6.0 * get(i) + get(i + 1)) / 8.0;
-            out[2 * i + 1] = (get(i) + get(i + 1)) / 2.0;
+            put(2 * i, (get(i - 1) + 6.0 * get(i) + get(i + 1)) / 8.0);
+            put(2 * i + 1, (get(i) + get(i + 1)) / 2.0);
         }
         return;
     }
-    // Open: logical -1..cells+1 -> logical -1..2cells+1 (stored at k+1).
-    out.resize(2 * cells + 3);
     for (int k = -1; k <= 2 * cells + 1; ++k) {
         const int i = k >> 1;  // floor(k/2)
-        out[k + 1] = (k & 1) ? Vec3((get(i) + get(i + 1)) / 2.0) : Vec3((get(i - 1) + 6.0 * get(i) + get(i + 1)) / 8.0);
+        put(k + 1, (k & 1) ? Vec3((get(i) + get(i + 1)) / 2.0) : Vec3((get(i - 1) + 6.0 * get(i) + get(i + 1)) / 8.0));
     }
 }
 
 }  // namespace
 
 TensorSurface TensorSurface::subdivided() const {
+    TensorSurface out;
+    subdivideInto(out);
+    return out;
+}
+
+void TensorSurface::subdivideInto(TensorSurface& out) const {
     const SurfaceDomain& d = domain_;
     const SurfaceDomain f = d.refined();
     const int cols = d.columns();
-    // Pass 1: refine every stored row in u (the mirrored row is refined from its source later).
-    std::vector<std::vector<Vec3>> rowsU(d.rows());
+    const int fcols = f.columns();
+    // Pass 1: refine every stored row in u into a scratch grid (rows x fcols); the mirrored row is
+    // read from its source row, shifted by half the refined columns.
+    thread_local std::vector<Vec3> rowsU;
+    rowsU.resize(static_cast<std::size_t>(d.rows()) * fcols);
     for (int r = 0; r < d.rows(); ++r) {
         const Vec3* row = &points_[static_cast<std::size_t>(r) * cols];
+        Vec3* dst = &rowsU[static_cast<std::size_t>(r) * fcols];
         auto get = [&](int i) -> const Vec3& { return d.periodicU ? row[((i % cols) + cols) % cols] : row[i + 1]; };
-        refineCurve(d.cellsU, d.periodicU, get, rowsU[r]);
+        refineCurve(d.cellsU, d.periodicU, get, [&](int k, const Vec3& p) { dst[k] = p; });
     }
-    const int fcols = f.columns();
-    // Row accessor on the u-refined grid by logical row j, honouring the crown mirror (shift by
-    // half the refined columns).
     auto rowAt = [&](int j, int c) -> const Vec3& {
-        if (d.closedCrown && j == d.cellsV + 1) return rowsU[d.cellsV][(c + fcols / 2) % fcols];
-        return rowsU[j + 1][c];
+        if (d.closedCrown && j == d.cellsV + 1) return rowsU[static_cast<std::size_t>(d.cellsV) * fcols + (c + fcols / 2) % fcols];
+        return rowsU[static_cast<std::size_t>(j + 1) * fcols + c];
     };
-    TensorSurface out(f);
-    std::vector<Vec3> column;
+    out.domain_ = f;
+    out.points_.resize(f.size());
+    const int frows = f.rows();  // the crown stores rows up to 2 cellsV only
     for (int c = 0; c < fcols; ++c) {
         auto get = [&](int j) -> const Vec3& { return rowAt(j, c); };
-        refineCurve(d.cellsV, false, get, column);
-        // column holds logical rows -1..2cellsV+1; the crown stores rows up to 2cellsV only.
-        for (int r = 0; r < f.rows(); ++r) out.points_[static_cast<std::size_t>(r) * fcols + c] = column[r];
+        refineCurve(d.cellsV, false, get, [&](int k, const Vec3& p) {
+            if (k < frows) out.points_[static_cast<std::size_t>(k) * fcols + c] = p;
+        });
     }
-    return out;
 }
 
 }  // namespace likeness::spline

@@ -33,8 +33,9 @@ public:
 
     SurfacePoint evaluate(double u, double v) const;
     Vec3 evaluatePosition(double u, double v) const;
-    // Evaluates with a precomputed stencil of this surface's domain.
-    SurfacePoint evaluate(const Stencil& stencil) const;
+    // Evaluates with a precomputed stencil of this surface's domain; without the normal (left zero)
+    // when only the position and partials are needed.
+    SurfacePoint evaluate(const Stencil& stencil, bool withNormal = true) const;
 
     // Evaluates on the grid us x vs (result index = iv * us.size() + iu), separably:
     // O(|vs| * columns + |us| * |vs|) per coordinate rather than 16 terms per point.
@@ -44,6 +45,8 @@ public:
     // The same surface on the refined domain (knot spacing halved): exact knot insertion by the
     // cubic subdivision masks (1,6,1)/8 and (1,1)/2, applied in u then v.
     TensorSurface subdivided() const;
+    // The same into `out`, reusing its storage (no allocation when `out` already has the size).
+    void subdivideInto(TensorSurface& out) const;
 
 private:
     SurfaceDomain domain_;

@@ -18,5 +18,8 @@ struct TessellationOptions {
 // Cost: separable grid evaluation, O(samplesU * samplesV) with a small constant.
 mesh::TriangleMesh tessellate(const TensorSurface& surface, const TessellationOptions& options = {});
 mesh::TriangleMesh tessellate(const HierarchicalSurface& surface, const TessellationOptions& options = {});
+// Into `out`, reusing its buffers: no allocation when the resolution is unchanged (interactive
+// refits re-tessellate every frame).
+void tessellate(const TensorSurface& surface, const TessellationOptions& options, mesh::TriangleMesh& out);
 
 }  // namespace likeness::spline
