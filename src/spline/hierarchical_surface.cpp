@@ -100,7 +100,7 @@ void HierarchicalSurface::rebuildFrom(int level) {
             }
             const auto [i, j] = fd.logicalIndex(ov.storage[s]);
             const auto [u, v] = fd.greville(i, j);
-            ov.frame[s] = localFrame(parent.evaluate(u, v));
+            ov.frame[s] = localFrame(parent.evaluate(makeStencil(parent.domain(), u, v), false));
             ov.frameValid[s] = 1;
             ov.world[s] = ov.frame[s] * ov.offset[s];
             fine.controlPoints()[ov.storage[s]] += ov.world[s];
@@ -285,7 +285,7 @@ Mat3 HierarchicalSurface::computeFrame(int level, int s) const {
     const SurfaceDomain& fd = domain(level);
     const auto [i, j] = fd.logicalIndex(ov.storage[s]);
     const auto [u, v] = fd.greville(i, j);
-    return localFrame(cumulative_[level - 1].evaluate(u, v));
+    return localFrame(cumulative_[level - 1].evaluate(makeStencil(domain(level - 1), u, v), false));
 }
 
 const Mat3& HierarchicalSurface::frameFor(int level, int s) {

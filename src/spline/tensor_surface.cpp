@@ -13,8 +13,9 @@ namespace likeness::spline {
 
 Vec3 surfaceNormal(const Vec3& du, const Vec3& dv, const Vec3& duv) {
     Vec3 n = du.cross(dv);
-    const double scale = du.norm() + dv.norm();
-    if (n.norm() > 1e-12 * scale * scale) return n.normalized();
+    const double n2 = n.squaredNorm();
+    const double s2 = du.squaredNorm() + dv.squaredNorm();
+    if (n2 > 1e-24 * s2 * s2) return n / std::sqrt(n2);
     // At the crown du = 0; for v = 1 - e, du ~ -e duv, so du x dv ~ e (dv x duv).
     n = dv.cross(duv);
     const double len = n.norm();
@@ -54,10 +55,13 @@ Vec3 TensorSurface::evaluatePosition(double u, double v) const {
     return p;
 }
 
-void TensorSurface::evaluateGrid(const std::vector<double>& us, const std::vector<double>& vs,
-                                 std::vector<SurfacePoint>& out) const {
+namespace {
+
+// Separable grid evaluation; sink(index, position, du, dv, normal) receives each point.
+template <typename Sink>
+void evaluateGridInto(const SurfaceDomain& domain_, const std::vector<Vec3>& points_, const std::vector<double>& us,
+                      const std::vector<double>& vs, Sink sink) {
     const int cols = domain_.columns();
-    out.resize(us.size() * vs.size());
     // Per u sample: four stored columns and their weights (row-independent).
     struct ColumnWeights {
         std::array<int, 4> col;
@@ -83,7 +87,9 @@ void TensorSurface::evaluateGrid(const std::vector<double>& us, const std::vecto
             cw[a].d[k] = bu.d1[k] * domain_.cellsU;
         }
     }
-    std::vector<Vec3> q(cols), qv(cols);
+    thread_local std::vector<Vec3> q, qv;
+    q.resize(cols);
+    qv.resize(cols);
     const int halfShift = domain_.cellsU / 2;
     for (std::size_t b = 0; b < vs.size(); ++b) {
         const double t = vs[b] * domain_.cellsV;
@@ -109,21 +115,36 @@ void TensorSurface::evaluateGrid(const std::vector<double>& us, const std::vecto
             }
         }
         for (std::size_t a = 0; a < us.size(); ++a) {
-            SurfacePoint& sp = out[b * us.size() + a];
-            sp.position.setZero();
-            sp.du.setZero();
-            sp.dv.setZero();
-            Vec3 duv = Vec3::Zero();
+            Vec3 position = Vec3::Zero(), du = Vec3::Zero(), dv = Vec3::Zero(), duv = Vec3::Zero();
             for (int k = 0; k < 4; ++k) {
                 const int c = cw[a].col[k];
-                sp.position += cw[a].w[k] * q[c];
-                sp.du += cw[a].d[k] * q[c];
-                sp.dv += cw[a].w[k] * qv[c];
+                position += cw[a].w[k] * q[c];
+                du += cw[a].d[k] * q[c];
+                dv += cw[a].w[k] * qv[c];
                 duv += cw[a].d[k] * qv[c];
             }
-            sp.normal = surfaceNormal(sp.du, sp.dv, duv);
+            sink(b * us.size() + a, position, du, dv, surfaceNormal(du, dv, duv));
         }
     }
+}
+
+}  // namespace
+
+void TensorSurface::evaluateGrid(const std::vector<double>& us, const std::vector<double>& vs,
+                                 std::vector<SurfacePoint>& out) const {
+    out.resize(us.size() * vs.size());
+    evaluateGridInto(domain_, points_, us, vs,
+                     [&](std::size_t k, const Vec3& p, const Vec3& du, const Vec3& dv, const Vec3& n) {
+                         out[k] = SurfacePoint{p, du, dv, n};
+                     });
+}
+
+void TensorSurface::evaluateGrid(const std::vector<double>& us, const std::vector<double>& vs, Vec3* positions,
+                                 Vec3* normals) const {
+    evaluateGridInto(domain_, points_, us, vs, [&](std::size_t k, const Vec3& p, const Vec3&, const Vec3&, const Vec3& n) {
+        positions[k] = p;
+        if (normals) normals[k] = n;
+    });
 }
 
 namespace {

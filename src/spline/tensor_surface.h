@@ -41,6 +41,9 @@ public:
     // O(|vs| * columns + |us| * |vs|) per coordinate rather than 16 terms per point.
     void evaluateGrid(const std::vector<double>& us, const std::vector<double>& vs,
                       std::vector<SurfacePoint>& out) const;
+    // The same, writing only positions (and normals unless null) into arrays of |us| * |vs|.
+    void evaluateGrid(const std::vector<double>& us, const std::vector<double>& vs, Vec3* positions,
+                      Vec3* normals) const;
 
     // The same surface on the refined domain (knot spacing halved): exact knot insertion by the
     // cubic subdivision masks (1,6,1)/8 and (1,1)/2, applied in u then v.

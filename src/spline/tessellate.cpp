@@ -14,25 +14,19 @@ void tessellate(const TensorSurface& surface, const TessellationOptions& options
     const int cols = d.periodicU ? nu : nu + 1;           // vertices per ring
     const int ringRows = d.closedCrown ? nv : nv + 1;     // rows of rings (the crown adds a pole)
     thread_local std::vector<double> us, vs;
-    thread_local std::vector<SurfacePoint> grid;
     us.resize(cols);
     vs.resize(ringRows);
     for (int a = 0; a < cols; ++a) us[a] = static_cast<double>(a) / nu;
     for (int b = 0; b < ringRows; ++b) vs[b] = static_cast<double>(b) / nv;
-    surface.evaluateGrid(us, vs, grid);
-
-    const std::size_t nVerts = grid.size() + (d.closedCrown ? 1 : 0);
+    const std::size_t gridSize = static_cast<std::size_t>(cols) * ringRows;
+    const std::size_t nVerts = gridSize + (d.closedCrown ? 1 : 0);
     m.positions.resize(nVerts);
     m.uvs.resize(nVerts);
     m.normals.resize(options.normals ? nVerts : 0);
+    surface.evaluateGrid(us, vs, m.positions.data(), options.normals ? m.normals.data() : nullptr);
     for (int b = 0; b < ringRows; ++b)
-        for (int a = 0; a < cols; ++a) {
-            const std::size_t k = static_cast<std::size_t>(b) * cols + a;
-            m.positions[k] = grid[k].position;
-            m.uvs[k] = Vec2(us[a], vs[b]);
-            if (options.normals) m.normals[k] = grid[k].normal;
-        }
-    const int pole = static_cast<int>(grid.size());
+        for (int a = 0; a < cols; ++a) m.uvs[static_cast<std::size_t>(b) * cols + a] = Vec2(us[a], vs[b]);
+    const int pole = static_cast<int>(gridSize);
     if (d.closedCrown) {
         const SurfacePoint sp = surface.evaluate(0.0, 1.0);
         m.positions[pole] = sp.position;

@@ -124,7 +124,7 @@ struct FitRow {
 // One-shot fits (construction + fit(), as fitSurface does): median of several runs when a run is
 // fast, a single run when it is slow.
 FitRow runFit(const spline::HierarchicalSurface& head, const std::vector<fitting::Constraint>& cs, int levels,
-              fitting::FitRoute route) {
+              fitting::FitRoute route, int maxIterations = 200) {
     FitRow row;
     row.constraints = static_cast<int>(cs.size());
     row.levels = levels;
@@ -134,7 +134,7 @@ FitRow runFit(const spline::HierarchicalSurface& head, const std::vector<fitting
     fitting::FitOptions options;
     options.route = route;
     options.tolerance = 0.01;
-    options.maxIterations = 200;
+    options.maxIterations = maxIterations;
     auto once = [&](fitting::FitResult& out) {
         Stopwatch sw;
         fitting::SurfaceFitter fitter(head, cs, plan, options);
@@ -381,6 +381,15 @@ int main(int argc, char** argv) {
     if (bestLeastNorm)
         std::printf("  (for comparison, LeastNorm route at 100 000: best converged %.1f ms with %d levels)\n",
                     bestLeastNorm->ms, bestLeastNorm->levels);
+    if (!quick) {
+        // Multilevel B-spline approximation as in Lee, Wolberg and Shin's MBA (which seed 002 cites):
+        // one pass per level, no iteration at the last level.
+        const std::vector<fitting::Constraint> cs = makeConstraints(heads[0], randomParameters(100000, kSeed), false);
+        const FitRow r = runFit(heads[4], cs, 5, fitting::FitRoute::Scattered, 1);
+        std::printf("100 000 scattered constraints, one pass per level (MBA, 5 levels): %.1f ms, max residual %.4f mm, "
+                    "mean %.5f mm -> %s (time)\n",
+                    r.ms, r.result.maxResidual, r.result.meanResidual, r.ms <= 100.0 ? "PASS" : "MISS");
+    }
     for (const RefitSummary& rs : refitSummary)
         std::printf("121-dowel refit (4 levels) + 128x128 tessellation <= 2 ms on one core, %s route: %.3f ms -> %s\n",
                     routeName(rs.route), rs.comboMs, rs.comboMs <= 2.0 ? "PASS" : "MISS");
