@@ -5,6 +5,7 @@ option(LIKENESS_CLI "Build the likeness command-line tool" ON)
 option(LIKENESS_TESTS "Build the Catch2 test suites" ON)
 option(LIKENESS_BENCH "Build the benchmark programs in tests/bench" ON)
 option(LIKENESS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(LIKENESS_FUZZ "Build the libFuzzer targets in tests/fuzz (Clang only)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)

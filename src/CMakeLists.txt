@@ -1,5 +1,7 @@
 add_subdirectory(core)
 add_subdirectory(mesh)
+add_subdirectory(raycast)
+add_subdirectory(volume)
 add_subdirectory(spline)
 add_subdirectory(fitting)
 if(LIKENESS_CLI)

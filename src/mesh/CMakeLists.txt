@@ -1,9 +1,33 @@
 add_library(likeness_mesh
   triangle_mesh.cpp
   mesh_topology.cpp
+  reader_support.cpp
+  obj_reader.cpp
+  stl_reader.cpp
+  ply_reader.cpp
+  off_reader.cpp
+  gltf_reader.cpp
+  mesh_reader.cpp
+  skull_scale.cpp
   ply_writer.cpp
   obj_writer.cpp
+  stl_writer.cpp
+  off_writer.cpp
+  gltf_writer.cpp
   mesh_writer.cpp
+  weld_vertices.cpp
+  remove_degenerate_faces.cpp
+  remove_duplicate_faces.cpp
+  remove_unreferenced_vertices.cpp
+  connected_components.cpp
+  vertex_normals.cpp
+  taubin_smooth.cpp
+  decimate.cpp
 )
 add_library(likeness::mesh ALIAS likeness_mesh)
-target_link_libraries(likeness_mesh PUBLIC likeness::core)
+target_link_libraries(likeness_mesh
+  PUBLIC likeness::core
+  PRIVATE TinyGLTF::TinyGLTF meshoptimizer::meshoptimizer)
+if(LIKENESS_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  target_compile_options(likeness_mesh PRIVATE -fsanitize=fuzzer-no-link)  # coverage for tests/fuzz
+endif()

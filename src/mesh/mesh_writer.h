@@ -1,5 +1,6 @@
 #pragma once
-// Writes a mesh to a file chosen by its extension (.ply, .obj), atomically.
+// Writes a mesh to a file chosen by its extension, atomically: .ply (binary), .obj, .stl
+// (binary), .off, and .gltf / .glb (a scene with a single node named "mesh").
 
 #include <string>
 

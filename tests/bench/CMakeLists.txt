@@ -3,3 +3,9 @@
 add_executable(likeness_bench_fitting fitting_bench.cpp)
 target_link_libraries(likeness_bench_fitting PRIVATE likeness::fitting likeness::spline likeness::mesh likeness::core
                                                      likeness::options TBB::tbb)
+
+# Ray and closest-point queries on a ~1.3 M-triangle mesh:
+#   cmake --build build --target likeness_bench_raycast && build/bin/likeness_bench_raycast [--quick]
+add_executable(likeness_bench_raycast raycast_bench.cpp)
+target_link_libraries(likeness_bench_raycast PRIVATE likeness::raycast likeness::mesh likeness::core
+                                                     likeness::options TBB::tbb)

@@ -1,0 +1,20 @@
+add_library(likeness_volume
+  volume.cpp
+  voxel_type.cpp
+  header_fields.cpp
+  slice_file_pattern.cpp
+  gzip_decompress.cpp
+  raw_reader.cpp
+  nrrd_reader.cpp
+  metaimage_reader.cpp
+  inr_reader.cpp
+  read_volume.cpp
+  extract_isosurface.cpp
+  voxel_mask.cpp
+)
+add_library(likeness::volume ALIAS likeness_volume)
+target_link_libraries(likeness_volume PUBLIC likeness::mesh PRIVATE TBB::tbb)
+
+# gzip-encoded NRRD, compressed MetaImage and .inr.gz go through zlib.
+target_link_libraries(likeness_volume PRIVATE ZLIB::ZLIB)
+target_compile_definitions(likeness_volume PRIVATE LIKENESS_VOLUME_ZLIB)

@@ -1,0 +1,28 @@
+#pragma once
+// Text helpers shared by the NRRD, MetaImage and INR header parsers (internal to the readers).
+// Every parse function throws Error("<file>: <field> ...") on malformed input.
+
+#include <string>
+#include <vector>
+
+namespace likeness::volume::detail {
+
+std::string trim(const std::string& s);
+std::string toLower(std::string s);
+std::string toUpper(std::string s);
+// Splits on whitespace (and, when `commas`, on commas and parentheses too).
+std::vector<std::string> splitWords(const std::string& s, bool commas = false);
+// Whole-string number parses; `field` names what is parsed in the error.
+long long parseInteger(const std::string& word, const std::string& file, const std::string& field);
+double parseNumber(const std::string& word, const std::string& file, const std::string& field);
+// Exactly `count` numbers from whitespace/comma separated text.
+std::vector<double> parseNumbers(const std::string& text, std::size_t count, const std::string& file,
+                                 const std::string& field);
+// True/False/1/0 (any case).
+bool parseBool(const std::string& word, const std::string& file, const std::string& field);
+// The folder of `path` with a trailing '/', or "" for a bare file name.
+std::string folderOf(const std::string& path);
+// `name` relative to `folder` unless it is absolute.
+std::string resolvePath(const std::string& folder, const std::string& name);
+
+}  // namespace likeness::volume::detail

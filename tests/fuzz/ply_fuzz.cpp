@@ -1,0 +1,19 @@
+// libFuzzer target for readPly: any input must either give a mesh that validates or throw
+// likeness::Error; anything else (a crash, a sanitizer report, another exception) is a bug.
+#include <cstddef>
+#include <cstdint>
+#include <sstream>
+#include <string>
+
+#include "core/error.h"
+#include "mesh/ply_reader.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));
+    try {
+        const likeness::mesh::TriangleMesh mesh = likeness::mesh::readPly(in, "fuzz.ply");
+        mesh.validate("fuzz.ply");
+    } catch (const likeness::Error&) {
+    }
+    return 0;
+}
