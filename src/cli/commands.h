@@ -11,5 +11,6 @@ namespace likeness::cli {
 using Runner = std::function<int()>;
 
 void addDemoCommand(CLI::App& app, Runner& run);
+void addSegmentCommand(CLI::App& app, Runner& run);
 
 }  // namespace likeness::cli

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
     app.add_flag("-q,--quiet", quiet, "Print errors only");
     likeness::cli::Runner run;
     likeness::cli::addDemoCommand(app, run);
+    likeness::cli::addSegmentCommand(app, run);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -1,0 +1,132 @@
+// `likeness segment`: a CT volume in, the skull (and optionally the skin) out as a mesh, with no
+// external segmentation software (seed 001, sections 13–14, names this as the missing step).
+// Bone: threshold, keep the largest 26-connected component, watertight isosurface (capped at the
+// scan border), keep the largest surface piece, optional decimation.
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+#include <optional>
+
+#include <unistd.h>
+
+#include "cli/commands.h"
+#include "core/error.h"
+#include "core/stopwatch.h"
+#include "mesh/connected_components.h"
+#include "mesh/decimate.h"
+#include "mesh/mesh_writer.h"
+#include "volume/extract_isosurface.h"
+#include "volume/read_volume.h"
+#include "volume/voxel_mask.h"
+
+namespace likeness::cli {
+namespace {
+
+struct SegmentOptions {
+    std::string ct;
+    std::optional<double> bone;
+    std::optional<double> skin;
+    std::string skull;
+    std::string skinOut;
+    std::size_t decimate = 0;
+};
+
+// Progress on stderr: a one-line bar "[#####.....] 2/5 reading" on a terminal, one line per step
+// otherwise (logs).
+void progress(int step, int steps, const char* what) {
+    if (!::isatty(2)) {
+        std::fprintf(stderr, "segment: %d/%d %s\n", step, steps, what);
+        return;
+    }
+    char bar[21];
+    const int filled = 20 * step / steps;
+    for (int k = 0; k < 20; ++k) bar[k] = k < filled ? '#' : '.';
+    bar[20] = '\0';
+    std::fprintf(stderr, "\r[%s] %d/%d %-40s", bar, step, steps, what);
+    if (step == steps) std::fputc('\n', stderr);
+    std::fflush(stderr);
+}
+
+mesh::TriangleMesh extract(const volume::Volume& ct, double threshold, std::size_t decimate) {
+    volume::VoxelMask mask = volume::thresholdMask(ct, static_cast<float>(threshold));
+    if (mask.count() == 0) throw Error("no voxel reaches the threshold " + std::to_string(threshold));
+    volume::keepLargestComponent(mask);
+    const auto [lo, hi] = std::minmax_element(ct.voxels().begin(), ct.voxels().end());
+    (void)hi;
+    const volume::Volume kept = volume::applyMask(ct, mask, std::min(*lo, static_cast<float>(threshold) - 1.0f));
+    volume::IsosurfaceOptions iso;
+    iso.isoValue = threshold;
+    iso.closeBorders = true;
+    mesh::TriangleMesh surface = volume::extractIsosurface(kept, iso);
+    mesh::keepLargestComponent(surface);
+    if (decimate > 0 && surface.faceCount() > decimate) {
+        mesh::DecimateOptions d;
+        d.targetFaces = decimate;
+        surface = mesh::decimate(surface, d).mesh;
+    }
+    return surface;
+}
+
+void report(const char* what, const std::string& path, const mesh::TriangleMesh& m) {
+    const Vec3 size = m.bounds().size();
+    std::printf("%s: %s, %zu triangles, %zu vertices, box %.1f x %.1f x %.1f mm\n", what, path.c_str(), m.faceCount(),
+                m.vertexCount(), size.x(), size.y(), size.z());
+}
+
+int runSegment(const SegmentOptions& o) {
+    Stopwatch total;
+    const int steps = o.skinOut.empty() ? 3 : 5;
+    int step = 0;
+    progress(step, steps, "reading the volume");
+    const volume::Volume ct = volume::readVolume(o.ct);
+    double bone;
+    if (o.bone)
+        bone = *o.bone;
+    else if (ct.hounsfield())
+        bone = 300.0;
+    else
+        throw Error(o.ct + ": values are not in Hounsfield units; give the bone threshold with --bone");
+    progress(++step, steps, "extracting the skull");
+    const mesh::TriangleMesh skull = extract(ct, bone, o.decimate);
+    progress(++step, steps, "writing the skull");
+    mesh::writeMesh(o.skull, skull);
+    std::optional<mesh::TriangleMesh> skin;
+    if (!o.skinOut.empty()) {
+        double level;
+        if (o.skin)
+            level = *o.skin;
+        else if (ct.hounsfield())
+            level = -300.0;
+        else
+            throw Error(o.ct + ": values are not in Hounsfield units; give the skin threshold with --skin");
+        progress(++step, steps, "extracting the skin");
+        skin = extract(ct, level, o.decimate);
+        progress(++step, steps, "writing the skin");
+        mesh::writeMesh(o.skinOut, *skin);
+    }
+    progress(steps, steps, "done");
+    const auto& d = ct.dims();
+    const Vec3 sp = ct.spacing();
+    std::printf("volume: %s, %d x %d x %d voxels of %.3g x %.3g x %.3g mm\n", o.ct.c_str(), d.x(), d.y(), d.z(), sp.x(),
+                sp.y(), sp.z());
+    report("skull", o.skull, skull);
+    if (skin) report("skin", o.skinOut, *skin);
+    std::printf("time: %.2f s\n", total.elapsedMs() / 1000.0);
+    return 0;
+}
+
+}  // namespace
+
+void addSegmentCommand(CLI::App& app, Runner& run) {
+    auto o = std::make_shared<SegmentOptions>();
+    CLI::App* cmd = app.add_subcommand("segment", "Extract the skull (and skin) surface from a CT volume");
+    cmd->add_option("--ct", o->ct, "CT volume (.nrrd, .nhdr, .mhd, .mha, .inr, .inr.gz)")->required();
+    cmd->add_option("--bone", o->bone, "Bone threshold (HU; default 300 for HU data)");
+    cmd->add_option("--skin", o->skin, "Soft-tissue threshold for --skin-out (HU; default -300 for HU data)");
+    cmd->add_option("--skull", o->skull, "Output skull mesh (.ply .obj .stl .off .gltf .glb)")->required();
+    cmd->add_option("--skin-out", o->skinOut, "Also write the skin surface");
+    cmd->add_option("--decimate", o->decimate, "Decimate each surface to at most this many triangles");
+    cmd->callback([o, &run] { run = [o] { return runSegment(*o); }; });
+}
+
+}  // namespace likeness::cli
