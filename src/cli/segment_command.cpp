@@ -51,9 +51,8 @@ mesh::TriangleMesh extract(const volume::Volume& ct, double threshold, std::size
     volume::VoxelMask mask = volume::thresholdMask(ct, static_cast<float>(threshold));
     if (mask.count() == 0) throw Error("no voxel reaches the threshold " + std::to_string(threshold));
     volume::keepLargestComponent(mask);
-    const auto [lo, hi] = std::minmax_element(ct.voxels().begin(), ct.voxels().end());
-    (void)hi;
-    const volume::Volume kept = volume::applyMask(ct, mask, std::min(*lo, static_cast<float>(threshold) - 1.0f));
+    const float lowest = *std::min_element(ct.voxels().begin(), ct.voxels().end());
+    const volume::Volume kept = volume::applyMask(ct, mask, std::min(lowest, static_cast<float>(threshold) - 1.0f));
     volume::IsosurfaceOptions iso;
     iso.isoValue = threshold;
     iso.closeBorders = true;

@@ -212,19 +212,22 @@ void SurfaceFitter::evaluateMembers(const std::vector<int>& members, bool withNo
 }
 
 template <typename Body>
-void SurfaceFitter::forRows(const LevelCache& c, const std::vector<int>& positions, Body body) {
-    // body(position in `positions`, stencil). Large sets compute their stencils in parallel chunks.
+void SurfaceFitter::forRows(const LevelCache& c, const std::vector<int>* positions, Body body) {
+    // body(t, stencil of member positions[t]), or of member t for every member when positions is
+    // null. Large sets compute their stencils in parallel chunks.
+    const std::size_t count = positions ? positions->size() : c.members.size();
+    auto at = [&](std::size_t t) { return positions ? static_cast<std::size_t>((*positions)[t]) : t; };
     if (!c.stencils.empty()) {
-        for (std::size_t t = 0; t < positions.size(); ++t) body(t, c.stencils[positions[t]]);
+        for (std::size_t t = 0; t < count; ++t) body(t, c.stencils[at(t)]);
         return;
     }
     constexpr std::size_t kChunk = 16384;
-    chunk_.resize(std::min(kChunk, positions.size()));
-    for (std::size_t start = 0; start < positions.size(); start += kChunk) {
-        const std::size_t end = std::min(positions.size(), start + kChunk);
+    chunk_.resize(std::min(kChunk, count));
+    for (std::size_t start = 0; start < count; start += kChunk) {
+        const std::size_t end = std::min(count, start + kChunk);
         tbb::parallel_for(tbb::blocked_range<std::size_t>(start, end, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
             for (std::size_t t = r.begin(); t < r.end(); ++t) {
-                const Vec2& uv = constraints_[c.members[positions[t]]].uv;
+                const Vec2& uv = constraints_[c.members[at(t)]].uv;
                 chunk_[t - start] = base_.dofStencil(c.level, uv.x(), uv.y());
             }
         });
@@ -246,12 +249,7 @@ double SurfaceFitter::scatteredStep(LevelCache& c, double fraction) {
     evaluateMembers(c.members, false);
     double maxBefore = 0.0;
     c.update.begin(dofCount);
-    if (allPositions_.size() < c.members.size()) {
-        allPositions_.resize(c.members.size());
-        for (std::size_t m = 0; m < allPositions_.size(); ++m) allPositions_[m] = static_cast<int>(m);
-    }
-    const std::vector<int> positions(allPositions_.begin(), allPositions_.begin() + static_cast<std::ptrdiff_t>(c.members.size()));
-    forRows(c, positions, [&](std::size_t m, const spline::DofStencil& row) {
+    forRows(c, nullptr, [&](std::size_t m, const spline::DofStencil& row) {
         const Constraint& k = constraints_[c.members[m]];
         const Vec3 residual = k.target - current_[c.members[m]].position;
         maxBefore = std::max(maxBefore, residual.norm());
@@ -266,7 +264,7 @@ double SurfaceFitter::scatteredStep(LevelCache& c, double fraction) {
     for (BasisKind kind : {BasisKind::DerivativeU, BasisKind::DerivativeV}) {
         evaluateMembers(tangentIds, false);
         c.update.begin(dofCount);
-        forRows(c, c.tangentMembers, [&](std::size_t t, const spline::DofStencil& row) {
+        forRows(c, &c.tangentMembers, [&](std::size_t t, const spline::DofStencil& row) {
             const Constraint& k = constraints_[tangentIds[t]];
             const spline::SurfacePoint& sp = current_[tangentIds[t]];
             const Vec3& partial = kind == BasisKind::DerivativeU ? sp.du : sp.dv;

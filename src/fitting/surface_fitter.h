@@ -61,7 +61,7 @@ private:
     double scatteredStep(LevelCache& cache, double fraction);
     double leastNormStep(LevelCache& cache, double fraction);
     template <typename Body>
-    void forRows(const LevelCache& cache, const std::vector<int>& positions, Body body);
+    void forRows(const LevelCache& cache, const std::vector<int>* positions, Body body);
     FitResult summarise(FitResult result) const;
 
     spline::HierarchicalSurface base_;
@@ -76,7 +76,6 @@ private:
     // Per-constraint evaluation scratch.
     std::vector<spline::SurfacePoint> current_;
     std::vector<spline::DofStencil> chunk_;  // stencils of large sets, computed a chunk at a time
-    std::vector<int> allPositions_;          // 0, 1, 2, ... (member positions)
 };
 
 // One-shot: fits `surface` in place and returns the result.
