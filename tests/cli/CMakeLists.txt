@@ -1,5 +1,13 @@
 # The CLI as a user runs it.
 if(LIKENESS_CLI)
+  # The snapshot renderer, compiled into the test from the CLI's sources.
+  likeness_add_test_suite(likeness_cli_tests
+    SOURCES snapshot_render_test.cpp ${PROJECT_SOURCE_DIR}/src/cli/snapshot_render.cpp
+    LIBS likeness::raycast PkgConfig::stb TBB::tbb
+    LABELS cli)
+  add_test(NAME likeness_cli_snapshot_bad_clip
+           COMMAND likeness snapshot --mesh ${PROJECT_SOURCE_DIR}/tests/data/mesh/broken/empty.stl --clip q<3 --out x.png)
+  set_tests_properties(likeness_cli_snapshot_bad_clip PROPERTIES PASS_REGULAR_EXPRESSION "error: --clip: expected AXIS" LABELS cli)
   add_test(NAME likeness_cli_version COMMAND likeness --version)
   set_tests_properties(likeness_cli_version PROPERTIES PASS_REGULAR_EXPRESSION "likeness ${PROJECT_VERSION}" LABELS cli)
   add_test(NAME likeness_cli_demo COMMAND ${CMAKE_COMMAND} -DLIKENESS=$<TARGET_FILE:likeness>
