@@ -4,6 +4,7 @@
 // percentage of the fit to be performed at each resolution level".
 
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,9 @@ struct FitPlan {
     std::vector<FitStep> steps;
     // Data set -> the levels it is fitted at. A data set not listed is fitted at every level.
     std::map<int, std::vector<int>> dataSetLevels;
+    // Data sets that shape the surface in their own steps only: the last step neither iterates them to
+    // tolerance nor waits for them (guide points that need not be met exactly, e.g. extra dowels).
+    std::set<int> softDataSets;
 
     bool bindsToLevel(int dataSet, int level) const;
     // Throws Error when a step's level is missing from a surface of `levelCount` levels or a DF is
@@ -37,12 +41,13 @@ struct FitPlan {
 
 struct FitOptions {
     FitRoute route = FitRoute::Scattered;
-    double tolerance = 0.01;            // mm: largest position residual at the end
-    double normalToleranceDeg = 0.5;    // largest angle between surface and target normals at the end
-    int maxIterations = 200;            // cap on iterations of the last step
-    double stallTolerance = 1e-4;       // stop iterating when an iteration improves the largest residual less than this share
-    bool fitTangents = true;            // use target normals where given (Appendix A)
-    double damping = 1e-10;             // least-norm route: Tikhonov term relative to the mean diagonal
+    double tolerance = 0.01;          // mm: largest position residual at the end
+    double normalToleranceDeg = 0.5;  // largest angle between surface and target normals at the end
+    int maxIterations = 200;          // cap on iterations of the last step
+    double stallTolerance =
+        1e-4;                 // stop iterating when an iteration improves the largest residual less than this share
+    bool fitTangents = true;  // use target normals where given (Appendix A)
+    double damping = 1e-10;   // least-norm route: Tikhonov term relative to the mean diagonal
     // A constraint is fitted at a level >= 1 only where that level's unknowns carry at least this
     // share of its basis weight; elsewhere (outside a refined region, at its rim, beside the locked
     // crown rows) few unknowns act, and fitting there would need large, oscillating displacements.

@@ -34,7 +34,9 @@ double angleDeg(const Vec3& a, const Vec3& b) {
 // plane. (Rescaling the projection back to the partial's length, one reading of the seed's
 // "normalized", makes the target follow the surface, and the interleaved passes then cycle
 // instead of converging where few unknowns act, e.g. next to the crown.)
-Vec3 tangentCorrection(const Vec3& partial, const Vec3& normal) { return -partial.dot(normal) * normal; }
+Vec3 tangentCorrection(const Vec3& partial, const Vec3& normal) {
+    return -partial.dot(normal) * normal;
+}
 
 // Share of a point's basis weight carried by unknowns of the level (1 on level 0 and inside a
 // refined region; less at its rim and beside the locked crown rows, where few unknowns act).
@@ -51,7 +53,8 @@ void validateConstraints(std::vector<Constraint>& cs) {
         const std::string where = "constraint " + std::to_string(k);
         if (!(c.weight > 0.0) || !std::isfinite(c.weight)) throw Error(where + ": weight must be positive");
         if (!c.uv.allFinite() || !c.target.allFinite()) throw Error(where + ": (u,v) and target must be finite");
-        if (c.uv.y() < 0.0 || c.uv.y() > 1.0) throw Error(where + ": v = " + std::to_string(c.uv.y()) + " is outside [0, 1]");
+        if (c.uv.y() < 0.0 || c.uv.y() > 1.0)
+            throw Error(where + ": v = " + std::to_string(c.uv.y()) + " is outside [0, 1]");
         if (c.normal) {
             const double len = c.normal->norm();
             if (!(len > 0.0) || !std::isfinite(len)) throw Error(where + ": target normal has no direction");
@@ -64,9 +67,9 @@ void validateConstraints(std::vector<Constraint>& cs) {
 
 struct SurfaceFitter::LevelCache {
     int level = 0;
-    std::vector<int> members;                 // constraint indices bound to this level
-    std::vector<spline::DofStencil> stencils; // per member, when few enough to keep (else recomputed)
-    std::vector<int> tangentMembers;          // positions in `members` with a target normal
+    std::vector<int> members;                  // constraint indices bound to this level
+    std::vector<spline::DofStencil> stencils;  // per member, when few enough to keep (else recomputed)
+    std::vector<int> tangentMembers;           // positions in `members` with a target normal
     ScatteredUpdate update;
     // Least-norm route.
     bool solverBuilt = false;
@@ -123,7 +126,8 @@ void SurfaceFitter::setNormals(const std::vector<std::optional<Vec3>>& normals) 
     finalBuilt_ = false;
 }
 
-std::unique_ptr<SurfaceFitter::LevelCache> SurfaceFitter::makeCache(int level, const std::vector<int>& candidates) const {
+std::unique_ptr<SurfaceFitter::LevelCache> SurfaceFitter::makeCache(int level,
+                                                                    const std::vector<int>& candidates) const {
     auto cache = std::make_unique<LevelCache>();
     LevelCache& c = *cache;
     c.level = level;
@@ -173,10 +177,11 @@ std::vector<SurfaceFitter::LevelCache*> SurfaceFitter::finalGroups() {
         for (int k : last.members) covered[k] = true;
         std::map<int, std::vector<int>> byLevel;
         for (std::size_t k = 0; k < constraints_.size(); ++k) {
-            if (covered[k]) continue;
+            if (covered[k] || plan_.softDataSets.count(constraints_[k].dataSet)) continue;
             for (auto it = plan_.steps.rbegin(); it != plan_.steps.rend(); ++it) {
                 if (it->level == last.level || !plan_.bindsToLevel(constraints_[k].dataSet, it->level)) continue;
-                const spline::DofStencil st = base_.dofStencil(it->level, constraints_[k].uv.x(), constraints_[k].uv.y());
+                const spline::DofStencil st =
+                    base_.dofStencil(it->level, constraints_[k].uv.x(), constraints_[k].uv.y());
                 if (coverage(it->level, st) < options_.minimumCoverage) continue;
                 byLevel[it->level].push_back(static_cast<int>(k));
                 break;
@@ -225,12 +230,13 @@ void SurfaceFitter::forRows(const LevelCache& c, const std::vector<int>* positio
     chunk_.resize(std::min(kChunk, count));
     for (std::size_t start = 0; start < count; start += kChunk) {
         const std::size_t end = std::min(count, start + kChunk);
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(start, end, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
-            for (std::size_t t = r.begin(); t < r.end(); ++t) {
-                const Vec2& uv = constraints_[c.members[at(t)]].uv;
-                chunk_[t - start] = base_.dofStencil(c.level, uv.x(), uv.y());
-            }
-        });
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(start, end, 1024),
+                          [&](const tbb::blocked_range<std::size_t>& r) {
+                              for (std::size_t t = r.begin(); t < r.end(); ++t) {
+                                  const Vec2& uv = constraints_[c.members[at(t)]].uv;
+                                  chunk_[t - start] = base_.dofStencil(c.level, uv.x(), uv.y());
+                              }
+                          });
         for (std::size_t t = start; t < end; ++t) body(t, chunk_[t - start]);
     }
 }
@@ -313,7 +319,8 @@ double SurfaceFitter::leastNormStep(LevelCache& c, double fraction) {
                 if (st.wv[e] != 0.0) triplets.emplace_back(rowU + 1, compactOf[st.dof[e]], sw * st.wv[e] / d.cellsV);
             }
         }
-        LeastNormSolver::Sparse J(static_cast<Eigen::Index>(m + 2 * nt), static_cast<Eigen::Index>(c.compactDofs.size()));
+        LeastNormSolver::Sparse J(static_cast<Eigen::Index>(m + 2 * nt),
+                                  static_cast<Eigen::Index>(c.compactDofs.size()));
         J.setFromTriplets(triplets.begin(), triplets.end());
         c.solver.factorize(J, options_.damping);
         c.coupled = tangents;

@@ -28,7 +28,9 @@ Mat3 localFrame(const SurfacePoint& sp) {
     return r;
 }
 
-double ringAngle(int column, int cellsU) { return 2.0 * std::numbers::pi * column / cellsU; }
+double ringAngle(int column, int cellsU) {
+    return 2.0 * std::numbers::pi * column / cellsU;
+}
 
 }  // namespace
 
@@ -59,7 +61,9 @@ HierarchicalSurface::HierarchicalSurface(const TensorSurface& level0) : domain0_
     overlays_.resize(1);
 }
 
-int HierarchicalSurface::freeRows() const { return domain0_.closedCrown ? domain0_.cellsV : domain0_.rows(); }
+int HierarchicalSurface::freeRows() const {
+    return domain0_.closedCrown ? domain0_.cellsV : domain0_.rows();
+}
 
 std::vector<Vec3> HierarchicalSurface::netFromUnknowns() const {
     const SurfaceDomain& d = domain0_;
@@ -160,9 +164,9 @@ void HierarchicalSurface::refine(int parentLevel, const std::vector<std::array<i
     }
     for (const auto& c : cells) {
         if (c[0] < 0 || c[0] >= pd.cellsU || c[1] < 0 || c[1] >= pd.cellsV)
-            throw Error("refine: cell (" + std::to_string(c[0]) + ", " + std::to_string(c[1]) +
-                        ") is outside level " + std::to_string(parentLevel) + "'s " + std::to_string(pd.cellsU) +
-                        "x" + std::to_string(pd.cellsV) + " cells");
+            throw Error("refine: cell (" + std::to_string(c[0]) + ", " + std::to_string(c[1]) + ") is outside level " +
+                        std::to_string(parentLevel) + "'s " + std::to_string(pd.cellsU) + "x" +
+                        std::to_string(pd.cellsV) + " cells");
         overlays_[level].refined[static_cast<std::size_t>(c[1]) * pd.cellsU + c[0]] = 1;
     }
     updateActiveSlots(level);
@@ -219,7 +223,9 @@ TensorSurface HierarchicalSurface::levelContribution(int level) const {
     return t;
 }
 
-Vec3 HierarchicalSurface::controlPoint(int level, int i, int j) const { return cumulative_[level].controlPoint(i, j); }
+Vec3 HierarchicalSurface::controlPoint(int level, int i, int j) const {
+    return cumulative_[level].controlPoint(i, j);
+}
 
 void HierarchicalSurface::moveControlPoint(int level, int i, int j, const Vec3& delta) {
     if (!isActive(level, i, j))
@@ -245,13 +251,15 @@ void HierarchicalSurface::moveControlPoint(int level, int i, int j, const Vec3& 
     }
     // Ring point: P = M + cos A + sin B; the least-norm change of (M, A, B) moving it by delta.
     const double th = ringAngle(col, d.cellsU);
-    addDisplacements(0, {base + 1, base + 2, base + 3}, {delta / 2.0, std::cos(th) * delta / 2.0, std::sin(th) * delta / 2.0});
+    addDisplacements(0, {base + 1, base + 2, base + 3},
+                     {delta / 2.0, std::cos(th) * delta / 2.0, std::sin(th) * delta / 2.0});
 }
 
 Vec3 HierarchicalSurface::offset(int level, int i, int j) const {
     const int s = level > 0 ? slot(level, i, j) : -1;
-    if (s < 0) throw Error("control point (" + std::to_string(i) + ", " + std::to_string(j) + ") of level " +
-                           std::to_string(level) + " has no offset");
+    if (s < 0)
+        throw Error("control point (" + std::to_string(i) + ", " + std::to_string(j) + ") of level " +
+                    std::to_string(level) + " has no offset");
     return overlays_[level].offset[s];
 }
 
@@ -274,8 +282,9 @@ void HierarchicalSurface::setOffsets(int level, const std::vector<std::array<int
 
 Mat3 HierarchicalSurface::frame(int level, int i, int j) const {
     const int s = level > 0 ? slot(level, i, j) : -1;
-    if (s < 0) throw Error("control point (" + std::to_string(i) + ", " + std::to_string(j) + ") of level " +
-                           std::to_string(level) + " has no frame");
+    if (s < 0)
+        throw Error("control point (" + std::to_string(i) + ", " + std::to_string(j) + ") of level " +
+                    std::to_string(level) + " has no frame");
     return computeFrame(level, s);
 }
 
@@ -302,6 +311,16 @@ void HierarchicalSurface::transform(const RigidTransform& motion) {
     const std::size_t nPoints = d.closedCrown ? dofs0_.size() - 2 : dofs0_.size();  // A, B are vectors
     for (std::size_t k = 0; k < dofs0_.size(); ++k)
         dofs0_[k] = k < nPoints ? motion.apply(dofs0_[k]) : motion.applyToVector(dofs0_[k]);
+    rebuildFrom(0);
+}
+
+void HierarchicalSurface::transform(const Mat3& linear, const Vec3& translation, double detailScale) {
+    const SurfaceDomain& d = domain(0);
+    const std::size_t nPoints = d.closedCrown ? dofs0_.size() - 2 : dofs0_.size();  // A, B are vectors
+    for (std::size_t k = 0; k < dofs0_.size(); ++k)
+        dofs0_[k] = k < nPoints ? Vec3(linear * dofs0_[k] + translation) : Vec3(linear * dofs0_[k]);
+    for (std::size_t level = 1; level < overlays_.size(); ++level)
+        for (Vec3& o : overlays_[level].offset) o *= detailScale;
     rebuildFrom(0);
 }
 

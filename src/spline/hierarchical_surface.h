@@ -36,7 +36,7 @@ struct DofStencil {
 };
 
 class HierarchicalSurface {
-public:
+  public:
     HierarchicalSurface() = default;
     // Level 0 from a control net; with a closed crown the two crown rows are projected onto the
     // closure form (pole: mean; ring: least-squares ellipse).
@@ -82,6 +82,9 @@ public:
     Mat3 frame(int level, int i, int j) const;
     // Moves level 0 rigidly; all detail rides along.
     void transform(const RigidTransform& motion);
+    // Maps level 0 by x -> linear x + translation (an affine map keeps the crown an ellipse) and scales
+    // every finer level's local offsets by `detailScale` (for a similarity, its scale).
+    void transform(const Mat3& linear, const Vec3& translation, double detailScale);
 
     // ===== Unknowns for fitting =====
     int dofCount(int level) const;
@@ -92,7 +95,7 @@ public:
     const std::vector<Vec3>& level0Unknowns() const { return dofs0_; }
     void setLevel0Unknowns(const std::vector<Vec3>& values);
 
-private:
+  private:
     struct Overlay {
         std::vector<std::uint8_t> refined;  // parent cells, index cv * parentCellsU + cu
         std::vector<int> slotOf;            // storage index -> slot, -1 when inactive

@@ -52,7 +52,7 @@ TEST_CASE("the two routes agree where both interpolate exactly", "[fitting][leas
     exact.route = FitRoute::LeastNorm;
     exact.damping = 1e-14;
     spline::HierarchicalSurface a = base, b = base;
-    const FitPlan p{{{2, 1.0}}, {}};
+    const FitPlan p{{{2, 1.0}}, {}, {}};
     const FitResult ra = fitSurface(a, cs, p, scattered);
     const FitResult rb = fitSurface(b, cs, p, exact);
     CHECK(ra.maxResidual <= 1e-9);
@@ -73,7 +73,7 @@ TEST_CASE("the least-norm route fits positions and tangent planes", "[fitting][l
         for (double v : {0.45, 0.6, 0.75}) cs.push_back(likeness::testing::raised(s, u, v, 6.0, 15.0));
     FitOptions o;
     o.route = FitRoute::LeastNorm;
-    const FitResult r = fitSurface(s, cs, FitPlan{{{0, 0.7}, {1, 0.8}, {2, 1.0}}, {}}, o);
+    const FitResult r = fitSurface(s, cs, FitPlan{{{0, 0.7}, {1, 0.8}, {2, 1.0}}, {}, {}}, o);
     CHECK(r.converged);
     CHECK(r.maxResidual <= 0.01);
     CHECK(r.maxNormalAngleDeg <= 0.5);

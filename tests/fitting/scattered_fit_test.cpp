@@ -18,7 +18,7 @@ TEST_CASE("one point with DF = 1 at one level is reached in one step (equation 6
         FitOptions o;
         o.maxIterations = 1;
         o.tolerance = 1e-9;
-        const FitResult r = fitSurface(s, {c}, FitPlan{{{level, 1.0}}, {}}, o);
+        const FitResult r = fitSurface(s, {c}, FitPlan{{{level, 1.0}}, {}, {}}, o);
         CHECK(r.iterations == 1);
         CHECK(r.maxResidual <= 1e-9);
         CHECK(r.converged);
@@ -30,7 +30,7 @@ TEST_CASE("with detail on finer levels, one point is still reached in one step a
     const Constraint c = likeness::testing::raised(s, 0.47, 0.61, 7.5);
     FitOptions o;
     o.maxIterations = 1;
-    const FitResult r = fitSurface(s, {c}, FitPlan{{{2, 1.0}}, {}}, o);
+    const FitResult r = fitSurface(s, {c}, FitPlan{{{2, 1.0}}, {}, {}}, o);
     CHECK(r.maxResidual <= 1e-9);
 }
 
@@ -39,7 +39,7 @@ TEST_CASE("the crown unknowns fit like any other (a point on the cap, level 0)",
     const Constraint c = likeness::testing::raised(s, 0.2, 0.97, 4.0);
     FitOptions o;
     o.maxIterations = 1;
-    const FitResult r = fitSurface(s, {c}, FitPlan{{{0, 1.0}}, {}}, o);
+    const FitResult r = fitSurface(s, {c}, FitPlan{{{0, 1.0}}, {}, {}}, o);
     CHECK(r.maxResidual <= 1e-9);
     const Vec3 pole = s.evaluate(0.0, 1.0).position;
     for (double u = 0.0; u < 1.0; u += 0.1) CHECK((s.evaluate(u, 1.0).position - pole).norm() <= 1e-9);
@@ -68,7 +68,7 @@ TEST_CASE("DF = 0.4 changes the surface away from the data less than DF = 1.0 (s
                                   likeness::testing::raised(base, 0.62, 0.50, 10.0)};
     auto change = [&](double df) {
         spline::HierarchicalSurface s = base;
-        FitPlan p{{{0, df}, {1, df}, {2, 1.0}}, {}};
+        FitPlan p{{{0, df}, {1, df}, {2, 1.0}}, {}, {}};
         const FitResult r = fitSurface(s, cs, p);
         REQUIRE(r.converged);
         double sum = 0.0;
@@ -95,7 +95,7 @@ TEST_CASE("tangent planes are fitted within 0.5 degrees, interleaved with positi
     std::vector<Constraint> cs;
     for (double u : {0.42, 0.5, 0.58})
         for (double v : {0.45, 0.6, 0.75}) cs.push_back(likeness::testing::raised(s, u, v, 6.0, 15.0));
-    const FitResult r = fitSurface(s, cs, FitPlan{{{0, 0.7}, {1, 0.8}, {2, 1.0}}, {}});
+    const FitResult r = fitSurface(s, cs, FitPlan{{{0, 0.7}, {1, 0.8}, {2, 1.0}}, {}, {}});
     CHECK(r.converged);
     CHECK(r.maxResidual <= 0.01);
     CHECK(r.maxNormalAngleDeg <= 0.5);
@@ -108,7 +108,7 @@ TEST_CASE("data sets fit only at their bound levels", "[fitting][plan]") {
     // Data set 1 bound to level 0 only: the level-1 step does not count it.
     std::vector<Constraint> cs = {likeness::testing::raised(s, 0.5, 0.6, 5.0, -1.0, 0),
                                   likeness::testing::raised(s, 0.3, 0.5, 5.0, -1.0, 1)};
-    FitPlan p{{{0, 0.5}, {1, 1.0}}, {{1, {0}}}};
+    FitPlan p{{{0, 0.5}, {1, 1.0}}, {{1, {0}}}, {}};
     spline::HierarchicalSurface t = s;
     const FitResult r = fitSurface(t, cs, p);
     REQUIRE(r.steps.size() == 2);
@@ -134,7 +134,7 @@ TEST_CASE("bad plans and constraints are reported", "[fitting][plan]") {
     spline::HierarchicalSurface s = spline::makeGenericHead();
     const Constraint c = likeness::testing::raised(s, 0.5, 0.6, 5.0);
     CHECK_THROWS_WITH(fitSurface(s, {c}, FitPlan::uniform(2)), Catch::Contains("level 1"));
-    CHECK_THROWS_WITH(fitSurface(s, {c}, FitPlan{{{0, 1.5}}, {}}), Catch::Contains("displacement fraction"));
+    CHECK_THROWS_WITH(fitSurface(s, {c}, FitPlan{{{0, 1.5}}, {}, {}}), Catch::Contains("displacement fraction"));
     Constraint bad = c;
     bad.uv.y() = 1.5;
     CHECK_THROWS_WITH(fitSurface(s, {bad}, FitPlan::uniform(1)), Catch::Contains("outside [0, 1]"));

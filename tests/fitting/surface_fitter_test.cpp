@@ -12,7 +12,7 @@ TEST_CASE("a refit after only the targets change equals a fresh fit", "[fitting]
     std::vector<Constraint> cs;
     for (double u : {0.38, 0.46, 0.54, 0.62})
         for (double v : {0.42, 0.55, 0.68, 0.8}) cs.push_back(likeness::testing::raised(base, u, v, 5.0, 5.0));
-    const FitPlan plan{{{0, 0.6}, {1, 0.8}, {2, 1.0}}, {}};
+    const FitPlan plan{{{0, 0.6}, {1, 0.8}, {2, 1.0}}, {}, {}};
     for (FitRoute route : {FitRoute::Scattered, FitRoute::LeastNorm}) {
         FitOptions o;
         o.route = route;
@@ -42,7 +42,7 @@ TEST_CASE("the report lists every step and the totals", "[fitting][fitter]") {
     spline::HierarchicalSurface base = spline::makeGenericHead();
     base.refineAll(0);
     const std::vector<Constraint> cs = {likeness::testing::raised(base, 0.5, 0.6, 5.0)};
-    const FitResult r = fitSurface(base, cs, FitPlan{{{0, 0.5}, {1, 1.0}}, {}});
+    const FitResult r = fitSurface(base, cs, FitPlan{{{0, 0.5}, {1, 1.0}}, {}, {}});
     const std::string text = formatFitReport(r);
     CHECK(text.find("level") != std::string::npos);
     CHECK(text.find("converged") != std::string::npos);

@@ -1,0 +1,145 @@
+#include "forensic/reconstructor.h"
+
+#include <cmath>
+
+#include "core/error.h"
+#include "core/stopwatch.h"
+#include "forensic/dowel_association.h"
+
+namespace likeness::forensic {
+
+fitting::FitOptions defaultFitOptions() {
+    fitting::FitOptions o;
+    // Seed 002's multi-level scattered-data fit (eq. 6–8, 10–11): each control point moves by a weighted
+    // average of what the dowels near it ask, so crowded dowels and the rim of the dowel cloud cannot
+    // drive control points wild, which a least-squares step at a coarse level does.
+    o.route = fitting::FitRoute::Scattered;
+    return o;
+}
+
+fitting::FitPlan defaultPlan(int levels) {
+    fitting::FitPlan plan;
+    for (int level = 0; level < levels; ++level) {
+        const double df = level == levels - 1 ? 1.0 : level == 0 ? 0.5 : 0.8;
+        plan.steps.push_back({level, df});
+    }
+    // Extra dowels shape the levels between the coarsest and the finest; the finest level then meets
+    // the standard dowels exactly (more extras than its unknowns would make it a compromise).
+    std::vector<int> middle;
+    for (int level = 1; level < std::max(levels - 1, 2); ++level) middle.push_back(level);
+    plan.dataSetLevels[1] = middle;
+    plan.softDataSets.insert(1);
+    return plan;
+}
+
+Reconstructor::Reconstructor(const spline::HierarchicalSurface& head, std::map<std::string, Vec2> landmarkUv,
+                             const SkullModel& skull, std::vector<Dowel> standard,
+                             const std::vector<double>& firstDepths, ReconstructionOptions options)
+    : options_(std::move(options)), standard_(std::move(standard)) {
+    Stopwatch clock;
+    if (firstDepths.size() != standard_.size())
+        throw Error("the depth set has " + std::to_string(firstDepths.size()) + " depths for " +
+                    std::to_string(standard_.size()) + " dowels");
+    const std::vector<Vec3> tips0 = tipsFor(firstDepths);
+    std::vector<std::string> names;
+    for (const Dowel& d : standard_) names.push_back(d.name);
+    alignment_ = alignTemplate(head, landmarkUv, tips0, names, options_.alignment);
+    aligned_ = head;
+    const Vec3& s = alignment_.transform.scale;
+    aligned_.transform(alignment_.transform.linear(), alignment_.transform.translation,
+                       std::cbrt(s.x() * s.y() * s.z()));
+
+    if (options_.extraDowels) {
+        std::vector<Vec3> local;
+        for (const Dowel& d : standard_) local.push_back(inverseApply(alignment_.transform, d.position));
+        const auto network = landmarkNetwork(local, options_.network);
+        extras_ = generateExtraDowels(skull, standard_, network, options_.extra, &extraReport_);
+    }
+
+    // Parameters: a named dowel the template knows uses its landmark's (u,v); a dowel with its own (u,v)
+    // keeps it; every other one is associated along its line.
+    const std::size_t total = standard_.size() + extras_.size();
+    uvs_.assign(total, Vec2::Zero());
+    std::vector<std::size_t> toAssociate;
+    for (std::size_t i = 0; i < standard_.size(); ++i) {
+        const Dowel& d = standard_[i];
+        const auto it = d.name.empty() ? landmarkUv.end() : landmarkUv.find(d.name);
+        if (d.uv)
+            uvs_[i] = *d.uv;
+        else if (it != landmarkUv.end())
+            uvs_[i] = it->second;
+        else
+            toAssociate.push_back(i);
+    }
+    for (std::size_t k = 0; k < extras_.size(); ++k) toAssociate.push_back(standard_.size() + k);
+    const std::vector<Vec3> tipsAll = [&] {
+        std::vector<Vec3> t = tips0;
+        for (const ExtraDowel& x : extras_)
+            t.push_back(x.dowel.position + blendedDepth(x, firstDepths) * x.dowel.direction);
+        return t;
+    }();
+    if (!toAssociate.empty()) {
+        spline::TessellationOptions tess;
+        tess.samplesU = tess.samplesV = 128;
+        tess.normals = false;
+        const mesh::TriangleMesh mesh = spline::tessellate(aligned_, tess);
+        std::vector<Vec3> tips, directions;
+        for (std::size_t i : toAssociate) {
+            tips.push_back(tipsAll[i]);
+            directions.push_back(i < standard_.size() ? standard_[i].direction
+                                                      : extras_[i - standard_.size()].dowel.direction);
+        }
+        const std::vector<Vec2> found = associateDowels(mesh, tips, directions);
+        for (std::size_t k = 0; k < toAssociate.size(); ++k) uvs_[toAssociate[k]] = found[k];
+    }
+    for (std::size_t i = 0; i < total; ++i)
+        if (!(uvs_[i].y() >= 0 && uvs_[i].y() <= 1 && std::isfinite(uvs_[i].x())))
+            throw Error("dowel " + std::to_string(i) + ": head parameter (" + std::to_string(uvs_[i].x()) + ", " +
+                        std::to_string(uvs_[i].y()) + ") is outside the head");
+
+    std::vector<fitting::Constraint> constraints(total);
+    for (std::size_t i = 0; i < total; ++i) {
+        const bool extra = i >= standard_.size();
+        fitting::Constraint& c = constraints[i];
+        c.uv = uvs_[i];
+        c.uv.x() -= std::floor(c.uv.x());
+        c.target = tipsAll[i];
+        c.normal = extra ? extras_[i - standard_.size()].dowel.direction : standard_[i].direction;
+        c.weight = extra ? options_.extraWeight : 1.0;
+        c.dataSet = extra ? 1 : 0;
+    }
+    fitting::FitPlan plan = options_.plan.steps.empty() ? defaultPlan(aligned_.levelCount()) : options_.plan;
+    plan.validate(aligned_.levelCount());
+    fitter_ = std::make_unique<fitting::SurfaceFitter>(aligned_, std::move(constraints), std::move(plan), options_.fit);
+    setupMs_ = clock.elapsedMs();
+}
+
+Reconstructor::~Reconstructor() = default;
+
+std::vector<Vec3> Reconstructor::tipsFor(const std::vector<double>& depths) const {
+    std::vector<Vec3> tips;
+    for (std::size_t i = 0; i < standard_.size(); ++i)
+        tips.push_back(standard_[i].position + depths[i] * standard_[i].direction);
+    for (const ExtraDowel& x : extras_) tips.push_back(x.dowel.position + blendedDepth(x, depths) * x.dowel.direction);
+    return tips;
+}
+
+Variant Reconstructor::reconstruct(const std::vector<double>& depths) {
+    if (depths.size() != standard_.size())
+        throw Error("the depth set has " + std::to_string(depths.size()) + " depths for " +
+                    std::to_string(standard_.size()) + " dowels");
+    Variant v;
+    v.depths = depths;
+    v.tips = tipsFor(depths);
+    Stopwatch clock;
+    fitter_->setTargets(v.tips);
+    v.fit = fitter_->fit();
+    v.fitMs = clock.elapsedMs();
+    clock.restart();
+    v.surface = fitter_->surface();
+    spline::tessellate(v.surface.flattened(), options_.tessellation, v.mesh);
+    v.tessellateMs = clock.elapsedMs();
+    return v;
+}
+
+}  // namespace likeness::forensic

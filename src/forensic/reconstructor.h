@@ -1,0 +1,93 @@
+#pragma once
+// The H-spline reconstruction of seed 002 as a pure function of the case: the template head is aligned
+// to the dowel tips once, extra dowels are generated between the standard ones, every dowel is
+// associated with a head parameter, and a cached SurfaceFitter fits the head through the tips with the
+// tangent plane at each tip perpendicular to its dowel. A new depth set (a variant) only moves the
+// targets, so it refits without any set-up.
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fitting/fit_plan.h"
+#include "fitting/fit_result.h"
+#include "fitting/surface_fitter.h"
+#include "forensic/dowel.h"
+#include "forensic/extra_dowels.h"
+#include "forensic/head_alignment.h"
+#include "forensic/landmark_network.h"
+#include "forensic/skull_model.h"
+#include "mesh/triangle_mesh.h"
+#include "spline/tessellate.h"
+
+namespace likeness::forensic {
+
+// The fit defaults for reconstructions: the scattered route, 0.01 mm and 0.5° at the tips.
+fitting::FitOptions defaultFitOptions();
+
+struct ReconstructionOptions {
+    AlignmentOptions alignment;
+    bool extraDowels = true;
+    ExtraDowelOptions extra;
+    LandmarkNetworkOptions network;
+    // Empty: the default plan for the template's levels (defaultPlan()).
+    fitting::FitPlan plan;
+    fitting::FitOptions fit = defaultFitOptions();
+    spline::TessellationOptions tessellation;
+    double extraWeight = 0.5;  // an extra dowel's weight against a standard one's (1)
+};
+
+// The default plan for a head of `levels` levels: every level in turn, the coarse ones taking part of
+// the displacement; standard dowels at every level, extra dowels (data set 1) at the levels between
+// the coarsest and the finest (level 1 alone on a two-level head).
+fitting::FitPlan defaultPlan(int levels);
+
+struct Variant {
+    std::vector<double> depths;  // per standard dowel, mm
+    std::vector<Vec3> tips;      // standard then extra, skull coordinates
+    spline::HierarchicalSurface surface;
+    mesh::TriangleMesh mesh;  // tessellated face, (u,v) per vertex
+    fitting::FitResult fit;
+    double fitMs = 0, tessellateMs = 0;
+};
+
+class Reconstructor {
+  public:
+    // `standard`: dowels placed on `skull` (SkullModel::placeDowels), in the order `depths` will use.
+    // `firstDepths`: the depths the alignment uses (usually the first variant's). Throws Error when the
+    // alignment cannot be made (see alignTemplate) or a dowel's (u,v) is outside the domain.
+    Reconstructor(const spline::HierarchicalSurface& head, std::map<std::string, Vec2> landmarkUv,
+                  const SkullModel& skull, std::vector<Dowel> standard, const std::vector<double>& firstDepths,
+                  ReconstructionOptions options = {});
+    ~Reconstructor();
+
+    // Fits the head to the tips for one depth set (one depth per standard dowel, mm).
+    Variant reconstruct(const std::vector<double>& depths);
+
+    const AlignmentResult& alignment() const { return alignment_; }
+    const std::vector<Dowel>& standardDowels() const { return standard_; }
+    const std::vector<ExtraDowel>& extraDowels() const { return extras_; }
+    const ExtraDowelReport& extraReport() const { return extraReport_; }
+    // (u,v) per constraint: standard dowels, then extras.
+    const std::vector<Vec2>& parameters() const { return uvs_; }
+    const fitting::FitPlan& plan() const { return fitter_->plan(); }
+    // The aligned template before fitting.
+    const spline::HierarchicalSurface& alignedHead() const { return aligned_; }
+    double setupMs() const { return setupMs_; }
+
+  private:
+    std::vector<Vec3> tipsFor(const std::vector<double>& depths) const;
+
+    ReconstructionOptions options_;
+    std::vector<Dowel> standard_;
+    std::vector<ExtraDowel> extras_;
+    ExtraDowelReport extraReport_;
+    AlignmentResult alignment_;
+    spline::HierarchicalSurface aligned_;
+    std::vector<Vec2> uvs_;
+    std::unique_ptr<fitting::SurfaceFitter> fitter_;
+    double setupMs_ = 0;
+};
+
+}  // namespace likeness::forensic
