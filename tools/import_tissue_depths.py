@@ -38,12 +38,12 @@ HELMER_GROUPS = {"20-29": "20-29", "unlabelled_2": "30-39", "unlabelled_3": "40-
                  "unlabelled_4": "50-59", "unlabelled_5": "60+"}
 
 TABLES = [  # reference file, table, set, population_id, keys, output file
-    ("B1_rhine_american_caucasian.csv", "B1", "rhine", "american-caucasian", RHINE, "rhine_b1_american_caucasian.csv"),
-    ("B2_rhine_american_black.csv", "B2", "rhine", "american-black", RHINE, "rhine_b2_american_black.csv"),
-    ("C1_manhein2000_black_normal_weight.csv", "C1", "manhein", "black", MANHEIN, "manhein_c1_black.csv"),
-    ("C2_manhein2000_white_normal_weight.csv", "C2", "manhein", "white", MANHEIN, "manhein_c2_white.csv"),
-    ("D1_helmer1984_white_european_groups1-3.csv", "D1", "helmer", "white-european", HELMER, "helmer_d1_white_european.csv"),
-    ("D2_helmer1984_white_european_groups4-5.csv", "D2", "helmer", "white-european", HELMER, "helmer_d2_white_european.csv"),
+    ("B1_rhine_american_caucasian.csv", "B1", "rhine", "american-caucasian", RHINE, "b1_rhine_american_caucasian.csv"),
+    ("B2_rhine_american_black.csv", "B2", "rhine", "american-black", RHINE, "b2_rhine_american_black.csv"),
+    ("C1_manhein2000_black_normal_weight.csv", "C1", "manhein", "black", MANHEIN, "c1_manhein_black.csv"),
+    ("C2_manhein2000_white_normal_weight.csv", "C2", "manhein", "white", MANHEIN, "c2_manhein_white.csv"),
+    ("D1_helmer1984_white_european_groups1-3.csv", "D1", "helmer", "white-european", HELMER, "d1_helmer_white_european.csv"),
+    ("D2_helmer1984_white_european_groups4-5.csv", "D2", "helmer", "white-european", HELMER, "d2_helmer_white_european.csv"),
 ]
 REFERENCE_COLUMNS = ["source", "population", "sex", "build", "age_group", "landmark_no", "landmark_name",
                      "mean_mm", "sd_mm", "min_mm", "max_mm", "n"]

@@ -32,16 +32,14 @@ std::optional<double> midAge(const std::string& group) {
     return 0.5 * (lo + hi);
 }
 
-// The mean's reason from a '|'-separated missing_reason, without the bracketed raw/candidate detail.
+// The mean's reason from a '|'-separated missing_reason, cut to its first clause (the table keeps
+// the whole text, with the raw OCR and candidates).
 std::string meanReason(const DepthCell& cell) {
     std::string_view all = cell.missingReason;
     while (!all.empty()) {
         const std::size_t bar = all.find(" | ");
         std::string_view part = all.substr(0, bar);
-        if (part.substr(0, 4) == "mean") {
-            const std::size_t bracket = part.find(" [");
-            return std::string(part.substr(0, bracket));
-        }
+        if (part.substr(0, 4) == "mean") return std::string(part.substr(0, std::min(part.find("; "), part.find(" ["))));
         if (bar == std::string_view::npos) break;
         all.remove_prefix(bar + 3);
     }
@@ -52,9 +50,12 @@ std::string meanReason(const DepthCell& cell) {
 
 std::string_view fillPolicyName(FillPolicy policy) {
     switch (policy) {
-        case FillPolicy::None: return "none";
-        case FillPolicy::NearestBuild: return "nearest-build";
-        case FillPolicy::NearestAgeGroup: return "nearest-age-group";
+        case FillPolicy::None:
+            return "none";
+        case FillPolicy::NearestBuild:
+            return "nearest-build";
+        case FillPolicy::NearestAgeGroup:
+            return "nearest-age-group";
     }
     return "none";
 }
@@ -69,7 +70,8 @@ std::vector<const TissueDepthTable*> fillCandidates(const TissueDepthLibrary& li
                                                     FillPolicy policy) {
     std::vector<const TissueDepthTable*> out;
     auto related = [&](const TissueDepthTable& t) {
-        return &t != &table && t.set() == table.set() && t.populationId() == table.populationId() && t.sex() == table.sex();
+        return &t != &table && t.set() == table.set() && t.populationId() == table.populationId() &&
+               t.sex() == table.sex();
     };
     if (policy == FillPolicy::NearestBuild) {
         for (const std::string& build : buildOrder(table.build()))
@@ -124,11 +126,12 @@ DepthLookup lookupDepths(const TissueDepthLibrary& library, std::string_view tab
     if (!missing.empty()) {
         std::string list;
         for (const std::string& m : missing) list += (list.empty() ? "" : "; ") + m;
-        throw Error(table.id() + ": no depth for " + std::to_string(missing.size()) + " of " +
-                    std::to_string(landmarks.size()) + " landmarks: " + list +
-                    (options.fill == FillPolicy::None
-                         ? " (choose a fill policy, nearest-build or nearest-age-group, or give the depths by hand)"
-                         : " (fill policy " + std::string(fillPolicyName(options.fill)) + " found no related table with it)"));
+        throw Error(
+            table.id() + ": no depth for " + std::to_string(missing.size()) + " of " +
+            std::to_string(landmarks.size()) + " landmarks: " + list +
+            (options.fill == FillPolicy::None
+                 ? " (choose a fill policy, nearest-build or nearest-age-group, or give the depths by hand)"
+                 : " (fill policy " + std::string(fillPolicyName(options.fill)) + " found no related table with it)"));
     }
     return result;
 }

@@ -26,17 +26,17 @@ std::string_view fillPolicyName(FillPolicy policy);
 FillPolicy parseFillPolicy(std::string_view name);
 
 struct DepthLookupOptions {
-    FillPolicy fill = FillPolicy::None;           // default: a missing depth is an error
+    FillPolicy fill = FillPolicy::None;            // default: a missing depth is an error
     const LandmarkCatalogue* catalogue = nullptr;  // when set, names of its entries ("gonion-l") map to their table row
 };
 
 // One looked-up depth.
 struct LandmarkDepth {
-    std::string landmark;    // as asked for
-    std::string row;         // table row key it was read from
-    double depthMm = 0;      //
-    std::optional<int> n;    // sample size of the cell it came from
-    std::string tableId;     // table it came from (the chosen one unless filled)
+    std::string landmark;  // as asked for
+    std::string row;       // table row key it was read from
+    double depthMm = 0;    //
+    std::optional<int> n;  // sample size of the cell it came from
+    std::string tableId;   // table it came from (the chosen one unless filled)
 };
 
 // One depth taken from another table because the chosen one lacks it.

@@ -14,14 +14,16 @@ constexpr const char* kFormat = "likeness-landmarks/1";
 
 std::string stringField(const Json& doc, const std::string& key, const std::string& context) {
     const Json& v = requireField(doc, key, context);
-    if (!v.is_string() || v.get<std::string>().empty()) throw Error(context + ": '" + key + "' must be a non-empty string");
+    if (!v.is_string() || v.get<std::string>().empty())
+        throw Error(context + ": '" + key + "' must be a non-empty string");
     return v.get<std::string>();
 }
 
 // Keys are lower-case ASCII words joined by '-' so they can be typed on a command line and in dowel files.
 bool validKey(const std::string& s) {
     if (s.empty() || s.front() == '-' || s.back() == '-') return false;
-    return std::all_of(s.begin(), s.end(), [](char c) { return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-'; });
+    return std::all_of(s.begin(), s.end(),
+                       [](char c) { return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-'; });
 }
 
 bool endsWith(const std::string& s, std::string_view suffix) {
@@ -32,9 +34,12 @@ bool endsWith(const std::string& s, std::string_view suffix) {
 
 std::string_view sideName(Side side) {
     switch (side) {
-        case Side::Midline: return "midline";
-        case Side::Left: return "left";
-        case Side::Right: return "right";
+        case Side::Midline:
+            return "midline";
+        case Side::Left:
+            return "left";
+        case Side::Right:
+            return "right";
     }
     return "midline";
 }
@@ -45,7 +50,8 @@ LandmarkCatalogue LandmarkCatalogue::load(const std::string& path) {
     LandmarkCatalogue c;
     c.file_ = path;
     c.name_ = stringField(doc, "catalogue", path);
-    if (!validKey(c.name_)) throw Error(path + ": catalogue: '" + c.name_ + "' must be lower-case letters, digits and '-'");
+    if (!validKey(c.name_))
+        throw Error(path + ": catalogue: '" + c.name_ + "' must be lower-case letters, digits and '-'");
     c.title_ = stringField(doc, "title", path);
     c.source_ = stringField(doc, "source", path);
     c.tableSet_ = stringField(doc, "table_set", path);
@@ -62,7 +68,8 @@ LandmarkCatalogue LandmarkCatalogue::load(const std::string& path) {
         if (!validKey(l.name)) throw Error(named + ".name: must be lower-case letters, digits and '-'");
         if (!seen.insert(l.name).second) throw Error(named + ".name: duplicate name");
         const Json& number = requireField(e, "number", named);
-        if (!number.is_number_integer() || number.get<int>() <= 0) throw Error(named + ".number: expected a positive integer");
+        if (!number.is_number_integer() || number.get<int>() <= 0)
+            throw Error(named + ".number: expected a positive integer");
         l.number = number.get<int>();
         const std::string side = stringField(e, "side", named);
         if (side == "midline")
@@ -78,7 +85,8 @@ LandmarkCatalogue LandmarkCatalogue::load(const std::string& path) {
             throw Error(named + ".side: left entries end in -l, right entries in -r, midline entries in neither");
         l.description = stringField(e, "description", named);
         l.tableLandmark = stringField(e, "table_landmark", named);
-        if (!validKey(l.tableLandmark)) throw Error(named + ".table_landmark: must be lower-case letters, digits and '-'");
+        if (!validKey(l.tableLandmark))
+            throw Error(named + ".table_landmark: must be lower-case letters, digits and '-'");
         c.landmarks_.push_back(std::move(l));
     }
     return c;
@@ -115,7 +123,8 @@ std::vector<std::string> landmarkCatalogueNames(const std::string& assets) {
     std::vector<std::string> names;
     std::error_code ec;
     for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(assets) / "landmarks", ec))
-        if (entry.is_regular_file() && entry.path().extension() == ".json") names.push_back(entry.path().stem().string());
+        if (entry.is_regular_file() && entry.path().extension() == ".json")
+            names.push_back(entry.path().stem().string());
     std::sort(names.begin(), names.end());
     return names;
 }

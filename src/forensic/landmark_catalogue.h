@@ -28,7 +28,7 @@ struct Landmark {
 // A catalogue file: {"format": "likeness-landmarks/1", "catalogue", "title", "source", "table_set",
 // "landmarks": [{"name", "number", "side", "description", "table_landmark"}]}.
 class LandmarkCatalogue {
-public:
+  public:
     // Reads and checks a catalogue file. Throws Error "<path>: landmarks[i].field: <what>" for a
     // missing or mistyped field, a duplicate name, a bad side or a -l/-r suffix that contradicts it.
     static LandmarkCatalogue load(const std::string& path);
@@ -49,7 +49,7 @@ public:
     // The entry called `name`; throws Error naming the catalogue when there is none.
     const Landmark& at(std::string_view name) const;
 
-private:
+  private:
     std::string name_, title_, source_, tableSet_, file_;
     std::vector<Landmark> landmarks_;
 };

@@ -28,7 +28,8 @@ std::size_t editDistance(std::string_view a, std::string_view b) {
 
 TissueDepthLibrary TissueDepthLibrary::loadDirectory(const std::string& directory) {
     std::error_code ec;
-    if (!std::filesystem::is_directory(directory, ec)) throwFileError(directory, "not a directory of tissue-depth CSVs");
+    if (!std::filesystem::is_directory(directory, ec))
+        throwFileError(directory, "not a directory of tissue-depth CSVs");
     std::vector<std::string> files;
     for (const auto& entry : std::filesystem::directory_iterator(directory, ec))
         if (entry.is_regular_file() && entry.path().extension() == ".csv") files.push_back(entry.path().string());
@@ -69,7 +70,8 @@ const TissueDepthTable& TissueDepthLibrary::resolve(std::string_view id) const {
     std::string closest;
     for (std::size_t i = 0; i < std::min<std::size_t>(3, ranked.size()); ++i)
         closest += (i ? ", " : "") + ranked[i].second;
-    throw Error("unknown table id '" + std::string(id) + "'; closest: " + closest + " (" + std::to_string(tables_.size()) +
+    throw Error("unknown table id '" + std::string(id) + "'; closest: " + closest + " (" +
+                std::to_string(tables_.size()) +
                 " tables; ids are set:population:sex:build-or-age-group, `likeness tables` lists them)");
 }
 

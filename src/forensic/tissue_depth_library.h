@@ -11,7 +11,7 @@
 namespace likeness::forensic {
 
 class TissueDepthLibrary {
-public:
+  public:
     // Loads every *.csv in `directory` (sorted by name), e.g. "<assets>/tissue-depth".
     static TissueDepthLibrary loadDirectory(const std::string& directory);
 
@@ -29,7 +29,7 @@ public:
     // listing the nearest valid ids by edit distance.
     const TissueDepthTable& resolve(std::string_view id) const;
 
-private:
+  private:
     std::vector<TissueDepthTable> tables_;
 };
 

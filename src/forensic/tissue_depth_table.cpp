@@ -14,8 +14,8 @@ namespace {
 
 // Column order of the files in assets/tissue-depth/: the reference transcription's columns, then ours.
 constexpr std::array<const char*, 18> kColumns = {
-    "source", "population", "sex", "build", "age_group", "landmark_no", "landmark_name", "mean_mm", "sd_mm",
-    "min_mm", "max_mm", "n", "set", "population_id", "group", "landmark", "missing_reason", "note"};
+    "source", "population", "sex", "build", "age_group",     "landmark_no", "landmark_name", "mean_mm",        "sd_mm",
+    "min_mm", "max_mm",     "n",   "set",   "population_id", "group",       "landmark",      "missing_reason", "note"};
 constexpr std::array<const char*, 6> kRequired = {"set", "population_id", "sex", "group", "landmark", "mean_mm"};
 
 // Splits one CSV record (RFC 4180 quoting; no line breaks inside quotes).
@@ -70,7 +70,9 @@ void requireKey(const std::string& value, const char* column, const std::string&
     const bool ok = !value.empty() && std::all_of(value.begin(), value.end(), [](char c) {
         return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '_' || c == '.';
     });
-    if (!ok) throw Error(where + ": " + column + " '" + value + "' must be lower-case letters, digits, '-', '+', '_' or '.'");
+    if (!ok)
+        throw Error(where + ": " + column + " '" + value +
+                    "' must be lower-case letters, digits, '-', '+', '_' or '.'");
 }
 
 }  // namespace
@@ -99,7 +101,8 @@ std::optional<int> TissueDepthTable::n() const {
 }
 
 std::size_t TissueDepthTable::depthCount() const {
-    return static_cast<std::size_t>(std::count_if(cells_.begin(), cells_.end(), [](const DepthCell& c) { return c.meanMm.has_value(); }));
+    return static_cast<std::size_t>(
+        std::count_if(cells_.begin(), cells_.end(), [](const DepthCell& c) { return c.meanMm.has_value(); }));
 }
 
 std::vector<TissueDepthTable> readTissueDepthCsv(const std::string& path) {
@@ -113,14 +116,16 @@ std::vector<TissueDepthTable> readTissueDepthCsv(const std::string& path) {
         lines.push_back(std::move(line));
         start = end + 1;
     }
-    if (lines.empty() || lines.front().empty()) throwFileError(path, "line 1: expected a header row, the file is empty");
+    if (lines.empty() || lines.front().empty())
+        throwFileError(path, "line 1: expected a header row, the file is empty");
 
     // Header: every column known, none twice, the required ones present.
     const std::vector<std::string> header = splitCsv(lines.front(), path + ": line 1");
     std::map<std::string, std::size_t> column;
     for (std::size_t i = 0; i < header.size(); ++i) {
         const std::string where = path + ": line 1";
-        if (std::find_if(kColumns.begin(), kColumns.end(), [&](const char* k) { return header[i] == k; }) == kColumns.end())
+        if (std::find_if(kColumns.begin(), kColumns.end(), [&](const char* k) { return header[i] == k; }) ==
+            kColumns.end())
             throw Error(where + ": unknown column '" + header[i] + "' (expected the columns of the depth CSV format)");
         if (!column.emplace(header[i], i).second) throw Error(where + ": column '" + header[i] + "' appears twice");
     }
@@ -165,8 +170,10 @@ std::vector<TissueDepthTable> readTissueDepthCsv(const std::string& path) {
             tables.push_back(std::move(t));
         }
         TissueDepthTable& t = tables[it->second];
-        if (t.build_ != build || t.ageGroup_ != get("age_group") || t.population_ != get("population") || t.source_ != get("source"))
-            throw Error(where + ": build, age_group, population and source must be the same on every row of table " + id);
+        if (t.build_ != build || t.ageGroup_ != get("age_group") || t.population_ != get("population") ||
+            t.source_ != get("source"))
+            throw Error(where + ": build, age_group, population and source must be the same on every row of table " +
+                        id);
 
         DepthCell c;
         c.landmark = get("landmark");

@@ -12,31 +12,31 @@ namespace likeness::forensic {
 
 // One landmark row of a table. Empty cells are std::nullopt.
 struct DepthCell {
-    std::string landmark;            // stable row key, e.g. "supraorbital"
-    std::optional<int> number;       // landmark_no as printed
-    std::string printedName;         // landmark_name as the source prints it
-    std::optional<double> meanMm;    // the depth a dowel takes
-    std::optional<double> sdMm;      // standard deviation (Manhein only)
-    std::optional<double> minMm;     // range, where printed
-    std::optional<double> maxMm;     //
-    std::optional<int> n;            // sample size for this cell (footnotes can lower it below the table's N)
-    std::string missingReason;       // why an empty value is empty (per field, '|'-separated)
-    std::string note;                // repairs, doubts and failed checks on values that are present
+    std::string landmark;          // stable row key, e.g. "supraorbital"
+    std::optional<int> number;     // landmark_no as printed
+    std::string printedName;       // landmark_name as the source prints it
+    std::optional<double> meanMm;  // the depth a dowel takes
+    std::optional<double> sdMm;    // standard deviation (Manhein only)
+    std::optional<double> minMm;   // range, where printed
+    std::optional<double> maxMm;   //
+    std::optional<int> n;          // sample size for this cell (footnotes can lower it below the table's N)
+    std::string missingReason;     // why an empty value is empty (per field, '|'-separated)
+    std::string note;              // repairs, doubts and failed checks on values that are present
 };
 
 // A table, identified by "<set>:<population_id>:<sex>:<group>", e.g. "rhine:american-caucasian:male:obese".
 class TissueDepthTable {
-public:
+  public:
     const std::string& id() const { return id_; }
-    const std::string& set() const { return set_; }                  // rhine, manhein, helmer or a user set
+    const std::string& set() const { return set_; }                    // rhine, manhein, helmer or a user set
     const std::string& populationId() const { return populationId_; }  // e.g. "american-black"
-    const std::string& sex() const { return sex_; }                  // female or male
-    const std::string& group() const { return group_; }              // build (Rhine) or age group
-    const std::string& build() const { return build_; }              // emaciated|normal|obese, or empty
-    const std::string& ageGroup() const { return ageGroup_; }        // as transcribed ("adult", "19-34", "unlabelled_2")
-    const std::string& population() const { return population_; }    // as printed, e.g. "American Black"
-    const std::string& source() const { return source_; }            // citation, e.g. "Manhein et al. 2000; thesis Table C1"
-    const std::string& file() const { return file_; }                // the CSV it came from
+    const std::string& sex() const { return sex_; }                    // female or male
+    const std::string& group() const { return group_; }                // build (Rhine) or age group
+    const std::string& build() const { return build_; }                // emaciated|normal|obese, or empty
+    const std::string& ageGroup() const { return ageGroup_; }      // as transcribed ("adult", "19-34", "unlabelled_2")
+    const std::string& population() const { return population_; }  // as printed, e.g. "American Black"
+    const std::string& source() const { return source_; }  // citation, e.g. "Manhein et al. 2000; thesis Table C1"
+    const std::string& file() const { return file_; }      // the CSV it came from
 
     // The id under the transcribed age label when `group` was inferred from it (Helmer groups 2–5:
     // "helmer:white-european:male:unlabelled_2"), else empty.
@@ -53,7 +53,7 @@ public:
     // Rows with a mean depth.
     std::size_t depthCount() const;
 
-private:
+  private:
     friend std::vector<TissueDepthTable> readTissueDepthCsv(const std::string& path);
     std::string id_, set_, populationId_, sex_, group_, build_, ageGroup_, population_, source_, file_;
     std::vector<DepthCell> cells_;

@@ -9,7 +9,9 @@ using namespace likeness::forensic;
 
 namespace {
 
-TissueDepthLibrary builtIn() { return TissueDepthLibrary::loadDirectory(test::assets() + "/tissue-depth"); }
+TissueDepthLibrary builtIn() {
+    return TissueDepthLibrary::loadDirectory(test::assets() + "/tissue-depth");
+}
 
 std::vector<std::string> names(const LandmarkCatalogue& c) {
     std::vector<std::string> out;
@@ -40,7 +42,8 @@ TEST_CASE("all 32 Rhine dowels get depths from every Rhine table, left and right
             CHECK(r.depths[i].tableId == t.id());
         }
     }
-    const DepthLookup r = lookupDepths(library, "rhine:american-black:male:obese", {"gonion-l", "gonion-r", "gonion"}, options);
+    const DepthLookup r =
+        lookupDepths(library, "rhine:american-black:male:obese", {"gonion-l", "gonion-r", "gonion"}, options);
     CHECK(r.depths[0].depthMm == 24.0);
     CHECK(r.depths[1].depthMm == 24.0);
     CHECK(r.depths[2].depthMm == 24.0);
@@ -66,7 +69,8 @@ TEST_CASE("a missing cell is an error naming every missing landmark", "[forensic
     }
     CHECK_THROWS_WITH(lookupDepths(library, "rhine:american-black:male:normal", {"nasion", "tragion"}),
                       Catch::Contains("no depth for 1 of 2 landmarks: tragion (not a landmark of this table)"));
-    CHECK_THROWS_WITH(lookupDepths(library, "rhine:no-such:male:normal", {"nasion"}), Catch::Contains("unknown table id"));
+    CHECK_THROWS_WITH(lookupDepths(library, "rhine:no-such:male:normal", {"nasion"}),
+                      Catch::Contains("unknown table id"));
 }
 
 TEST_CASE("nearest-age-group fills from the nearest age group of the same population and sex", "[forensic][lookup]") {
@@ -74,7 +78,8 @@ TEST_CASE("nearest-age-group fills from the nearest age group of the same popula
     DepthLookupOptions options;
     options.fill = FillPolicy::NearestAgeGroup;
     // 35-45 (mid-age 40) is nearer to 45-55 (50) than 19-34 (26.5) is.
-    const DepthLookup r = lookupDepths(library, "manhein:black:female:45-55", {"glabella", "nasion", "root-of-zygoma"}, options);
+    const DepthLookup r =
+        lookupDepths(library, "manhein:black:female:45-55", {"glabella", "nasion", "root-of-zygoma"}, options);
     REQUIRE(r.depths.size() == 3);
     CHECK(r.depths[0].depthMm == 4.8);
     CHECK(r.depths[0].tableId == "manhein:black:female:45-55");
@@ -105,7 +110,8 @@ TEST_CASE("nearest-age-group fills from the nearest age group of the same popula
     const DepthLookup o = lookupDepths(library, "helmer:white-european:female:50-59", {"opisthocranion"}, options);
     CHECK(o.fills.at(0).fromTableId == "helmer:white-european:female:20-29");
     CHECK(o.depths.at(0).depthMm == 4.5);
-    const auto order = fillCandidates(library, library.resolve("helmer:white-european:female:50-59"), FillPolicy::NearestAgeGroup);
+    const auto order =
+        fillCandidates(library, library.resolve("helmer:white-european:female:50-59"), FillPolicy::NearestAgeGroup);
     REQUIRE(order.size() == 4);
     CHECK(order[0]->group() == "40-49");
     CHECK(order[1]->group() == "60+");
@@ -136,7 +142,8 @@ TEST_CASE("nearest-build fills from the nearest build of the same source, popula
     CHECK(r.fills[0].depthMm == 8);
     CHECK(r.fills[1].fromTableId == "lab:local:male:emaciated");  // obese lacks it too; never the other sex
     CHECK(r.fills[1].depthMm == 9);
-    const auto fromEmaciated = fillCandidates(library, library.resolve("lab:local:male:emaciated"), FillPolicy::NearestBuild);
+    const auto fromEmaciated =
+        fillCandidates(library, library.resolve("lab:local:male:emaciated"), FillPolicy::NearestBuild);
     REQUIRE(fromEmaciated.size() == 2);
     CHECK(fromEmaciated[0]->build() == "normal");
     CHECK(fromEmaciated[1]->build() == "obese");
@@ -146,8 +153,10 @@ TEST_CASE("nearest-build fills from the nearest build of the same source, popula
     // Manhein has a single build: nothing to fill from.
     const TissueDepthLibrary builtin = builtIn();
     CHECK(fillCandidates(builtin, builtin.resolve("manhein:white:female:46-55"), FillPolicy::NearestBuild).empty());
-    CHECK(fillCandidates(builtin, builtin.resolve("rhine:american-black:female:normal"), FillPolicy::NearestBuild).size() == 2);
-    CHECK(fillCandidates(builtin, builtin.resolve("rhine:american-black:female:normal"), FillPolicy::NearestAgeGroup).empty());
+    CHECK(fillCandidates(builtin, builtin.resolve("rhine:american-black:female:normal"), FillPolicy::NearestBuild)
+              .size() == 2);
+    CHECK(fillCandidates(builtin, builtin.resolve("rhine:american-black:female:normal"), FillPolicy::NearestAgeGroup)
+              .empty());
 }
 
 TEST_CASE("fill policy names", "[forensic][lookup]") {

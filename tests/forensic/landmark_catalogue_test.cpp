@@ -52,10 +52,10 @@ TEST_CASE("the three catalogues load with the seed's point counts", "[forensic][
 
 TEST_CASE("Rhine's dowels carry the issue's names and the appendix numbers", "[forensic][catalogue]") {
     const LandmarkCatalogue c = loadLandmarkCatalogue(test::assets(), "rhine");
-    const std::vector<std::string> midline = {"supraglabella",    "glabella",       "nasion",        "end-of-nasals",
-                                              "mid-philtrum",     "upper-lip-margin", "lower-lip-margin", "chin-lip-fold",
-                                              "mental-eminence",  "beneath-chin"};
-    const std::vector<std::string> bilateral = {"frontal-eminence", "supraorbital", "suborbital", "inferior-malar",
+    const std::vector<std::string> midline = {
+        "supraglabella",    "glabella",         "nasion",        "end-of-nasals",   "mid-philtrum",
+        "upper-lip-margin", "lower-lip-margin", "chin-lip-fold", "mental-eminence", "beneath-chin"};
+    const std::vector<std::string> bilateral = {"frontal-eminence", "supraorbital",   "suborbital",   "inferior-malar",
                                                 "lateral-orbit",    "zygomatic-arch", "supraglenoid", "gonion",
                                                 "supra-m2",         "occlusal-line",  "sub-m2"};
     for (std::size_t i = 0; i < midline.size(); ++i) {
@@ -113,13 +113,16 @@ TEST_CASE("every entry has a placement guide, pairs agree, and its table row exi
 }
 
 TEST_CASE("a bad catalogue gives an error naming the file and the field", "[forensic][catalogue]") {
-    auto load = [](const std::string& name, const std::string& landmarks, const std::string& format = "likeness-landmarks/1") {
+    auto load = [](const std::string& name, const std::string& landmarks,
+                   const std::string& format = "likeness-landmarks/1") {
         const std::string path = test::writeTemp(name, R"({"format": ")" + format +
                                                            R"(", "catalogue": "t", "title": "T", "source": "S",
-                                                           "table_set": "t", "landmarks": [)" + landmarks + "]}");
+                                                           "table_set": "t", "landmarks": [)" +
+                                                           landmarks + "]}");
         return std::make_pair(path, [path] { return LandmarkCatalogue::load(path); });
     };
-    const std::string ok = R"({"name": "gonion-l", "number": 3, "side": "left", "description": "d", "table_landmark": "gonion"})";
+    const std::string ok =
+        R"({"name": "gonion-l", "number": 3, "side": "left", "description": "d", "table_landmark": "gonion"})";
     {
         auto [path, f] = load("ok.json", ok);
         CHECK(f().landmarks().size() == 1);
@@ -129,16 +132,21 @@ TEST_CASE("a bad catalogue gives an error naming the file and the field", "[fore
         CHECK_THROWS_WITH(f(), Catch::Contains(path) && Catch::Contains("expected \"likeness-landmarks/1\""));
     }
     {
-        auto [path, f] = load("nodesc.json", R"({"name": "nasion", "number": 3, "side": "midline", "table_landmark": "nasion"})");
+        auto [path, f] =
+            load("nodesc.json", R"({"name": "nasion", "number": 3, "side": "midline", "table_landmark": "nasion"})");
         CHECK_THROWS_WITH(f(), Catch::Contains(path) && Catch::Contains("landmarks[0] (nasion)") &&
                                    Catch::Contains("missing field 'description'"));
     }
     {
-        auto [path, f] = load("side.json", R"({"name": "nasion", "number": 3, "side": "centre", "description": "d", "table_landmark": "nasion"})");
+        auto [path, f] = load(
+            "side.json",
+            R"({"name": "nasion", "number": 3, "side": "centre", "description": "d", "table_landmark": "nasion"})");
         CHECK_THROWS_WITH(f(), Catch::Contains(path) && Catch::Contains(".side: 'centre'"));
     }
     {
-        auto [path, f] = load("suffix.json", R"({"name": "gonion-l", "number": 3, "side": "right", "description": "d", "table_landmark": "gonion"})");
+        auto [path, f] = load(
+            "suffix.json",
+            R"({"name": "gonion-l", "number": 3, "side": "right", "description": "d", "table_landmark": "gonion"})");
         CHECK_THROWS_WITH(f(), Catch::Contains(path) && Catch::Contains("(gonion-l).side"));
     }
     {
@@ -146,9 +154,13 @@ TEST_CASE("a bad catalogue gives an error naming the file and the field", "[fore
         CHECK_THROWS_WITH(f(), Catch::Contains(path) && Catch::Contains("landmarks[1] (gonion-l).name: duplicate"));
     }
     {
-        auto [path, f] = load("number.json", R"({"name": "nasion", "number": "3", "side": "midline", "description": "d", "table_landmark": "nasion"})");
-        CHECK_THROWS_WITH(f(), Catch::Contains(path) && Catch::Contains("(nasion).number: expected a positive integer"));
+        auto [path, f] = load(
+            "number.json",
+            R"({"name": "nasion", "number": "3", "side": "midline", "description": "d", "table_landmark": "nasion"})");
+        CHECK_THROWS_WITH(f(),
+                          Catch::Contains(path) && Catch::Contains("(nasion).number: expected a positive integer"));
     }
-    CHECK_THROWS_WITH(loadLandmarkCatalogue(test::assets(), "krogman"),
-                      Catch::Contains("unknown landmark catalogue 'krogman'") && Catch::Contains("helmer, manhein, rhine"));
+    CHECK_THROWS_WITH(
+        loadLandmarkCatalogue(test::assets(), "krogman"),
+        Catch::Contains("unknown landmark catalogue 'krogman'") && Catch::Contains("helmer, manhein, rhine"));
 }

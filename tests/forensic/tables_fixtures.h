@@ -9,7 +9,9 @@
 namespace likeness::test {
 
 // The source tree's assets/ (what the CLI finds when LIKENESS_ASSETS is unset).
-inline std::string assets() { return std::string(LIKENESS_SOURCE_DIR) + "/assets"; }
+inline std::string assets() {
+    return std::string(LIKENESS_SOURCE_DIR) + "/assets";
+}
 
 // ../shared/reference/tissue-depths, next to $LIKENESS_SHARED_DATA (set by CTest); empty when absent.
 inline std::string referenceTables() {

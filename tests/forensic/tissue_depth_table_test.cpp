@@ -16,27 +16,46 @@ using namespace likeness::forensic;
 
 namespace {
 
-TissueDepthLibrary builtIn() { return TissueDepthLibrary::loadDirectory(test::assets() + "/tissue-depth"); }
+TissueDepthLibrary builtIn() {
+    return TissueDepthLibrary::loadDirectory(test::assets() + "/tissue-depth");
+}
 
 // Every table id with the N its column header prints (seed 001 Appendices B-D; NOTES.md section 4).
 const std::map<std::string, int> kHeaderN = {
-    {"rhine:american-caucasian:female:emaciated", 3}, {"rhine:american-caucasian:male:emaciated", 3},
-    {"rhine:american-caucasian:female:normal", 19},   {"rhine:american-caucasian:male:normal", 37},
-    {"rhine:american-caucasian:female:obese", 3},     {"rhine:american-caucasian:male:obese", 8},
-    {"rhine:american-black:female:emaciated", 5},     {"rhine:american-black:male:emaciated", 4},
-    {"rhine:american-black:female:normal", 10},       {"rhine:american-black:male:normal", 27},
-    {"rhine:american-black:female:obese", 2},         {"rhine:american-black:male:obese", 1},
-    {"manhein:black:female:19-34", 18},               {"manhein:black:male:19-34", 19},
-    {"manhein:black:female:35-45", 21},               {"manhein:black:male:35-45", 3},
-    {"manhein:black:female:45-55", 5},                {"manhein:black:male:45-55", 0},  // column absent from the seed
-    {"manhein:white:female:19-34", 52},               {"manhein:white:male:19-34", 28},
-    {"manhein:white:female:35-45", 15},               {"manhein:white:male:35-45", 10},
-    {"manhein:white:female:46-55", 6},                {"manhein:white:male:46-55", 5},
-    {"helmer:white-european:female:20-29", 12},       {"helmer:white-european:male:20-29", 13},
-    {"helmer:white-european:female:30-39", 13},       {"helmer:white-european:male:30-39", 14},
-    {"helmer:white-european:female:40-49", 11},       {"helmer:white-european:male:40-49", 13},
-    {"helmer:white-european:female:50-59", 15},       {"helmer:white-european:male:50-59", 11},
-    {"helmer:white-european:female:60+", 11},         {"helmer:white-european:male:60+", 10},
+    {"rhine:american-caucasian:female:emaciated", 3},
+    {"rhine:american-caucasian:male:emaciated", 3},
+    {"rhine:american-caucasian:female:normal", 19},
+    {"rhine:american-caucasian:male:normal", 37},
+    {"rhine:american-caucasian:female:obese", 3},
+    {"rhine:american-caucasian:male:obese", 8},
+    {"rhine:american-black:female:emaciated", 5},
+    {"rhine:american-black:male:emaciated", 4},
+    {"rhine:american-black:female:normal", 10},
+    {"rhine:american-black:male:normal", 27},
+    {"rhine:american-black:female:obese", 2},
+    {"rhine:american-black:male:obese", 1},
+    {"manhein:black:female:19-34", 18},
+    {"manhein:black:male:19-34", 19},
+    {"manhein:black:female:35-45", 21},
+    {"manhein:black:male:35-45", 3},
+    {"manhein:black:female:45-55", 5},
+    {"manhein:black:male:45-55", 0},  // column absent from the seed
+    {"manhein:white:female:19-34", 52},
+    {"manhein:white:male:19-34", 28},
+    {"manhein:white:female:35-45", 15},
+    {"manhein:white:male:35-45", 10},
+    {"manhein:white:female:46-55", 6},
+    {"manhein:white:male:46-55", 5},
+    {"helmer:white-european:female:20-29", 12},
+    {"helmer:white-european:male:20-29", 13},
+    {"helmer:white-european:female:30-39", 13},
+    {"helmer:white-european:male:30-39", 14},
+    {"helmer:white-european:female:40-49", 11},
+    {"helmer:white-european:male:40-49", 13},
+    {"helmer:white-european:female:50-59", 15},
+    {"helmer:white-european:male:50-59", 11},
+    {"helmer:white-european:female:60+", 11},
+    {"helmer:white-european:male:60+", 10},
 };
 
 // A plain CSV split for the reference files (quotes only around fields holding commas).
@@ -75,9 +94,12 @@ TEST_CASE("every table id resolves, with the N of its column header", "[forensic
         CHECK(!t.source().empty());
     }
     // Helmer's groups 2-5 are also found under their transcribed labels.
-    CHECK(&library.resolve("helmer:white-european:male:unlabelled_2") == &library.resolve("helmer:white-european:male:30-39"));
-    CHECK(&library.resolve("helmer:white-european:female:unlabelled_5") == &library.resolve("helmer:white-european:female:60+"));
-    CHECK(library.resolve("helmer:white-european:female:60+").transcribedId() == "helmer:white-european:female:unlabelled_5");
+    CHECK(&library.resolve("helmer:white-european:male:unlabelled_2") ==
+          &library.resolve("helmer:white-european:male:30-39"));
+    CHECK(&library.resolve("helmer:white-european:female:unlabelled_5") ==
+          &library.resolve("helmer:white-european:female:60+"));
+    CHECK(library.resolve("helmer:white-european:female:60+").transcribedId() ==
+          "helmer:white-european:female:unlabelled_5");
     CHECK(library.resolve("helmer:white-european:female:20-29").transcribedId().empty());
 }
 
@@ -144,8 +166,10 @@ TEST_CASE("the asset tables hold exactly the values of the reference transcripti
     }
     const TissueDepthLibrary library = builtIn();
     const std::map<std::string, std::string> files = {
-        {"B1_rhine_american_caucasian.csv", "rhine:american-caucasian"}, {"B2_rhine_american_black.csv", "rhine:american-black"},
-        {"C1_manhein2000_black_normal_weight.csv", "manhein:black"},     {"C2_manhein2000_white_normal_weight.csv", "manhein:white"},
+        {"B1_rhine_american_caucasian.csv", "rhine:american-caucasian"},
+        {"B2_rhine_american_black.csv", "rhine:american-black"},
+        {"C1_manhein2000_black_normal_weight.csv", "manhein:black"},
+        {"C2_manhein2000_white_normal_weight.csv", "manhein:white"},
         {"D1_helmer1984_white_european_groups1-3.csv", "helmer:white-european"},
         {"D2_helmer1984_white_european_groups4-5.csv", "helmer:white-european"}};
     std::size_t rows = 0;
@@ -191,7 +215,8 @@ TEST_CASE("an unknown id is an error that lists the closest ids", "[forensic][ta
     CHECK_THROWS_WITH(library.resolve("rhine:american-caucasian:male:obeese"),
                       Catch::Contains("unknown table id 'rhine:american-caucasian:male:obeese'") &&
                           Catch::Contains("closest: rhine:american-caucasian:male:obese"));
-    CHECK_THROWS_WITH(library.resolve("helmer:white-european:male:30-40"), Catch::Contains("helmer:white-european:male:30-39"));
+    CHECK_THROWS_WITH(library.resolve("helmer:white-european:male:30-40"),
+                      Catch::Contains("helmer:white-european:male:30-39"));
 }
 
 TEST_CASE("a user CSV in the same columns loads next to the built-in tables", "[forensic][tables]") {
@@ -210,7 +235,8 @@ TEST_CASE("a user CSV in the same columns loads next to the built-in tables", "[
     CHECK_FALSE(t.depth("gonion").has_value());
     CHECK(t.cell("gonion")->missingReason == "probe slipped");
     CHECK(library.resolve("lab:local:male:normal").depth("nasion") == 6.9);
-    CHECK_THROWS_WITH(library.addFile(path), Catch::Contains("table id 'lab:local:female:normal' is already loaded from " + path));
+    CHECK_THROWS_WITH(library.addFile(path),
+                      Catch::Contains("table id 'lab:local:female:normal' is already loaded from " + path));
 }
 
 TEST_CASE("a corrupt CSV gives an error naming the file and the line", "[forensic][tables]") {
@@ -220,13 +246,15 @@ TEST_CASE("a corrupt CSV gives an error naming the file and the line", "[forensi
         INFO(name);
         CHECK_THROWS_WITH(readTissueDepthCsv(path), Catch::Contains(path) && Catch::Contains(what));
     };
-    fails("columns.csv", head + "lab,local,male,normal,nasion,6.9\nlab,local,male,normal,gonion\n", "line 3: 5 fields, expected 6");
+    fails("columns.csv", head + "lab,local,male,normal,nasion,6.9\nlab,local,male,normal,gonion\n",
+          "line 3: 5 fields, expected 6");
     fails("number.csv", head + "lab,local,male,normal,nasion,abc\n", "line 2: mean_mm 'abc' is not a number");
     fails("partial.csv", head + "lab,local,male,normal,nasion,6.9mm\n", "line 2: mean_mm '6.9mm' is not a number");
     fails("negative.csv", head + "lab,local,male,normal,nasion,-1\n", "line 2: mean_mm -1 is negative");
     fails("unknown.csv", "set,population_id,sex,group,landmark,mean_mm,depth\nlab,local,male,normal,nasion,6.9,1\n",
           "line 1: unknown column 'depth'");
-    fails("required.csv", "set,population_id,sex,landmark,mean_mm\nlab,local,male,nasion,6.9\n", "line 1: missing column 'group'");
+    fails("required.csv", "set,population_id,sex,landmark,mean_mm\nlab,local,male,nasion,6.9\n",
+          "line 1: missing column 'group'");
     fails("twice.csv", "set,population_id,sex,group,landmark,mean_mm,sex\n", "line 1: column 'sex' appears twice");
     fails("empty.csv", "", "line 1: expected a header row");
     fails("norows.csv", head, "no table rows");
@@ -238,7 +266,9 @@ TEST_CASE("a corrupt CSV gives an error naming the file and the line", "[forensi
     fails("quote.csv", head + "lab,local,male,normal,\"nasion,6.9\n", "line 2: unterminated quoted field");
     fails("n.csv", "set,population_id,sex,group,landmark,mean_mm,n\nlab,local,male,normal,nasion,6.9,2.5\n",
           "line 2: n '2.5' is not a positive integer");
-    fails("disagree.csv", "set,population_id,sex,group,landmark,mean_mm,source\nlab,local,male,normal,nasion,6.9,A\nlab,local,male,normal,gonion,9,B\n",
+    fails("disagree.csv",
+          "set,population_id,sex,group,landmark,mean_mm,source\nlab,local,male,normal,nasion,6.9,A\nlab,local,male,"
+          "normal,gonion,9,B\n",
           "line 3: build, age_group, population and source must be the same");
     CHECK_THROWS_WITH(readTissueDepthCsv("/nonexistent/t.csv"), Catch::Contains("/nonexistent/t.csv"));
 }
