@@ -15,3 +15,11 @@ if(LIKENESS_CLI)
   add_test(NAME likeness_cli_segment_missing_file COMMAND likeness segment --ct /nonexistent/ct.nhdr --bone 300 --skull x.ply)
   set_tests_properties(likeness_cli_segment_missing_file PROPERTIES WILL_FAIL TRUE LABELS cli)
 endif()
+if(LIKENESS_CLI)
+  # Tissue-depth tables and landmark catalogues from the source tree's assets/.
+  add_test(NAME likeness_cli_tables COMMAND ${CMAKE_COMMAND} -DLIKENESS=$<TARGET_FILE:likeness>
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_tables.cmake)
+  set_tests_properties(likeness_cli_tables PROPERTIES LABELS cli)
+  add_test(NAME likeness_cli_tables_unknown_id COMMAND likeness tables --id unknown)
+  set_tests_properties(likeness_cli_tables_unknown_id PROPERTIES WILL_FAIL TRUE LABELS cli)
+endif()
