@@ -4,5 +4,7 @@ add_executable(likeness
   segment_command.cpp
   snapshot_command.cpp
   snapshot_render.cpp
+  tables_command.cpp
 )
-target_link_libraries(likeness PRIVATE likeness::fitting likeness::spline likeness::volume likeness::raycast likeness::mesh likeness::core CLI11::CLI11 PkgConfig::stb TBB::tbb)
+target_link_libraries(likeness PRIVATE likeness::forensic likeness::fitting likeness::spline likeness::volume likeness::raycast
+                                       likeness::mesh likeness::core CLI11::CLI11 PkgConfig::stb TBB::tbb)

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
     likeness::cli::addDemoCommand(app, run);
     likeness::cli::addSegmentCommand(app, run);
     likeness::cli::addSnapshotCommand(app, run);
+    likeness::cli::addTablesCommand(app, run);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -1,13 +1,20 @@
 add_library(likeness_forensic
+  assets_directory.cpp
+  depth_lookup.cpp
   dowel_association.cpp
   dowel_file.cpp
   dowel_placement.cpp
   extra_dowels.cpp
   head_alignment.cpp
+  landmark_catalogue.cpp
   landmark_network.cpp
   reconstructor.cpp
   similarity_fit.cpp
   skull_model.cpp
+  tissue_depth_library.cpp
+  tissue_depth_table.cpp
 )
 add_library(likeness::forensic ALIAS likeness_forensic)
 target_link_libraries(likeness_forensic PUBLIC likeness::fitting likeness::raycast likeness::mesh PRIVATE TBB::tbb)
+# The source tree's assets/, found at run time when LIKENESS_ASSETS is not set (assets_directory.h).
+target_compile_definitions(likeness_forensic PRIVATE LIKENESS_SOURCE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
