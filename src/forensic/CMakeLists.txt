@@ -3,6 +3,7 @@ add_library(likeness_forensic
   depth_lookup.cpp
   dowel_association.cpp
   dowel_file.cpp
+  dowel_mesh.cpp
   dowel_placement.cpp
   extra_dowels.cpp
   head_alignment.cpp
