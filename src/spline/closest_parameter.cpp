@@ -88,7 +88,13 @@ ClosestParameterFinder::ClosestParameterFinder(const TensorSurface& surface, con
 
 ClosestParameterResult ClosestParameterFinder::polish(const Vec3& p, const Vec2& start) const {
     const SurfaceDomain& d = surface_.domain();
+    // Back into the domain; a step over a closed crown's pole continues on the far side (u + 1/2),
+    // as the crown's control rows mirror across it.
     auto normalise = [&](Vec2 uv) {
+        if (d.closedCrown && uv.y() > 1.0) {
+            uv.y() = std::max(2.0 - uv.y(), 0.0);
+            uv.x() += 0.5;
+        }
         if (d.periodicU)
             uv.x() -= std::floor(uv.x());
         else
@@ -118,7 +124,8 @@ ClosestParameterResult ClosestParameterFinder::polish(const Vec3& p, const Vec2&
             const Vec2 next = normalise(uv + step);
             Vec2 moved = next - uv;
             if (d.periodicU) moved.x() -= std::round(moved.x());
-            if (moved.cwiseAbs().maxCoeff() < options_.tolerance) {
+            // Converged when the step, or what is left of it at the domain's open edge, is below tolerance.
+            if (std::min(step.cwiseAbs().maxCoeff(), moved.cwiseAbs().maxCoeff()) < options_.tolerance) {
                 converged = true;
                 accepted = true;
                 break;

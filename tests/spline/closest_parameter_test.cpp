@@ -88,3 +88,18 @@ TEST_CASE("a warm start polishes to the same foot point and the one-shot call ag
     CHECK(wrapped.uv.x() >= 0.0);
     CHECK(wrapped.uv.x() < 1.0);
 }
+
+TEST_CASE("points around the crown project across the pole from a start at the pole", "[spline][closest]") {
+    const HierarchicalSurface head = makeGenericHead();
+    const ClosestParameterFinder finder(head);
+    for (double u : {0.1, 0.3, 0.55, 0.8})
+        for (double v : {0.97, 0.99}) {
+            const SurfacePoint s = head.evaluate(u, v);
+            const Vec3 p = s.position + 1.0 * s.normal;
+            // Started at the pole on the far side: the descent must cross the pole to reach (u, v).
+            const ClosestParameterResult r = finder.polish(p, Vec2(u + 0.5 - std::floor(u + 0.5), 1.0));
+            INFO("u " << u << " v " << v);
+            CHECK(r.distance == Approx(1.0).margin(1e-7));
+            CHECK(parameterGap(r.uv, Vec2(u, v)) < 1e-6);
+        }
+}

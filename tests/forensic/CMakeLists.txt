@@ -1,0 +1,10 @@
+likeness_add_test_suite(likeness_forensic_tests
+  SOURCES head_mesh_fit_test.cpp template_head_test.cpp cgal_template_test.cpp
+  LIBS likeness::forensic
+  LABELS forensic)
+target_compile_definitions(likeness_forensic_tests PRIVATE LIKENESS_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+# The CGAL sample head (Debian libcgal-demo: data/meshes/head.off) for the default-template test.
+set(LIKENESS_CGAL_HEAD "" CACHE FILEPATH "CGAL's data/meshes/head.off, for the default template test")
+if(LIKENESS_CGAL_HEAD)
+  set_property(TEST likeness_forensic_tests APPEND PROPERTY ENVIRONMENT "LIKENESS_CGAL_HEAD=${LIKENESS_CGAL_HEAD}")
+endif()
