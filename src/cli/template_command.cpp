@@ -1,0 +1,84 @@
+// `likeness template build`: fits the template head to a head mesh and stores the default (u,v) of
+// every catalogue landmark from the skin landmarks placed on that mesh.
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "cli/commands.h"
+#include "core/stopwatch.h"
+#include "forensic/template_head.h"
+#include "mesh/mesh_reader.h"
+#include "mesh/mesh_writer.h"
+#include "spline/tessellate.h"
+
+namespace likeness::cli {
+namespace {
+
+struct TemplateBuildArgs {
+    std::string mesh;
+    std::string landmarks;
+    std::string out;
+    double scale = 0.0;  // 0: the landmark file's transform scale
+    std::string surfaceMesh;
+    int faceLevels = forensic::HeadMeshFitOptions{}.faceLevels;
+    int reparameterisations = forensic::HeadMeshFitOptions{}.reparameterisations;
+};
+
+int runTemplateBuild(const TemplateBuildArgs& a) {
+    Stopwatch total;
+    const mesh::TriangleMesh m = mesh::readMesh(a.mesh);
+    forensic::SkinLandmarks landmarks = forensic::readSkinLandmarks(a.landmarks);
+    if (a.scale > 0.0) {
+        // Keep the frame's origin where the file puts it: scale the translation with the mesh.
+        landmarks.transform.translation *= a.scale / landmarks.transform.scale;
+        landmarks.transform.scale = a.scale;
+    }
+    forensic::TemplateBuildOptions options;
+    options.sourceMesh = std::filesystem::path(a.mesh).filename().string();
+    options.fit.faceLevels = a.faceLevels;
+    options.fit.reparameterisations = a.reparameterisations;
+    const forensic::TemplateBuild build = forensic::buildTemplate(m, landmarks, options);
+    const forensic::TemplateHead& t = build.head;
+    forensic::writeTemplate(a.out, t);
+
+    std::printf("mesh: %s, %zu triangles; scale %.4g mm per unit\n", a.mesh.c_str(), m.faceCount(), t.transform.scale);
+    std::printf("template: %d levels, %dx%d cells at level 0\n", t.surface.levelCount(), t.surface.domain(0).cellsU,
+                t.surface.domain(0).cellsV);
+    std::fputs(forensic::formatHeadFitReport(build.report).c_str(), stdout);
+    double worst = 0.0;
+    std::string worstName;
+    for (const forensic::TemplateLandmark& l : t.landmarks)
+        if (l.distance > worst) {
+            worst = l.distance;
+            worstName = l.name;
+        }
+    std::printf("landmarks: %zu, largest |S(uv) - skin| %.3f mm (%s)\n", t.landmarks.size(), worst, worstName.c_str());
+    if (!a.surfaceMesh.empty()) {
+        mesh::writeMesh(a.surfaceMesh, spline::tessellate(t.surface, {256, 256, true}));
+        std::printf("wrote %s\n", a.surfaceMesh.c_str());
+    }
+    std::printf("wrote %s (total %.2f s)\n", a.out.c_str(), total.elapsedMs() / 1000.0);
+    return 0;
+}
+
+}  // namespace
+
+void addTemplateCommand(CLI::App& app, Runner& run) {
+    CLI::App* group = app.add_subcommand("template", "Template heads");
+    group->require_subcommand(1);
+    auto a = std::make_shared<TemplateBuildArgs>();
+    CLI::App* cmd = group->add_subcommand("build", "Fit the template head to a head mesh (likeness-template/1 JSON)");
+    cmd->add_option("--mesh", a->mesh, "Head mesh (.obj .stl .ply .off .gltf .glb)")->required();
+    cmd->add_option("--landmarks", a->landmarks, "Skin landmarks on that mesh, with its transform (likeness-skin-landmarks/1)")
+        ->required();
+    cmd->add_option("--out", a->out, "Output template (.json)")->required();
+    cmd->add_option("--scale", a->scale, "Mesh units -> mm, replacing the landmark file's scale")->check(CLI::PositiveNumber);
+    cmd->add_option("--surface-mesh", a->surfaceMesh, "Also write the fitted surface, tessellated (.ply .obj ...)");
+    cmd->add_option("--face-levels", a->faceLevels, "Levels refined over the face beyond level 1")
+        ->capture_default_str()->check(CLI::Range(0, 3));
+    cmd->add_option("--reparameterisations", a->reparameterisations, "Closest-point re-parameterisations")
+        ->capture_default_str()->check(CLI::Range(0, 20));
+    cmd->callback([a, &run] { run = [a] { return runTemplateBuild(*a); }; });
+}
+
+}  // namespace likeness::cli
