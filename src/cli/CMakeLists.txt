@@ -2,6 +2,8 @@ add_executable(likeness
   main.cpp
   demo_command.cpp
   segment_command.cpp
+  snapshot_command.cpp
+  snapshot_render.cpp
   template_command.cpp
 )
-target_link_libraries(likeness PRIVATE likeness::forensic likeness::fitting likeness::spline likeness::volume likeness::mesh likeness::core CLI11::CLI11)
+target_link_libraries(likeness PRIVATE likeness::forensic likeness::fitting likeness::spline likeness::volume likeness::raycast likeness::mesh likeness::core CLI11::CLI11 PkgConfig::stb TBB::tbb)
