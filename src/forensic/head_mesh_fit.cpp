@@ -91,7 +91,16 @@ void fitLevel(spline::HierarchicalSurface& s, int level, const std::vector<Vec2>
     N += I * (o.damping * meanDiag + 1e-300);
     Eigen::MatrixXd R(rows, 3);
     for (int i = 0; i < rows; ++i) R.row(i) = residual[i].transpose();
-    const Eigen::MatrixXd rhs = (A.transpose() * R) * (1.0 / rows);
+    Eigen::MatrixXd rhs = (A.transpose() * R) * (1.0 / rows);
+    if (level > 0) {
+        // Finer levels: the membrane acts on the level's whole contribution (current + d), so where no
+        // data reach (below the neck opening) the detail fades smoothly instead of drifting.
+        const spline::TensorSurface contribution = s.levelContribution(level);
+        const auto points = s.activeControlPoints(level);
+        Eigen::MatrixXd current(n, 3);
+        for (int k = 0; k < n; ++k) current.row(k) = contribution.controlPoint(points[k][0], points[k][1]).transpose();
+        rhs -= (G.transpose() * (G * current)) * (o.smoothness / quadrature);
+    }
     Eigen::SimplicialLDLT<Sparse> ldlt(N);
     if (ldlt.info() != Eigen::Success) throw Error("head fit: the level " + std::to_string(level) + " system is singular");
     const Eigen::MatrixXd x = ldlt.solve(rhs);

@@ -11,10 +11,11 @@
 //
 // Each level's fit minimises, over world displacements d of that level's unknowns,
 //   (1/N) sum_i |S(u_i,v_i) + sum_k w_ik d_k - p_i|^2
-//     + smoothness * (1/Q) sum_q (|h_u dS_u(q)|^2 + |h_v dS_v(q)|^2) + damping * mean diag * |d|^2,
-// a data term, a membrane on the displacement field dS (its partials per knot cell, h = cell size,
-// at Q quadrature points, two per cell and direction) and a tiny Tikhonov term; one sparse LDLT solve
-// per level. Levels: 0, then `uniformLevels` everywhere, then `faceLevels` more over the face. Then the samples are
+//     + smoothness * (1/Q) sum_q (|h_u D_u(q)|^2 + |h_v D_v(q)|^2) + damping * mean diag * |d|^2,
+// a data term, a membrane on a displacement field D (its partials per knot cell, h = cell size, at
+// Q = 4 quadrature points per cell) and a tiny Tikhonov term; one sparse LDLT solve per level. D is
+// the increment d itself at level 0 and the level's whole contribution (its current world offsets
+// plus d) at finer levels, so detail fades smoothly where no data reach. Levels: 0, then `uniformLevels` everywhere, then `faceLevels` more over the face. Then the samples are
 // re-parameterised by their closest point on the fitted surface (Newton, warm start) and every level
 // refitted, `reparameterisations` times, so that the fit minimises true point-to-surface distances.
 

@@ -23,13 +23,13 @@ HeadMeshFitOptions quickOptions() {
 
 TEST_CASE("a fine tessellation of a known head is recovered by the fit", "[forensic][fit]") {
     const spline::HierarchicalSurface truth = likeness::testing::analyticHead();
-    const mesh::TriangleMesh m = spline::tessellate(truth, {512, 512, false});
+    const mesh::TriangleMesh m = spline::tessellate(truth, {256, 256, false});
     const HeadMeshFit fit = fitHeadToMesh(m, quickOptions());
     const HeadFitReport& r = fit.report;
     INFO(formatHeadFitReport(r));
     CHECK(r.fitSamples > r.rays / 2);
     CHECK(fit.surface.levelCount() == 4);
-    // The tessellation is within ~0.01 mm of the truth (chords of 512 x 512); the fit recovers it.
+    // The tessellation is within ~0.01 mm of the truth (chords of 256 x 256); the fit recovers it.
     CHECK(r.meshToSurface.rms < 0.03);
     CHECK(r.meshToSurfaceFace.rms < 0.03);
     CHECK(r.surfaceToMesh.rms < 0.03);
@@ -56,20 +56,24 @@ TEST_CASE("a fine tessellation of a known head is recovered by the fit", "[foren
 
 TEST_CASE("refinement covers the face only, and the coarse fit is worse than the refined one", "[forensic][fit]") {
     const spline::HierarchicalSurface truth = likeness::testing::analyticHead();
-    const mesh::TriangleMesh m = spline::tessellate(truth, {384, 384, false});
+    const mesh::TriangleMesh m = spline::tessellate(truth, {256, 256, false});
     HeadMeshFitOptions coarse = quickOptions();
+    coarse.uniformLevels = 1;
     coarse.faceLevels = 0;
     coarse.reparameterisations = 1;
     const HeadMeshFit a = fitHeadToMesh(m, coarse);
     const HeadMeshFit b = fitHeadToMesh(m, quickOptions());
     CHECK(a.surface.levelCount() == 2);
     CHECK(b.surface.levelCount() == 4);
-    // Level 2 is refined over part of the domain only, around the front (u = 0.5).
-    const auto cells = b.surface.refinedCells(2);
+    // Levels 1 and 2 cover everything; level 3 only part of the domain, around the front (u = 0.5).
     const spline::SurfaceDomain& d1 = b.surface.domain(1);
-    CHECK(cells.size() < static_cast<std::size_t>(d1.cellsU * d1.cellsV) / 2);
+    const spline::SurfaceDomain& d2 = b.surface.domain(2);
+    CHECK(b.surface.refinedCells(2).size() == static_cast<std::size_t>(d1.cellsU * d1.cellsV));
+    const auto cells = b.surface.refinedCells(3);
+    CHECK(!cells.empty());
+    CHECK(cells.size() < static_cast<std::size_t>(d2.cellsU * d2.cellsV) / 3);
     for (const auto& c : cells) {
-        const double u = (c[0] + 0.5) / d1.cellsU;
+        const double u = (c[0] + 0.5) / d2.cellsU;
         CHECK(u > 0.2);
         CHECK(u < 0.8);
     }

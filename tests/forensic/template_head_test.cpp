@@ -138,7 +138,7 @@ TEST_CASE("building a template projects each skin landmark to its foot point", "
     tr.scale = 17.0;
     tr.rotation = Eigen::AngleAxisd(-0.4, Vec3::UnitY()).toRotationMatrix();
     tr.translation = Vec3(2.0, 5.0, -1.0);
-    mesh::TriangleMesh m = spline::tessellate(truth, {384, 384, false});
+    mesh::TriangleMesh m = spline::tessellate(truth, {256, 256, false});
     auto toSource = [&](const Vec3& x) { return Vec3(tr.rotation.transpose() * ((x - tr.translation) / tr.scale)); };
     for (Vec3& p : m.positions) p = toSource(p);
     SkinLandmarks s;
