@@ -69,15 +69,19 @@ void addTemplateCommand(CLI::App& app, Runner& run) {
     auto a = std::make_shared<TemplateBuildArgs>();
     CLI::App* cmd = group->add_subcommand("build", "Fit the template head to a head mesh (likeness-template/1 JSON)");
     cmd->add_option("--mesh", a->mesh, "Head mesh (.obj .stl .ply .off .gltf .glb)")->required();
-    cmd->add_option("--landmarks", a->landmarks, "Skin landmarks on that mesh, with its transform (likeness-skin-landmarks/1)")
+    cmd->add_option("--landmarks", a->landmarks,
+                    "Skin landmarks on that mesh, with its transform (likeness-skin-landmarks/1)")
         ->required();
     cmd->add_option("--out", a->out, "Output template (.json)")->required();
-    cmd->add_option("--scale", a->scale, "Mesh units -> mm, replacing the landmark file's scale")->check(CLI::PositiveNumber);
+    cmd->add_option("--scale", a->scale, "Mesh units -> mm, replacing the landmark file's scale")
+        ->check(CLI::PositiveNumber);
     cmd->add_option("--surface-mesh", a->surfaceMesh, "Also write the fitted surface, tessellated (.ply .obj ...)");
     cmd->add_option("--face-levels", a->faceLevels, "Levels refined over the face beyond level 1")
-        ->capture_default_str()->check(CLI::Range(0, 3));
+        ->capture_default_str()
+        ->check(CLI::Range(0, 3));
     cmd->add_option("--reparameterisations", a->reparameterisations, "Closest-point re-parameterisations")
-        ->capture_default_str()->check(CLI::Range(0, 20));
+        ->capture_default_str()
+        ->check(CLI::Range(0, 20));
     cmd->callback([a, &run] { run = [a] { return runTemplateBuild(*a); }; });
 }
 

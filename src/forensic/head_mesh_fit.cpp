@@ -12,9 +12,9 @@
 #include <numbers>
 #include <set>
 
+#include <tbb/parallel_for.h>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
-#include <tbb/parallel_for.h>
 
 #include "core/error.h"
 #include "core/log.h"
@@ -102,7 +102,8 @@ void fitLevel(spline::HierarchicalSurface& s, int level, const std::vector<Vec2>
         rhs -= (G.transpose() * (G * current)) * (o.smoothness / quadrature);
     }
     Eigen::SimplicialLDLT<Sparse> ldlt(N);
-    if (ldlt.info() != Eigen::Success) throw Error("head fit: the level " + std::to_string(level) + " system is singular");
+    if (ldlt.info() != Eigen::Success)
+        throw Error("head fit: the level " + std::to_string(level) + " system is singular");
     const Eigen::MatrixXd x = ldlt.solve(rhs);
     std::vector<int> dofs(n);
     std::vector<Vec3> deltas(n);
@@ -120,7 +121,8 @@ double distanceToBox(const FaceRegion& f, const Vec3& p) {
 }
 
 // Cells of `level` near the face (centre within the margin of the box), inside level `level`'s region.
-std::vector<std::array<int, 2>> faceCells(const spline::HierarchicalSurface& s, int level, const HeadMeshFitOptions& o) {
+std::vector<std::array<int, 2>> faceCells(const spline::HierarchicalSurface& s, int level,
+                                          const HeadMeshFitOptions& o) {
     const spline::SurfaceDomain& d = s.domain(level);
     std::set<std::array<int, 2>> region;
     if (level > 0)
@@ -211,7 +213,9 @@ HeadMeshFit fitHeadToMesh(const mesh::TriangleMesh& m, const HeadMeshFitOptions&
     auto fitAll = [&] {
         for (int level = 0; level < s.levelCount(); ++level) fitLevel(s, level, uv, target, o);
     };
-    auto phase = [&](const char* what) { logDebug("head fit: " + std::string(what) + " at " + std::to_string(clock.elapsedMs()) + " ms"); };
+    auto phase = [&](const char* what) {
+        logDebug("head fit: " + std::string(what) + " at " + std::to_string(clock.elapsedMs()) + " ms");
+    };
     phase("rays cast");
     fitLevel(s, 0, uv, target, o);
     for (int level = 1; level <= o.uniformLevels; ++level) {
@@ -228,7 +232,8 @@ HeadMeshFit fitHeadToMesh(const mesh::TriangleMesh& m, const HeadMeshFitOptions&
     phase("levels fitted");
     for (int it = 0; it < o.reparameterisations; ++it) {
         const spline::ClosestParameterFinder finder(s);
-        tbb::parallel_for(std::size_t(0), uv.size(), [&](std::size_t k) { uv[k] = finder.polish(target[k], uv[k]).uv; });
+        tbb::parallel_for(std::size_t(0), uv.size(),
+                          [&](std::size_t k) { uv[k] = finder.polish(target[k], uv[k]).uv; });
         fitAll();
         phase("re-parameterised and refitted");
     }
@@ -245,7 +250,8 @@ HeadMeshFit fitHeadToMesh(const mesh::TriangleMesh& m, const HeadMeshFitOptions&
         const spline::ClosestParameterFinder finder(s);
         const std::vector<Vec3> samples = areaSamples(m, o.meshSampleSpacing);
         std::vector<double> dist(samples.size());
-        tbb::parallel_for(std::size_t(0), samples.size(), [&](std::size_t k) { dist[k] = finder.find(samples[k]).distance; });
+        tbb::parallel_for(std::size_t(0), samples.size(),
+                          [&](std::size_t k) { dist[k] = finder.find(samples[k]).distance; });
         Accumulator all, face;
         for (std::size_t k = 0; k < samples.size(); ++k) {
             all.add(dist[k]);

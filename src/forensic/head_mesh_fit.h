@@ -15,9 +15,10 @@
 // a data term, a membrane on a displacement field D (its partials per knot cell, h = cell size, at
 // Q = 4 quadrature points per cell) and a tiny Tikhonov term; one sparse LDLT solve per level. D is
 // the increment d itself at level 0 and the level's whole contribution (its current world offsets
-// plus d) at finer levels, so detail fades smoothly where no data reach. Levels: 0, then `uniformLevels` everywhere, then `faceLevels` more over the face. Then the samples are
-// re-parameterised by their closest point on the fitted surface (Newton, warm start) and every level
-// refitted, `reparameterisations` times, so that the fit minimises true point-to-surface distances.
+// plus d) at finer levels, so detail fades smoothly where no data reach. Levels: 0, then `uniformLevels` everywhere,
+// then `faceLevels` more over the face. Then the samples are re-parameterised by their closest point on the fitted
+// surface (Newton, warm start) and every level refitted, `reparameterisations` times, so that the fit minimises true
+// point-to-surface distances.
 
 #include <string>
 #include <vector>
@@ -36,20 +37,20 @@ struct FaceRegion {
 };
 
 struct HeadMeshFitOptions {
-    int cellsU = 16;               // level-0 knot cells around
-    int cellsV = 12;               // level-0 knot cells from neck to crown
-    int samplesU = 256;            // ray grid around
-    int samplesV = 192;            // ray grid rows from neck to crown
-    Vec3 centre = Vec3::Zero();    // ray centre (on the vertical axis), template frame, mm
-    double coneDegrees = 30.0;     // rays of the neck part point this far below horizontal
-    double neckShare = 0.2;        // share of v whose rays start on the axis below the centre
+    int cellsU = 16;             // level-0 knot cells around
+    int cellsV = 12;             // level-0 knot cells from neck to crown
+    int samplesU = 256;          // ray grid around
+    int samplesV = 192;          // ray grid rows from neck to crown
+    Vec3 centre = Vec3::Zero();  // ray centre (on the vertical axis), template frame, mm
+    double coneDegrees = 30.0;   // rays of the neck part point this far below horizontal
+    double neckShare = 0.2;      // share of v whose rays start on the axis below the centre
     FaceRegion face;
-    int uniformLevels = 2;         // levels 1..uniformLevels are refined everywhere
-    int faceLevels = 1;            // levels refined over the face beyond those
-    double faceMargin = 15.0;      // mm: a cell is refined when its centre is within this of the face box
-    double smoothness = 2e-4;      // weight of the membrane term (see above)
-    double damping = 1e-9;         // Tikhonov term relative to the mean diagonal
-    int reparameterisations = 4;   // closest-point re-parameterisations, each followed by a refit
+    int uniformLevels = 2;           // levels 1..uniformLevels are refined everywhere
+    int faceLevels = 1;              // levels refined over the face beyond those
+    double faceMargin = 15.0;        // mm: a cell is refined when its centre is within this of the face box
+    double smoothness = 2e-4;        // weight of the membrane term (see above)
+    double damping = 1e-9;           // Tikhonov term relative to the mean diagonal
+    int reparameterisations = 4;     // closest-point re-parameterisations, each followed by a refit
     double meshSampleSpacing = 2.0;  // mm: spacing of the area samples used to measure mesh->surface
 };
 
@@ -66,9 +67,9 @@ struct HeadFitReport {
     // nearest mesh point lies on a boundary edge (over the neck opening or a hole).
     DistanceStatistics surfaceToMesh;
     DistanceStatistics surfaceToMeshFace;
-    int rays = 0;                 // rays cast
-    int fitSamples = 0;           // rays that hit: the targets of the fit
-    std::vector<int> unknowns;    // per level
+    int rays = 0;               // rays cast
+    int fitSamples = 0;         // rays that hit: the targets of the fit
+    std::vector<int> unknowns;  // per level
     int reparameterisations = 0;
     double timeMs = 0.0;
 };

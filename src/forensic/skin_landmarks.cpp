@@ -9,9 +9,9 @@ namespace likeness::forensic {
 
 const std::vector<std::string>& skinLandmarkCatalogue() {
     static const std::vector<std::string> names = [] {
-        std::vector<std::string> n = {"supraglabella",    "glabella",         "nasion",         "end-of-nasals",
-                                      "mid-philtrum",     "upper-lip-margin", "lower-lip-margin", "chin-lip-fold",
-                                      "mental-eminence",  "beneath-chin"};
+        std::vector<std::string> n = {"supraglabella",   "glabella",         "nasion",           "end-of-nasals",
+                                      "mid-philtrum",    "upper-lip-margin", "lower-lip-margin", "chin-lip-fold",
+                                      "mental-eminence", "beneath-chin"};
         for (const char* b : {"frontal-eminence", "supraorbital", "suborbital", "inferior-malar", "lateral-orbit",
                               "zygomatic-arch", "supraglenoid", "gonion", "supra-m2", "occlusal-line", "sub-m2"}) {
             n.push_back(std::string(b) + "-l");
@@ -72,13 +72,18 @@ SkinLandmarks skinLandmarksFromJson(const Json& doc, const std::string& context)
     return out;
 }
 
-SkinLandmarks readSkinLandmarks(const std::string& path) { return skinLandmarksFromJson(readJsonFile(path), path); }
+SkinLandmarks readSkinLandmarks(const std::string& path) {
+    return skinLandmarksFromJson(readJsonFile(path), path);
+}
 
 Json skinLandmarksToJson(const SkinLandmarks& s) {
     Json list = Json::array();
     for (const SkinLandmark& l : s.landmarks) list.push_back({{"name", l.name}, {"position", vec3ToJson(l.position)}});
-    return {{"format", kSkinLandmarksFormat}, {"mesh", s.mesh}, {"units", "source"},
-            {"transform", headTransformToJson(s.transform)}, {"landmarks", std::move(list)}};
+    return {{"format", kSkinLandmarksFormat},
+            {"mesh", s.mesh},
+            {"units", "source"},
+            {"transform", headTransformToJson(s.transform)},
+            {"landmarks", std::move(list)}};
 }
 
 }  // namespace likeness::forensic

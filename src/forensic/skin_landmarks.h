@@ -38,8 +38,8 @@ struct SkinLandmark {
 };
 
 struct SkinLandmarks {
-    std::string mesh;          // the mesh they were placed on (file name, informative)
-    HeadTransform transform;   // mesh frame -> template frame
+    std::string mesh;         // the mesh they were placed on (file name, informative)
+    HeadTransform transform;  // mesh frame -> template frame
     std::vector<SkinLandmark> landmarks;
 };
 

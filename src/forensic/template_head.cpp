@@ -61,7 +61,10 @@ TemplateBuild buildTemplate(const mesh::TriangleMesh& source, const SkinLandmark
 Json templateToJson(const TemplateHead& t) {
     Json lms = Json::array();
     for (const TemplateLandmark& l : t.landmarks)
-        lms.push_back({{"name", l.name}, {"uv", {l.uv.x(), l.uv.y()}}, {"skin", vec3ToJson(l.skin)}, {"distance_mm", l.distance}});
+        lms.push_back({{"name", l.name},
+                       {"uv", {l.uv.x(), l.uv.y()}},
+                       {"skin", vec3ToJson(l.skin)},
+                       {"distance_mm", l.distance}});
     const HeadFitReport& r = t.report;
     Json report = {{"rays", r.rays},
                    {"fit_samples", r.fitSamples},
@@ -139,8 +142,12 @@ TemplateHead templateFromJson(const Json& doc, const std::string& context) {
     return t;
 }
 
-void writeTemplate(const std::string& path, const TemplateHead& head) { writeJsonFile(path, templateToJson(head)); }
+void writeTemplate(const std::string& path, const TemplateHead& head) {
+    writeJsonFile(path, templateToJson(head));
+}
 
-TemplateHead readTemplate(const std::string& path) { return templateFromJson(readJsonFile(path), path); }
+TemplateHead readTemplate(const std::string& path) {
+    return templateFromJson(readJsonFile(path), path);
+}
 
 }  // namespace likeness::forensic

@@ -27,16 +27,16 @@ inline constexpr const char* kTemplateFormat = "likeness-template/1";
 
 struct TemplateLandmark {
     std::string name;
-    Vec2 uv = Vec2::Zero();     // default parameter on the template surface
-    Vec3 skin = Vec3::Zero();   // skin landmark position, template frame, mm
-    double distance = 0.0;      // |S(uv) - skin|, mm
+    Vec2 uv = Vec2::Zero();    // default parameter on the template surface
+    Vec3 skin = Vec3::Zero();  // skin landmark position, template frame, mm
+    double distance = 0.0;     // |S(uv) - skin|, mm
 };
 
 struct TemplateHead {
     spline::HierarchicalSurface surface;
     std::vector<TemplateLandmark> landmarks;  // catalogue order
     std::string sourceMesh;
-    HeadTransform transform;                  // source mesh -> template frame
+    HeadTransform transform;  // source mesh -> template frame
     FaceRegion face;
     HeadFitReport report;
 

@@ -17,10 +17,10 @@ namespace likeness::spline {
 namespace {
 
 struct Local {
-    Vec3 r;                  // S - p
-    Vec3 du, dv;             // first partials
-    Vec3 duu, duv, dvv;      // second partials
-    double f;                // |r|^2 / 2
+    Vec3 r;              // S - p
+    Vec3 du, dv;         // first partials
+    Vec3 duu, duv, dvv;  // second partials
+    double f;            // |r|^2 / 2
 };
 
 // The knot cell and local coordinate of knot parameter t, exactly as makeStencil locates them.

@@ -14,26 +14,26 @@
 namespace likeness::spline {
 
 struct ClosestParameterOptions {
-    int gridU = 64;             // coarse start grid: samples around (periodic u) or across
-    int gridV = 48;             // intervals from v = 0 to v = 1
-    int starts = 3;             // Newton runs from this many best grid samples (guards against local minima)
-    int maxIterations = 40;     // Newton iterations per run
-    double tolerance = 1e-12;   // stop when a step moves (u,v) less than this
+    int gridU = 64;            // coarse start grid: samples around (periodic u) or across
+    int gridV = 48;            // intervals from v = 0 to v = 1
+    int starts = 3;            // Newton runs from this many best grid samples (guards against local minima)
+    int maxIterations = 40;    // Newton iterations per run
+    double tolerance = 1e-12;  // stop when a step moves (u,v) less than this
 };
 
 struct ClosestParameterResult {
-    Vec2 uv = Vec2::Zero();      // u in [0,1) when periodic, v in [0,1]
-    Vec3 point = Vec3::Zero();   // S(u,v), mm
-    double distance = 0.0;       // |S(u,v) - p|, mm
-    int iterations = 0;          // Newton iterations of the winning run
-    bool converged = false;      // the winning run's last step was below the tolerance
+    Vec2 uv = Vec2::Zero();     // u in [0,1) when periodic, v in [0,1]
+    Vec3 point = Vec3::Zero();  // S(u,v), mm
+    double distance = 0.0;      // |S(u,v) - p|, mm
+    int iterations = 0;         // Newton iterations of the winning run
+    bool converged = false;     // the winning run's last step was below the tolerance
 };
 
 // Stateful form for many queries on one surface: keeps the surface and its start grid.
 // The grid costs (gridU * (gridV+1)) evaluations once; each query is a linear scan of the grid plus
 // a few Newton runs of ~5 evaluations each.
 class ClosestParameterFinder {
-public:
+  public:
     explicit ClosestParameterFinder(const TensorSurface& surface, const ClosestParameterOptions& options = {});
     explicit ClosestParameterFinder(const HierarchicalSurface& surface, const ClosestParameterOptions& options = {})
         : ClosestParameterFinder(surface.flattened(), options) {}
@@ -46,7 +46,7 @@ public:
 
     const TensorSurface& surface() const { return surface_; }
 
-private:
+  private:
     TensorSurface surface_;
     ClosestParameterOptions options_;
     std::vector<Vec2> gridUV_;

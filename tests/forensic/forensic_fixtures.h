@@ -24,7 +24,8 @@ inline spline::HierarchicalSurface analyticHead() {
             const double du = (u - cu) / su, dv = (v - cv) / sv;
             return amp * std::exp(-0.5 * (du * du + dv * dv));
         };
-        const double n = bump(0.5, 0.6, 0.03, 0.06, 14.0) + bump(0.5, 0.72, 0.08, 0.03, 4.0) + bump(0.5, 0.42, 0.05, 0.04, 5.0);
+        const double n =
+            bump(0.5, 0.6, 0.03, 0.06, 14.0) + bump(0.5, 0.72, 0.08, 0.03, 4.0) + bump(0.5, 0.42, 0.05, 0.04, 5.0);
         offsets.emplace_back(0.0, 0.0, n);
     }
     h.setOffsets(1, points, offsets);

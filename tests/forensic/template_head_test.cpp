@@ -116,7 +116,8 @@ TEST_CASE("skin landmark files are checked name by name", "[forensic][template]"
     CHECK(back.landmarks.size() == 32);
     Json j = good;
     j["landmarks"][0]["name"] = "nose-tip";
-    CHECK_THROWS_WITH(skinLandmarksFromJson(j, "L.json"), Catch::Contains("L.json") && Catch::Contains("unknown landmark 'nose-tip'"));
+    CHECK_THROWS_WITH(skinLandmarksFromJson(j, "L.json"),
+                      Catch::Contains("L.json") && Catch::Contains("unknown landmark 'nose-tip'"));
     j = good;
     j["landmarks"][1]["name"] = j["landmarks"][0]["name"];
     CHECK_THROWS_WITH(skinLandmarksFromJson(j, "L.json"), Catch::Contains("given twice"));
@@ -160,7 +161,8 @@ TEST_CASE("building a template projects each skin landmark to its foot point", "
         INFO(l.name);
         CHECK(l.name == names[k]);
         CHECK((l.skin - tr.apply(s.landmarks[k].position)).norm() < 1e-9);
-        CHECK((b.head.surface.evaluate(l.uv.x(), l.uv.y()).position - l.skin).norm() == Approx(l.distance).margin(1e-9));
+        CHECK((b.head.surface.evaluate(l.uv.x(), l.uv.y()).position - l.skin).norm() ==
+              Approx(l.distance).margin(1e-9));
         CHECK(l.distance < 0.05);
     }
     CHECK(b.head.transform.scale == 17.0);

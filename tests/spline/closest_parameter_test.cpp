@@ -39,8 +39,7 @@ TEST_CASE("a point raised along the normal projects back to its own parameter", 
     }
 }
 
-TEST_CASE("the projection is never farther than a dense brute-force search and is a foot point",
-          "[spline][closest]") {
+TEST_CASE("the projection is never farther than a dense brute-force search and is a foot point", "[spline][closest]") {
     const HierarchicalSurface head = likeness::testing::detailedHead(5);
     const TensorSurface& t = head.flattened();
     const ClosestParameterFinder finder(head);
