@@ -26,8 +26,9 @@ struct TemplateBuildArgs {
 
 int runTemplateBuild(const TemplateBuildArgs& a) {
     Stopwatch total;
-    const mesh::TriangleMesh m = mesh::readMesh(a.mesh);
+    // The landmarks first: a small file whose errors should not wait for a large mesh.
     forensic::SkinLandmarks landmarks = forensic::readSkinLandmarks(a.landmarks);
+    const mesh::TriangleMesh m = mesh::readMesh(a.mesh);
     if (a.scale > 0.0) {
         // Keep the frame's origin where the file puts it: scale the translation with the mesh.
         landmarks.transform.translation *= a.scale / landmarks.transform.scale;

@@ -20,6 +20,17 @@ if(LIKENESS_CLI)
            -DCT=${PROJECT_SOURCE_DIR}/../shared/data/headsq/quarter.nhdr -DOUT=${CMAKE_CURRENT_BINARY_DIR}/segment
            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_segment.cmake)
   set_tests_properties(likeness_cli_segment PROPERTIES LABELS cli SKIP_REGULAR_EXPRESSION "shared data not found")
+  # The default template from the CGAL sample head (Debian libcgal-demo), when LIKENESS_CGAL_HEAD names it.
+  set(LIKENESS_CGAL_HEAD "" CACHE FILEPATH "CGAL's data/meshes/head.off, for the default template test")
+  add_test(NAME likeness_cli_template_build COMMAND ${CMAKE_COMMAND} -DLIKENESS=$<TARGET_FILE:likeness>
+           -DHEAD=${LIKENESS_CGAL_HEAD} -DLANDMARKS=${PROJECT_SOURCE_DIR}/assets/templates/cgal-head-landmarks.json
+           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/template -P ${CMAKE_CURRENT_SOURCE_DIR}/run_template.cmake)
+  set_tests_properties(likeness_cli_template_build PROPERTIES LABELS cli SKIP_REGULAR_EXPRESSION "CGAL head not found")
+  add_test(NAME likeness_cli_template_bad_landmarks
+           COMMAND likeness template build --mesh ${PROJECT_SOURCE_DIR}/tests/data/mesh/broken/empty.stl
+                   --landmarks /nonexistent/landmarks.json --out x.json)
+  set_tests_properties(likeness_cli_template_bad_landmarks PROPERTIES
+                       PASS_REGULAR_EXPRESSION "error: /nonexistent/landmarks.json" LABELS cli)
   add_test(NAME likeness_cli_segment_missing_file COMMAND likeness segment --ct /nonexistent/ct.nhdr --bone 300 --skull x.ply)
   set_tests_properties(likeness_cli_segment_missing_file PROPERTIES WILL_FAIL TRUE LABELS cli)
 endif()
