@@ -4,5 +4,5 @@ add_library(likeness_forensic
   template_head.cpp
 )
 add_library(likeness::forensic ALIAS likeness_forensic)
-target_link_libraries(likeness_forensic PUBLIC likeness::fitting likeness::raycast likeness::spline likeness::mesh likeness::core
+target_link_libraries(likeness_forensic PUBLIC likeness::raycast likeness::spline likeness::mesh likeness::core
                                         PRIVATE TBB::tbb)

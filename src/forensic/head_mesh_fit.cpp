@@ -88,7 +88,7 @@ void fitLevel(spline::HierarchicalSurface& s, int level, const std::vector<Vec2>
     meanDiag /= n;
     Sparse I(n, n);
     I.setIdentity();
-    N += I * (o.damping * meanDiag + 1e-300);
+    N += I * (o.damping * meanDiag);
     Eigen::MatrixXd R(rows, 3);
     for (int i = 0; i < rows; ++i) R.row(i) = residual[i].transpose();
     Eigen::MatrixXd rhs = (A.transpose() * R) * (1.0 / rows);
