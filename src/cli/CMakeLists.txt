@@ -5,6 +5,7 @@ add_executable(likeness
   snapshot_command.cpp
   snapshot_render.cpp
   tables_command.cpp
+  template_command.cpp
 )
 target_link_libraries(likeness PRIVATE likeness::forensic likeness::fitting likeness::spline likeness::volume likeness::raycast
                                        likeness::mesh likeness::core CLI11::CLI11 PkgConfig::stb TBB::tbb)

@@ -14,5 +14,6 @@ void addDemoCommand(CLI::App& app, Runner& run);
 void addSegmentCommand(CLI::App& app, Runner& run);
 void addSnapshotCommand(CLI::App& app, Runner& run);
 void addTablesCommand(CLI::App& app, Runner& run);
+void addTemplateCommand(CLI::App& app, Runner& run);
 
 }  // namespace likeness::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
     likeness::cli::addSegmentCommand(app, run);
     likeness::cli::addSnapshotCommand(app, run);
     likeness::cli::addTablesCommand(app, run);
+    likeness::cli::addTemplateCommand(app, run);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

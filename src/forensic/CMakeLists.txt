@@ -7,15 +7,19 @@ add_library(likeness_forensic
   dowel_placement.cpp
   extra_dowels.cpp
   head_alignment.cpp
+  head_mesh_fit.cpp
   landmark_catalogue.cpp
   landmark_network.cpp
   reconstructor.cpp
   similarity_fit.cpp
+  skin_landmarks.cpp
   skull_model.cpp
+  template_head.cpp
   tissue_depth_library.cpp
   tissue_depth_table.cpp
 )
 add_library(likeness::forensic ALIAS likeness_forensic)
-target_link_libraries(likeness_forensic PUBLIC likeness::fitting likeness::raycast likeness::mesh PRIVATE TBB::tbb)
+target_link_libraries(likeness_forensic PUBLIC likeness::fitting likeness::raycast likeness::spline likeness::mesh likeness::core
+                                        PRIVATE TBB::tbb)
 # The source tree's assets/, found at run time when LIKENESS_ASSETS is not set (assets_directory.h).
 target_compile_definitions(likeness_forensic PRIVATE LIKENESS_SOURCE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
