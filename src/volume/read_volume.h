@@ -1,5 +1,6 @@
 #pragma once
-// One entry point for every volume format, chosen by file extension (case-insensitive):
+// One entry point for every volume format: a folder, a .dcm/.dicom file or any file with the DICOM
+// "DICM" preamble -> readDicomSeries (the folder's series); otherwise by extension (case-insensitive):
 // .nrrd/.nhdr -> readNrrd, .mhd/.mha -> readMetaImage, .inr/.inr.gz -> readInr, anything else ->
 // readRaw with the caller's layout.
 

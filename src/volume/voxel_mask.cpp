@@ -3,6 +3,11 @@
 #include <algorithm>
 #include <cassert>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "volume/mask_components.h"
+
 namespace likeness::volume {
 
 std::size_t VoxelMask::count() const {
@@ -12,47 +17,21 @@ std::size_t VoxelMask::count() const {
 VoxelMask thresholdMask(const Volume& volume, float lower, float upper) {
     VoxelMask mask{volume.dims(), std::vector<std::uint8_t>(volume.voxelCount())};
     const std::vector<float>& f = volume.voxels();
-    for (std::size_t q = 0; q < f.size(); ++q) mask.inside[q] = f[q] >= lower && f[q] <= upper;
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, f.size(), 1 << 16), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t q = r.begin(); q != r.end(); ++q) mask.inside[q] = f[q] >= lower && f[q] <= upper;
+    });
     return mask;
 }
 
 std::size_t keepLargestComponent(VoxelMask& mask) {
-    const int nx = mask.dims.x(), ny = mask.dims.y(), nz = mask.dims.z();
-    const std::size_t n = mask.inside.size();
-    std::vector<int> label(n, 0);  // 0 = unvisited, component number otherwise
-    std::vector<std::size_t> stack;
-    std::size_t bestSize = 0;
-    int best = 0, next = 0;
-    for (std::size_t seed = 0; seed < n; ++seed) {
-        if (!mask.inside[seed] || label[seed]) continue;
-        label[seed] = ++next;
-        std::size_t size = 0;
-        stack.push_back(seed);
-        while (!stack.empty()) {
-            const std::size_t q = stack.back();
-            stack.pop_back();
-            ++size;
-            const int i = static_cast<int>(q % nx), j = static_cast<int>((q / nx) % ny),
-                      k = static_cast<int>(q / nx / ny);
-            for (int dk = -1; dk <= 1; ++dk)
-                for (int dj = -1; dj <= 1; ++dj)
-                    for (int di = -1; di <= 1; ++di) {
-                        const int a = i + di, b = j + dj, c = k + dk;
-                        if (a < 0 || b < 0 || c < 0 || a >= nx || b >= ny || c >= nz) continue;
-                        const std::size_t r = (static_cast<std::size_t>(c) * ny + b) * nx + a;
-                        if (mask.inside[r] && !label[r]) {
-                            label[r] = next;
-                            stack.push_back(r);
-                        }
-                    }
-        }
-        if (size > bestSize) {
-            bestSize = size;
-            best = next;
-        }
-    }
-    for (std::size_t q = 0; q < n; ++q) mask.inside[q] = mask.inside[q] && label[q] == best;
-    return bestSize;
+    const MaskComponents components = labelComponents(mask);
+    if (components.sizes.empty()) return 0;
+    // max_element returns the first maximum, and components are numbered in voxel order.
+    const auto best = std::max_element(components.sizes.begin(), components.sizes.end()) - components.sizes.begin();
+    std::vector<char> keep(components.sizes.size(), 0);
+    keep[best] = 1;
+    keepComponents(mask, components, keep);
+    return components.sizes[best];
 }
 
 Volume applyMask(const Volume& volume, const VoxelMask& mask, float background) {
@@ -60,6 +39,30 @@ Volume applyMask(const Volume& volume, const VoxelMask& mask, float background) 
     Volume out = volume;
     for (std::size_t q = 0; q < out.voxels().size(); ++q)
         if (!mask.inside[q]) out.voxels()[q] = background;
+    return out;
+}
+
+Volume maskedLevelField(const Volume& volume, const VoxelMask& mask, float isoValue, float margin) {
+    assert(mask.dims == volume.dims());
+    const int nx = volume.nx(), ny = volume.ny(), nz = volume.nz();
+    Volume out(volume.dims() + Vec3i::Constant(2), volume.spacing(), volume.indexToWorld(Vec3::Constant(-1.0)),
+               volume.direction());
+    out.setHounsfield(volume.hounsfield());
+    const float up = isoValue + margin, down = isoValue - margin;
+    std::vector<float>& g = out.voxels();
+    std::fill(g.begin(), g.begin() + static_cast<std::ptrdiff_t>(out.index(0, 0, 1)), down);
+    std::fill(g.begin() + static_cast<std::ptrdiff_t>(out.index(0, 0, nz + 1)), g.end(), down);
+    tbb::parallel_for(0, nz, [&](int k) {
+        float* plane = &out.at(0, 0, k + 1);
+        std::fill_n(plane, static_cast<std::size_t>(nx + 2) * (ny + 2), down);
+        for (int j = 0; j < ny; ++j) {
+            const std::size_t q = volume.index(0, j, k);
+            const float* f = volume.voxels().data() + q;
+            const std::uint8_t* m = mask.inside.data() + q;
+            float* row = plane + static_cast<std::size_t>(j + 1) * (nx + 2) + 1;
+            for (int i = 0; i < nx; ++i) row[i] = m[i] ? std::max(f[i], up) : std::min(f[i], down);
+        }
+    });
     return out;
 }
 

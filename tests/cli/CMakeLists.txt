@@ -12,6 +12,11 @@ if(LIKENESS_CLI)
            -DCT=${PROJECT_SOURCE_DIR}/../shared/data/headsq/quarter.nhdr -DOUT=${CMAKE_CURRENT_BINARY_DIR}/segment
            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_segment.cmake)
   set_tests_properties(likeness_cli_segment PROPERTIES LABELS cli SKIP_REGULAR_EXPRESSION "shared data not found")
+  # CT import from a DICOM folder (a synthetic series the test writes with GDCM).
+  add_test(NAME likeness_cli_segment_dicom COMMAND ${CMAKE_COMMAND} -DLIKENESS=$<TARGET_FILE:likeness>
+           -DWRITER=$<TARGET_FILE:likeness_test_write_dicom> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/segment_dicom
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_segment_dicom.cmake)
+  set_tests_properties(likeness_cli_segment_dicom PROPERTIES LABELS cli)
   add_test(NAME likeness_cli_segment_missing_file COMMAND likeness segment --ct /nonexistent/ct.nhdr --bone 300 --skull x.ply)
   set_tests_properties(likeness_cli_segment_missing_file PROPERTIES WILL_FAIL TRUE LABELS cli)
 endif()

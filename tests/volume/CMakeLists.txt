@@ -1,3 +1,10 @@
+# Synthetic DICOM series for the reader and CLI tests, written with GDCM (tests only; the library
+# keeps GDCM private).
+add_library(likeness_test_dicom STATIC dicom_test_series.cpp)
+target_link_libraries(likeness_test_dicom PUBLIC likeness::core PRIVATE gdcmMSFF)
+add_executable(likeness_test_write_dicom write_dicom_test_series.cpp)
+target_link_libraries(likeness_test_write_dicom PRIVATE likeness_test_dicom)
+
 likeness_add_test_suite(likeness_volume_tests
   SOURCES
     volume_test.cpp
@@ -9,5 +16,6 @@ likeness_add_test_suite(likeness_volume_tests
     read_volume_test.cpp
     extract_isosurface_test.cpp
     voxel_mask_test.cpp
-  LIBS likeness::volume
+    dicom_series_reader_test.cpp
+  LIBS likeness::volume likeness_test_dicom
   LABELS volume)

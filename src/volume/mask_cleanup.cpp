@@ -1,0 +1,62 @@
+#include "volume/mask_cleanup.h"
+
+#include <algorithm>
+
+#include "volume/mask_components.h"
+#include "volume/mask_morphology.h"
+
+namespace likeness::volume {
+
+CleanupReport cleanBoneMask(VoxelMask& mask, const Vec3& spacing, const BoneCleanupOptions& options) {
+    CleanupReport report;
+    report.voxelsBefore = mask.count();
+    const MaskComponents components = labelComponents(mask);
+    report.components = components.sizes.size();
+    if (components.sizes.empty()) return report;
+    std::vector<std::size_t> core = components.sizes;
+    const Vec3i w = cuboidHalfWidths(spacing, options.coreRadius);
+    if (w.maxCoeff() > 0) core = countInComponents(components, erodeMask(mask, w));
+    std::size_t largest = *std::max_element(core.begin(), core.end());
+    if (largest == 0) {  // nothing is thick enough: fall back to whole sizes
+        core = components.sizes;
+        largest = *std::max_element(core.begin(), core.end());
+    }
+    std::vector<char> keep(core.size(), 0);
+    for (std::size_t c = 0; c < core.size(); ++c) {
+        keep[c] = core[c] > 0 && static_cast<double>(core[c]) >= options.minCoreShare * static_cast<double>(largest);
+        report.kept += keep[c];
+    }
+    keepComponents(mask, components, keep);
+    report.voxelsAfter = mask.count();
+    return report;
+}
+
+CleanupReport cleanSkinMask(VoxelMask& mask, const Vec3& spacing, const SkinCleanupOptions& options) {
+    CleanupReport report;
+    report.voxelsBefore = mask.count();
+    if (report.voxelsBefore == 0) return report;
+    const Vec3i w = cuboidHalfWidths(spacing, options.openingRadius);
+    if (w.maxCoeff() > 0) {
+        VoxelMask core = erodeMask(mask, w);
+        const MaskComponents cores = labelComponents(core);
+        report.components = cores.sizes.size();
+        if (!cores.sizes.empty()) {
+            const auto largest = std::max_element(cores.sizes.begin(), cores.sizes.end()) - cores.sizes.begin();
+            std::vector<char> keep(cores.sizes.size(), 0);
+            keep[largest] = 1;
+            keepComponents(core, cores, keep);
+            report.kept = 1;
+            const Vec3i grow = cuboidHalfWidths(spacing, options.openingRadius + options.restoreMargin)
+                                   .cwiseMax(w + Vec3i::Ones());
+            const VoxelMask reach = dilateMask(core, grow);
+            for (std::size_t q = 0; q < mask.inside.size(); ++q) mask.inside[q] &= reach.inside[q];
+        }
+    }
+    keepLargestComponent(mask);  // regrowth may pick up loose bits inside the reach
+    if (options.fillHoles) report.filled += fillHoles(mask);
+    if (options.fillSliceHoles) report.filled += fillSliceHoles(mask);
+    report.voxelsAfter = mask.count();
+    return report;
+}
+
+}  // namespace likeness::volume

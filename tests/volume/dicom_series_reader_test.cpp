@@ -1,0 +1,136 @@
+#include <catch2/catch.hpp>
+
+#include <Eigen/Geometry>
+
+#include "core/error.h"
+#include "dicom_test_series.h"
+#include "test_volumes.h"
+#include "volume/dicom_series_reader.h"
+#include "volume/read_volume.h"
+
+using namespace likeness;
+using namespace likeness::volume;
+using Catch::Matchers::Contains;
+using likeness::testing::DicomTestSeries;
+using likeness::testing::ScratchDir;
+
+namespace {
+
+// Largest |voxel value - phantom HU at the voxel's world point| over the whole volume.
+double largestHuError(const Volume& v, const DicomTestSeries& s) {
+    double worst = 0.0;
+    for (int k = 0; k < v.nz(); ++k)
+        for (int j = 0; j < v.ny(); ++j)
+            for (int i = 0; i < v.nx(); ++i)
+                worst = std::max(worst, std::abs(v.at(i, j, k) - s.hu(v.indexToWorld(Vec3(i, j, k)))));
+    return worst;
+}
+
+}  // namespace
+
+TEST_CASE("a shuffled DICOM CT series reads in slice order with its spacing and HU", "[volume][dicom]") {
+    const ScratchDir dir("dicom_axial");
+    DicomTestSeries s;
+    s.hu = likeness::testing::headPhantom(Vec3(1.0, -2.0, 0.5));
+    likeness::testing::writeDicomTestSeries(dir.path.string(), s);
+
+    const Volume v = readDicomSeries(dir.path.string());
+    CHECK(v.dims() == s.dims);
+    CHECK((v.spacing() - s.spacing).norm() < 1e-6);
+    CHECK((v.origin() - s.origin).norm() < 1e-6);
+    CHECK((v.direction() - Mat3::Identity()).norm() < 1e-9);
+    CHECK(v.hounsfield());
+    CHECK(largestHuError(v, s) == 0.0);  // every voxel: ordering, geometry and rescale all right
+    CHECK(v.at(32, 32, 0) == -1000.0f);
+    CHECK(v.sample(Vec3(1.0, -2.0, 0.5)) == Approx(1000.0));
+
+    // One file stands for its folder; readVolume sends folders and DICOM files here.
+    const Volume byFile = readVolume(dir.file("IM0003"));
+    CHECK(byFile.voxels() == v.voxels());
+    CHECK(readVolume(dir.path.string()).voxels() == v.voxels());
+}
+
+TEST_CASE("an oblique, descending DICOM series keeps its orientation", "[volume][dicom]") {
+    const ScratchDir dir("dicom_oblique");
+    DicomTestSeries s;
+    s.dims = Vec3i(40, 36, 12);
+    s.slope = 1.0;
+    s.intercept = -1024.0;
+    const Mat3 rotation = (Eigen::AngleAxisd(0.5, Vec3(1, 2, 3).normalized())).toRotationMatrix();
+    s.direction = rotation;
+    s.origin = Vec3(5.0, -3.0, 20.0);
+    s.hu = [](const Vec3& p) { return std::round(10.0 * p.x() - 4.0 * p.y() + 7.0 * p.z()); };
+    // Slice k written at position origin' - k d n (against the normal n = r x c): the reader must
+    // reverse them and end up with the unreversed grid.
+    DicomTestSeries reversed = s;
+    reversed.origin = s.origin + (s.dims.z() - 1) * s.spacing.z() * rotation.col(2);
+    reversed.direction.col(2) = -rotation.col(2);
+    likeness::testing::writeDicomTestSeries(dir.path.string(), reversed);
+
+    const Volume v = readDicomSeries(dir.path.string());
+    CHECK(v.dims() == s.dims);
+    CHECK((v.spacing() - s.spacing).norm() < 1e-6);
+    CHECK((v.origin() - s.origin).norm() < 1e-4);
+    CHECK((v.direction() - rotation).norm() < 1e-5);
+    CHECK(largestHuError(v, s) <= 1.0);  // geometry holds in the patient frame, rounding aside
+}
+
+TEST_CASE("several series in one folder: the one with the most slices is read", "[volume][dicom]") {
+    const ScratchDir dir("dicom_two_series");
+    DicomTestSeries big, scout;
+    big.hu = likeness::testing::headPhantom();
+    big.dims = Vec3i(32, 32, 10);
+    likeness::testing::writeDicomTestSeries(dir.path.string(), big);
+    const ScratchDir other("dicom_scout");
+    scout.dims = Vec3i(16, 16, 3);
+    scout.seriesUid = "1.2.826.0.1.3680043.2.1125.77.2";
+    scout.hu = [](const Vec3&) { return 500.0; };
+    likeness::testing::writeDicomTestSeries(other.path.string(), scout);
+    for (int f = 0; f < 3; ++f) {
+        const std::string name = "IM000" + std::to_string(f);
+        std::filesystem::copy_file(other.file(name), dir.file("scout_" + name));
+    }
+    dir.write("notes.txt", "not a DICOM file");
+    const Volume v = readDicomSeries(dir.path.string());
+    CHECK(v.dims() == big.dims);
+}
+
+TEST_CASE("DICOM series errors name the folder and the problem", "[volume][dicom]") {
+    const ScratchDir dir("dicom_errors");
+    const std::string root = dir.path.string();
+    CHECK_THROWS_WITH(readDicomSeries(root + "/missing"), Contains("missing") && Contains("no such DICOM folder"));
+    std::filesystem::create_directories(root + "/empty");
+    CHECK_THROWS_WITH(readDicomSeries(root + "/empty"), Contains("empty") && Contains("empty folder"));
+
+    std::filesystem::create_directories(root + "/text");
+    dir.write("text/a.txt", "hello");
+    dir.write("text/b.dcm", std::string(200, 'x'));
+    CHECK_THROWS_WITH(readDicomSeries(root + "/text"), Contains("text") && Contains("no DICOM image files"));
+
+    DicomTestSeries s;
+    s.dims = Vec3i(16, 16, 6);
+    s.hu = likeness::testing::headPhantom();
+    std::filesystem::create_directories(root + "/gap");
+    likeness::testing::writeDicomTestSeries(root + "/gap", s, {3});
+    CHECK_THROWS_WITH(readDicomSeries(root + "/gap"), Contains("gap") && Contains("non-uniform slice spacing"));
+
+    std::filesystem::create_directories(root + "/mixed");
+    likeness::testing::writeDicomTestSeries(root + "/mixed", s, {5});
+    DicomTestSeries small = s;
+    small.dims = Vec3i(8, 8, 6);
+    small.shuffleSeed = 0;
+    const ScratchDir other("dicom_small");
+    likeness::testing::writeDicomTestSeries(other.path.string(), small, {0, 1, 2, 3, 4});
+    std::filesystem::copy_file(other.file("IM0005"), root + "/mixed/small");
+    CHECK_THROWS_WITH(readDicomSeries(root + "/mixed"), Contains("mixed") && Contains("mixed slice sizes"));
+
+    std::filesystem::create_directories(root + "/nopixels");
+    likeness::testing::writeDicomTestSeries(root + "/nopixels", s, {5});
+    likeness::testing::writeDicomWithoutPixels(root + "/nopixels/empty.dcm", s);
+    CHECK_THROWS_WITH(readDicomSeries(root + "/nopixels"), Contains("empty.dcm") && Contains("no pixel data"));
+
+    std::filesystem::create_directories(root + "/twice");
+    likeness::testing::writeDicomTestSeries(root + "/twice", s);
+    std::filesystem::copy_file(root + "/twice/IM0000", root + "/twice/copy");
+    CHECK_THROWS_WITH(readDicomSeries(root + "/twice"), Contains("two slices at one position"));
+}
