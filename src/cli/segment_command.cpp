@@ -1,7 +1,9 @@
 // `likeness segment`: a CT volume in, the skull (and optionally the skin) out as a mesh, with no
 // external segmentation software (seed 001, sections 13–14, names this as the missing step).
-// Bone: threshold, keep the largest 26-connected component, watertight isosurface (capped at the
-// scan border), keep the largest surface piece, optional decimation.
+// Bone: threshold, keep the components with a thick core (skull and mandible, not the table or
+// streak fragments); skin: threshold, cut sheets and table off by an opening, fill cavities; then a
+// watertight isosurface (capped at the scan border), optional smoothing and decimation
+// (volume::extractBoneSurface / extractSkinSurface).
 #include <algorithm>
 #include <cstdio>
 #include <memory>
@@ -12,12 +14,9 @@
 #include "cli/commands.h"
 #include "core/error.h"
 #include "core/stopwatch.h"
-#include "mesh/connected_components.h"
-#include "mesh/decimate.h"
 #include "mesh/mesh_writer.h"
-#include "volume/extract_isosurface.h"
 #include "volume/read_volume.h"
-#include "volume/voxel_mask.h"
+#include "volume/tissue_surface.h"
 
 namespace likeness::cli {
 namespace {
@@ -29,6 +28,10 @@ struct SegmentOptions {
     std::string skull;
     std::string skinOut;
     std::size_t decimate = 0;
+    int smooth = 0;
+    volume::BoneCleanupOptions boneCleanup;
+    volume::SkinCleanupOptions skinCleanup;
+    bool noFill = false;
 };
 
 // Progress on stderr: a one-line bar "[#####.....] 2/5 reading" on a terminal, one line per step
@@ -47,23 +50,12 @@ void progress(int step, int steps, const char* what) {
     std::fflush(stderr);
 }
 
-mesh::TriangleMesh extract(const volume::Volume& ct, double threshold, std::size_t decimate) {
-    volume::VoxelMask mask = volume::thresholdMask(ct, static_cast<float>(threshold));
-    if (mask.count() == 0) throw Error("no voxel reaches the threshold " + std::to_string(threshold));
-    volume::keepLargestComponent(mask);
-    const float lowest = *std::min_element(ct.voxels().begin(), ct.voxels().end());
-    const volume::Volume kept = volume::applyMask(ct, mask, std::min(lowest, static_cast<float>(threshold) - 1.0f));
-    volume::IsosurfaceOptions iso;
-    iso.isoValue = threshold;
-    iso.closeBorders = true;
-    mesh::TriangleMesh surface = volume::extractIsosurface(kept, iso);
-    mesh::keepLargestComponent(surface);
-    if (decimate > 0 && surface.faceCount() > decimate) {
-        mesh::DecimateOptions d;
-        d.targetFaces = decimate;
-        surface = mesh::decimate(surface, d).mesh;
-    }
-    return surface;
+volume::TissueSurfaceOptions surfaceOptions(const SegmentOptions& o, double threshold) {
+    volume::TissueSurfaceOptions t;
+    t.threshold = threshold;
+    t.smoothIterations = o.smooth;
+    t.decimate = o.decimate;
+    return t;
 }
 
 void report(const char* what, const std::string& path, const mesh::TriangleMesh& m) {
@@ -86,7 +78,9 @@ int runSegment(const SegmentOptions& o) {
     else
         throw Error(o.ct + ": values are not in Hounsfield units; give the bone threshold with --bone");
     progress(++step, steps, "extracting the skull");
-    const mesh::TriangleMesh skull = extract(ct, bone, o.decimate);
+    const volume::TissueSurface boneSurface = volume::extractBoneSurface(ct, surfaceOptions(o, bone), o.boneCleanup);
+    if (boneSurface.mesh.faces.empty()) throw Error(o.ct + ": no bone at the threshold " + std::to_string(bone));
+    const mesh::TriangleMesh& skull = boneSurface.mesh;
     progress(++step, steps, "writing the skull");
     mesh::writeMesh(o.skull, skull);
     std::optional<mesh::TriangleMesh> skin;
@@ -95,11 +89,14 @@ int runSegment(const SegmentOptions& o) {
         if (o.skin)
             level = *o.skin;
         else if (ct.hounsfield())
-            level = -300.0;
+            level = -200.0;
         else
             throw Error(o.ct + ": values are not in Hounsfield units; give the skin threshold with --skin");
         progress(++step, steps, "extracting the skin");
-        skin = extract(ct, level, o.decimate);
+        volume::SkinCleanupOptions cleanup = o.skinCleanup;
+        cleanup.fillHoles = cleanup.fillSliceHoles = !o.noFill;
+        skin = volume::extractSkinSurface(ct, surfaceOptions(o, level), cleanup).mesh;
+        if (skin->faces.empty()) throw Error(o.ct + ": no soft tissue at the threshold " + std::to_string(level));
         progress(++step, steps, "writing the skin");
         mesh::writeMesh(o.skinOut, *skin);
     }
@@ -108,6 +105,8 @@ int runSegment(const SegmentOptions& o) {
     const Vec3 sp = ct.spacing();
     std::printf("volume: %s, %d x %d x %d voxels of %.3g x %.3g x %.3g mm\n", o.ct.c_str(), d.x(), d.y(), d.z(), sp.x(),
                 sp.y(), sp.z());
+    std::printf("bone mask: %zu components, %zu kept (thick core)\n", boneSurface.cleanup.components,
+                boneSurface.cleanup.kept);
     report("skull", o.skull, skull);
     if (skin) report("skin", o.skinOut, *skin);
     std::printf("time: %.2f s\n", total.elapsedMs() / 1000.0);
@@ -119,12 +118,22 @@ int runSegment(const SegmentOptions& o) {
 void addSegmentCommand(CLI::App& app, Runner& run) {
     auto o = std::make_shared<SegmentOptions>();
     CLI::App* cmd = app.add_subcommand("segment", "Extract the skull (and skin) surface from a CT volume");
-    cmd->add_option("--ct", o->ct, "CT volume (.nrrd, .nhdr, .mhd, .mha, .inr, .inr.gz)")->required();
+    cmd->add_option("--ct", o->ct, "CT volume: a DICOM folder or file, .nrrd, .nhdr, .mhd, .mha, .inr, .inr.gz")
+        ->required();
     cmd->add_option("--bone", o->bone, "Bone threshold (HU; default 300 for HU data)");
-    cmd->add_option("--skin", o->skin, "Soft-tissue threshold for --skin-out (HU; default -300 for HU data)");
+    cmd->add_option("--skin", o->skin, "Soft-tissue threshold for --skin-out (HU; default -200 for HU data)");
     cmd->add_option("--skull", o->skull, "Output skull mesh (.ply .obj .stl .off .gltf .glb)")->required();
     cmd->add_option("--skin-out", o->skinOut, "Also write the skin surface");
     cmd->add_option("--decimate", o->decimate, "Decimate each surface to at most this many triangles");
+    cmd->add_option("--smooth", o->smooth, "Taubin smoothing iterations on each surface (default 0)");
+    cmd->add_option("--bone-core", o->boneCleanup.coreRadius,
+                    "Thickness test for bone components, mm: parts thinner than ~2x this (table, sheets) have no "
+                    "core (default 1.5; 0 = whole sizes)");
+    cmd->add_option("--bone-keep", o->boneCleanup.minCoreShare,
+                    "Keep bone components whose core is at least this share of the largest (default 0.02)");
+    cmd->add_option("--skin-opening", o->skinCleanup.openingRadius,
+                    "Opening radius, mm, that cuts sheets and table off the head before the skin (default 3; 0 = off)");
+    cmd->add_flag("--no-fill", o->noFill, "Keep cavities (airways, sinuses) in the skin surface");
     cmd->callback([o, &run] { run = [o] { return runSegment(*o); }; });
 }
 

@@ -35,9 +35,8 @@ CleanupReport cleanSkinMask(VoxelMask& mask, const Vec3& spacing, const SkinClea
     CleanupReport report;
     report.voxelsBefore = mask.count();
     if (report.voxelsBefore == 0) return report;
-    const Vec3i w = cuboidHalfWidths(spacing, options.openingRadius);
-    if (w.maxCoeff() > 0) {
-        VoxelMask core = erodeMask(mask, w);
+    if (options.openingRadius > 0.0) {
+        VoxelMask core = erodeBall(mask, spacing, options.openingRadius);
         const MaskComponents cores = labelComponents(core);
         report.components = cores.sizes.size();
         if (!cores.sizes.empty()) {
@@ -46,9 +45,7 @@ CleanupReport cleanSkinMask(VoxelMask& mask, const Vec3& spacing, const SkinClea
             keep[largest] = 1;
             keepComponents(core, cores, keep);
             report.kept = 1;
-            const Vec3i grow = cuboidHalfWidths(spacing, options.openingRadius + options.restoreMargin)
-                                   .cwiseMax(w + Vec3i::Ones());
-            const VoxelMask reach = dilateMask(core, grow);
+            const VoxelMask reach = dilateBall(core, spacing, options.openingRadius + options.restoreMargin);
             for (std::size_t q = 0; q < mask.inside.size(); ++q) mask.inside[q] &= reach.inside[q];
         }
     }

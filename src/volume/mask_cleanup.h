@@ -1,8 +1,8 @@
 #pragma once
 // Cleanup of thresholded CT masks before surface extraction: keep the skull (its large components),
 // drop the scanner table, head holders, wrapping sheets and streak fragments; make the skin one closed
-// outer surface. Thin structures are told apart by a thickness test: a cuboid erosion of half-size
-// r (mm) removes everything thinner than about 2r along some axis.
+// outer surface. Thin structures are told apart by thickness: an erosion of radius r (mm) removes
+// everything thinner than about 2r (a cuboid for the bone test, an exact ball for the skin opening).
 
 #include <cstddef>
 
@@ -13,18 +13,18 @@ namespace likeness::volume {
 struct BoneCleanupOptions {
     // Half-size (mm) of the thickness test: a component's core is what survives erosion by it.
     // Table plates, sheets and head-holder shells have no or little core. 0 = use whole sizes.
-    double coreRadius = 1.0;
+    double coreRadius = 1.5;
     // Keep every component whose core is at least this share of the largest core (cranium,
     // mandible, vertebrae; not loose streak fragments or table plates).
-    double minCoreShare = 0.05;
+    double minCoreShare = 0.02;
 };
 
 struct SkinCleanupOptions {
-    // Half-size (mm) of the opening that cuts thin sheets, table plates and head holders where they
-    // touch the head: the largest component of the eroded mask is the head's core.
+    // Radius (mm) of the Euclidean ball opening that cuts thin sheets, table plates and head holders
+    // where they touch the head: the largest component of the eroded mask is the head's core.
     double openingRadius = 3.0;
-    // Extra reach (mm) beyond the opening radius when growing the core back inside the original mask,
-    // so the skin surface keeps its detail; a touching sheet keeps a stub at most this long.
+    // Extra reach (mm) beyond the opening radius when growing the core back inside the original mask
+    // (so the skin keeps its detail); a sheet touching the head keeps a stub about this long.
     double restoreMargin = 1.0;
     bool fillHoles = true;       // fill the cavities (airways, sinuses, streak holes) in 3D
     bool fillSliceHoles = true;  // and in each k-slice (axial for CT), where they open to the outside elsewhere

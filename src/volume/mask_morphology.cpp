@@ -4,11 +4,13 @@
 
 #include "volume/mask_morphology.h"
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace likeness::volume {
@@ -107,7 +109,77 @@ std::size_t settle(Byte* m, std::size_t n) {
     return filled;
 }
 
+// Squared distance (mm^2) from every voxel to the nearest voxel with value `target`; with
+// `borderIsTarget` the layer just beyond the grid counts as such voxels too.
+std::vector<float> squaredDistance(const VoxelMask& mask, const Vec3& spacing, Byte target, bool borderIsTarget) {
+    const Vec3i n = mask.dims;
+    const float inf = std::numeric_limits<float>::infinity();
+    std::vector<float> d(mask.inside.size());
+    for (std::size_t q = 0; q < d.size(); ++q) d[q] = mask.inside[q] == target ? 0.0f : inf;
+    const std::size_t stride[3] = {1, static_cast<std::size_t>(n.x()), static_cast<std::size_t>(n.x()) * n.y()};
+    for (int axis = 0; axis < 3; ++axis) {
+        const int len = n[axis];
+        const double w2 = spacing[axis] * spacing[axis];
+        const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+        const std::size_t lines = static_cast<std::size_t>(n[a1]) * n[a2];
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, lines, 64), [&](const tbb::blocked_range<std::size_t>& r) {
+            // Sample points of the line (index, value), the lower envelope's parabolas v and bounds z.
+            std::vector<double> f(len + 2), pos(len + 2), z(len + 3), out(len);
+            std::vector<int> v(len + 2);
+            for (std::size_t line = r.begin(); line != r.end(); ++line) {
+                const std::size_t base = (line % n[a1]) * stride[a1] + (line / n[a1]) * stride[a2];
+                int count = 0;
+                if (borderIsTarget) pos[count] = -1, f[count++] = 0.0;
+                for (int i = 0; i < len; ++i) {
+                    const float value = d[base + i * stride[axis]];
+                    if (value != inf) pos[count] = i, f[count++] = value;
+                }
+                if (borderIsTarget) pos[count] = len, f[count++] = 0.0;
+                if (count == 0) continue;  // stays infinite
+                int k = 0;
+                v[0] = 0;
+                z[0] = -inf;
+                z[1] = inf;
+                const auto meet = [&](int q, int p) {  // where parabolas q and p cross (pos[q] > pos[p])
+                    return ((f[q] + w2 * pos[q] * pos[q]) - (f[p] + w2 * pos[p] * pos[p])) / (2.0 * w2 * (pos[q] - pos[p]));
+                };
+                for (int q = 1; q < count; ++q) {
+                    double s = meet(q, v[k]);
+                    while (s <= z[k]) s = meet(q, v[--k]);  // z[0] = -inf stops it
+                    v[++k] = q;
+                    z[k] = s;
+                    z[k + 1] = inf;
+                }
+                k = 0;
+                for (int i = 0; i < len; ++i) {
+                    while (z[k + 1] < i) ++k;
+                    const double dx = i - pos[v[k]];
+                    out[i] = w2 * dx * dx + f[v[k]];
+                }
+                for (int i = 0; i < len; ++i) d[base + i * stride[axis]] = static_cast<float>(out[i]);
+            }
+        });
+    }
+    return d;
+}
+
 }  // namespace
+
+VoxelMask erodeBall(const VoxelMask& mask, const Vec3& spacing, double radiusMm) {
+    const std::vector<float> d = squaredDistance(mask, spacing, 0, true);
+    VoxelMask out{mask.dims, std::vector<Byte>(mask.inside.size())};
+    const float r2 = static_cast<float>(radiusMm * radiusMm);
+    for (std::size_t q = 0; q < d.size(); ++q) out.inside[q] = d[q] > r2;
+    return out;
+}
+
+VoxelMask dilateBall(const VoxelMask& mask, const Vec3& spacing, double radiusMm) {
+    const std::vector<float> d = squaredDistance(mask, spacing, 1, false);
+    VoxelMask out{mask.dims, std::vector<Byte>(mask.inside.size())};
+    const float r2 = static_cast<float>(radiusMm * radiusMm);
+    for (std::size_t q = 0; q < d.size(); ++q) out.inside[q] = d[q] <= r2;
+    return out;
+}
 
 Vec3i cuboidHalfWidths(const Vec3& spacing, double radiusMm) {
     Vec3i w;

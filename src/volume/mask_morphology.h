@@ -1,7 +1,7 @@
 #pragma once
-// Binary morphology on voxel masks with a cuboid structuring element given in mm (half-widths
-// round(radius / spacing) voxels per axis, so anisotropic CT voxels get the same physical size),
-// and hole filling. Beyond the grid counts as outside.
+// Binary morphology on voxel masks: with a cuboid structuring element given in mm (half-widths
+// round(radius / spacing) voxels per axis, so anisotropic CT voxels get the same physical size; cheap),
+// or with an exact Euclidean ball; and hole filling. Beyond the grid counts as outside.
 
 #include "volume/voxel_mask.h"
 
@@ -16,6 +16,13 @@ VoxelMask erodeMask(const VoxelMask& mask, const Vec3i& w);
 
 // Sets every voxel whose cuboid neighbourhood (half-widths `w`) holds an inside voxel.
 VoxelMask dilateMask(const VoxelMask& mask, const Vec3i& w);
+
+// Exact Euclidean versions with a ball of `radiusMm` on a grid of `spacing` (mm), from the squared
+// distance transform (Felzenszwalb & Huttenlocher 2012, separable lower envelopes of parabolas):
+// erosion keeps voxels farther than the radius from every outside voxel (and the grid border),
+// dilation sets voxels within the radius of an inside voxel. O(#voxels), one float per voxel.
+VoxelMask erodeBall(const VoxelMask& mask, const Vec3& spacing, double radiusMm);
+VoxelMask dilateBall(const VoxelMask& mask, const Vec3& spacing, double radiusMm);
 
 // Fills every cavity: outside voxels not 6-connected to the grid border become inside. Returns the
 // number of voxels filled. O(#voxels).

@@ -9,3 +9,9 @@ target_link_libraries(likeness_bench_fitting PRIVATE likeness::fitting likeness:
 add_executable(likeness_bench_raycast raycast_bench.cpp)
 target_link_libraries(likeness_bench_raycast PRIVATE likeness::raycast likeness::mesh likeness::core
                                                      likeness::options TBB::tbb)
+
+# The CT segmentation pipeline on cthead and on a synthetic 512 x 512 x 300 CT:
+#   cmake --build build --target likeness_bench_segment && build/bin/likeness_bench_segment [--quick]
+add_executable(likeness_bench_segment segment_bench.cpp)
+target_link_libraries(likeness_bench_segment PRIVATE likeness::volume likeness::mesh likeness::core likeness::options
+                                                     TBB::tbb)

@@ -17,5 +17,13 @@ likeness_add_test_suite(likeness_volume_tests
     extract_isosurface_test.cpp
     voxel_mask_test.cpp
     dicom_series_reader_test.cpp
+    mask_cleanup_test.cpp
   LIBS likeness::volume likeness_test_dicom
   LABELS volume)
+
+# Segmentation of the real CT heads (shared data, and the CGAL skull when LIKENESS_CGAL_SKULL is set):
+# a few seconds, labelled slow.
+likeness_add_test_suite(likeness_volume_data_tests
+  SOURCES tissue_surface_data_test.cpp
+  LIBS likeness::volume likeness::raycast
+  LABELS "volume;slow")
