@@ -17,6 +17,7 @@
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <vector>
 
 namespace likeness::volume {
 namespace {
@@ -104,10 +105,63 @@ bool uniform8(std::uint64_t a) {
     return a == 0 || a == kAllInside;
 }
 
+// The grid the extractor walks: the volume itself, or a virtual one (closeBorders: padded by one layer
+// of far-below voxels; mask: values pushed to its side of the level) produced a plane at a time.
+struct Grid {
+    const Volume* volume = nullptr;
+    const VoxelMask* mask = nullptr;
+    bool pad = false;
+    float up = 0, down = 0;  // mask: inside at least `up`, outside at most `down`
+    float below = 0;         // the padding value
+    int nx = 0, ny = 0, nz = 0;
+    Vec3 origin;             // world point of walked index (0, 0, 0)
+
+    Grid(const Volume& v, const IsosurfaceOptions& o)
+        : volume(&v), mask(o.mask), pad(o.closeBorders), nx(v.nx() + 2 * pad), ny(v.ny() + 2 * pad),
+          nz(v.nz() + 2 * pad), origin(v.indexToWorld(Vec3::Constant(pad ? -1.0 : 0.0))) {
+        const float iso = static_cast<float>(o.isoValue);
+        up = iso + o.maskMargin;
+        down = iso - o.maskMargin;
+        below = static_cast<float>(std::min(o.isoValue, 0.0) - 1e30);
+    }
+
+    // Plane k of the walked grid: straight from the volume, or written into `buffer`.
+    const float* plane(int k, std::vector<float>& buffer) const {
+        const std::size_t n = static_cast<std::size_t>(nx) * ny;
+        if (!pad && !mask) return volume->voxels().data() + static_cast<std::size_t>(k) * n;
+        buffer.resize(n);
+        const int kv = k - pad;
+        if (kv < 0 || kv >= volume->nz()) {
+            std::fill(buffer.begin(), buffer.end(), below);
+            return buffer.data();
+        }
+        const int vx = volume->nx();
+        for (int j = 0; j < ny; ++j) {
+            float* row = buffer.data() + static_cast<std::size_t>(j) * nx;
+            const int jv = j - pad;
+            if (jv < 0 || jv >= volume->ny()) {
+                std::fill_n(row, nx, below);
+                continue;
+            }
+            if (pad) row[0] = row[nx - 1] = below;
+            float* out = row + pad;
+            const std::size_t q = volume->index(0, jv, kv);
+            const float* f = volume->voxels().data() + q;
+            if (!mask) {
+                std::copy_n(f, vx, out);
+                continue;
+            }
+            const std::uint8_t* m = mask->inside.data() + q;
+            for (int i = 0; i < vx; ++i) out[i] = m[i] ? std::max(f[i], up) : std::min(f[i], down);
+        }
+        return buffer.data();
+    }
+};
+
 class SlabExtractor {
   public:
-    SlabExtractor(const Volume& v, float iso)
-        : v_(v), iso_(iso), nx_(v.nx()), ny_(v.ny()), toWorld_(v.direction() * v.spacing().asDiagonal()) {
+    SlabExtractor(const Grid& g, const Volume& v, float iso)
+        : g_(g), iso_(iso), nx_(g.nx), ny_(g.ny), toWorld_(v.direction() * v.spacing().asDiagonal()) {
         const std::size_t n = static_cast<std::size_t>(nx_) * ny_;
         planeIds_[0].reset(new int[n * 3]);
         planeIds_[1].reset(new int[n * 3]);
@@ -120,25 +174,27 @@ class SlabExtractor {
     SlabOutput run(int z0, int z1, bool last) {
         SlabOutput out;
         out_ = &out;
-        classify(z0, 0);
+        planes_[0] = g_.plane(z0, buffers_[0]);
+        classify(0);
         buildPlane(z0, 0, false);
         out.bottomCount = out.points.size();
         for (int k = z0; k < z1; ++k) {
-            classify(k + 1, 1);
+            planes_[1] = g_.plane(k + 1, buffers_[1]);
+            classify(1);
             buildPlane(k + 1, 1, k + 1 == z1 && !last);
             buildCross(k);
             triangulateLayer(k);
             std::swap(planeIds_[0], planeIds_[1]);
             std::swap(inside_[0], inside_[1]);
+            std::swap(planes_[0], planes_[1]);
+            std::swap(buffers_[0], buffers_[1]);
         }
         return out;
     }
 
   private:
-    const float* plane(int k) const { return v_.voxels().data() + static_cast<std::size_t>(k) * nx_ * ny_; }
-
-    void classify(int k, int slot) {
-        const float* f = plane(k);
+    void classify(int slot) {
+        const float* f = planes_[slot];
         unsigned char* in = inside_[slot].get();
         const std::size_t n = static_cast<std::size_t>(nx_) * ny_;
         for (std::size_t q = 0; q < n; ++q) in[q] = f[q] >= iso_;
@@ -148,14 +204,14 @@ class SlabExtractor {
         double t = (static_cast<double>(iso_) - fa) / (static_cast<double>(fb) - fa);
         if (!(t >= 0.0 && t <= 1.0)) t = 0.5;  // a NaN endpoint
         if (deferred_) return -1 - static_cast<int>(out_->topCount++);
-        out_->points.push_back(v_.origin() + toWorld_ * Vec3(i + t * dx, j + t * dy, k + t * dz));
+        out_->points.push_back(g_.origin + toWorld_ * Vec3(i + t * dx, j + t * dy, k + t * dz));
         return static_cast<int>(out_->points.size() - 1);
     }
 
     // Vertices on the crossed x, y and xy edges of plane k; `deferred` numbers them for the next slab.
     void buildPlane(int k, int slot, bool deferred) {
         deferred_ = deferred;
-        const float* f = plane(k);
+        const float* f = planes_[slot];
         const unsigned char* in = inside_[slot].get();
         int* ids = planeIds_[slot].get();
         for (int j = 0; j < ny_; ++j) {
@@ -184,8 +240,8 @@ class SlabExtractor {
     }
 
     void buildCross(int k) {
-        const float* f0 = plane(k);
-        const float* f1 = plane(k + 1);
+        const float* f0 = planes_[0];
+        const float* f1 = planes_[1];
         const unsigned char* in0 = inside_[0].get();
         const unsigned char* in1 = inside_[1].get();
         int* ids = crossIds_.get();
@@ -257,7 +313,9 @@ class SlabExtractor {
         }
     }
 
-    const Volume& v_;
+    const Grid& g_;
+    const float* planes_[2] = {nullptr, nullptr};  // values of the layer's bottom and top planes
+    std::vector<float> buffers_[2];                 // their storage when the grid is virtual
     float iso_;
     int nx_, ny_;
     Mat3 toWorld_;
@@ -268,35 +326,23 @@ class SlabExtractor {
     std::unique_ptr<unsigned char[]> inside_[2];
 };
 
-// A copy with one layer of far-below-iso voxels around it, so the level set closes at the border.
-Volume padded(const Volume& v, double iso) {
-    Volume p(v.dims() + Vec3i::Constant(2), v.spacing(), v.indexToWorld(Vec3::Constant(-1.0)), v.direction());
-    p.setHounsfield(v.hounsfield());
-    const float below = static_cast<float>(std::min(iso, 0.0) - 1e30);
-    std::fill(p.voxels().begin(), p.voxels().end(), below);
-    for (int k = 0; k < v.nz(); ++k)
-        for (int j = 0; j < v.ny(); ++j) std::copy_n(&v.voxels()[v.index(0, j, k)], v.nx(), &p.at(1, j + 1, k + 1));
-    return p;
-}
-
 }  // namespace
 
 mesh::TriangleMesh extractIsosurface(const Volume& input, const IsosurfaceOptions& options) {
     mesh::TriangleMesh mesh;
     if (input.empty()) return mesh;
-    Volume paddedVolume;
-    if (options.closeBorders) paddedVolume = padded(input, options.isoValue);
-    const Volume& v = options.closeBorders ? paddedVolume : input;
-    if (v.nz() < 2 || v.ny() < 2 || v.nx() < 2) return mesh;
+    assert(!options.mask || options.mask->dims == input.dims());
+    const Grid grid(input, options);
+    if (grid.nz < 2 || grid.ny < 2 || grid.nx < 2) return mesh;
     const float iso = static_cast<float>(options.isoValue);
 
-    const int layers = v.nz() - 1;
+    const int layers = grid.nz - 1;
     const int slabCount = std::clamp(layers / 8, 1, 64);
     std::vector<SlabOutput> slabs(slabCount);
     tbb::parallel_for(0, slabCount, [&](int s) {
         const int z0 = static_cast<int>(static_cast<long long>(layers) * s / slabCount);
         const int z1 = static_cast<int>(static_cast<long long>(layers) * (s + 1) / slabCount);
-        SlabExtractor extractor(v, iso);
+        SlabExtractor extractor(grid, input, iso);
         slabs[s] = extractor.run(z0, z1, s + 1 == slabCount);
     });
 
@@ -309,7 +355,7 @@ mesh::TriangleMesh extractIsosurface(const Volume& input, const IsosurfaceOption
     }
     mesh.positions.resize(vertexBase[slabCount]);
     mesh.faces.resize(faceBase[slabCount]);
-    const bool flip = v.direction().determinant() < 0.0;  // a mirrored frame reverses the winding
+    const bool flip = input.direction().determinant() < 0.0;  // a mirrored frame reverses the winding
     tbb::parallel_for(0, slabCount, [&](int s) {
         SlabOutput& slab = slabs[s];
         std::copy(slab.points.begin(), slab.points.end(), mesh.positions.begin() + vertexBase[s]);

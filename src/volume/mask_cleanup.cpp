@@ -9,9 +9,9 @@ namespace likeness::volume {
 
 CleanupReport cleanBoneMask(VoxelMask& mask, const Vec3& spacing, const BoneCleanupOptions& options) {
     CleanupReport report;
-    report.voxelsBefore = mask.count();
     const MaskComponents components = labelComponents(mask);
     report.components = components.sizes.size();
+    for (std::size_t size : components.sizes) report.voxelsBefore += size;
     if (components.sizes.empty()) return report;
     std::vector<std::size_t> core = components.sizes;
     const Vec3i w = cuboidHalfWidths(spacing, options.coreRadius);
@@ -25,9 +25,9 @@ CleanupReport cleanBoneMask(VoxelMask& mask, const Vec3& spacing, const BoneClea
     for (std::size_t c = 0; c < core.size(); ++c) {
         keep[c] = core[c] > 0 && static_cast<double>(core[c]) >= options.minCoreShare * static_cast<double>(largest);
         report.kept += keep[c];
+        report.voxelsAfter += keep[c] ? components.sizes[c] : 0;
     }
     keepComponents(mask, components, keep);
-    report.voxelsAfter = mask.count();
     return report;
 }
 

@@ -28,9 +28,10 @@ void axisPass(std::vector<Byte>& data, const Vec3i& n, int axis, int w, bool ero
     // Lines along `axis`: their count, length and stride; lines are processed in contiguous
     // bundles (a row of x for axis 1 and 2) so the sweeps vectorise.
     if (axis == 0) {
-        tbb::parallel_for(std::size_t{0}, ny * nz, [&](std::size_t row) {
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ny * nz, 256), [&](const tbb::blocked_range<std::size_t>& rows) {
+          std::vector<Byte> fwd(nx);
+          for (std::size_t row = rows.begin(); row != rows.end(); ++row) {
             Byte* line = data.data() + row * nx;
-            std::vector<Byte> fwd(nx);
             Byte d = start;
             for (std::size_t i = 0; i < nx; ++i) fwd[i] = d = line[i] == target ? 0 : static_cast<Byte>(std::min(d + 1, 255));
             d = start;
@@ -39,6 +40,7 @@ void axisPass(std::vector<Byte>& data, const Vec3i& n, int axis, int w, bool ero
                 const int nearest = std::min(d, fwd[i]);
                 line[i] = erode ? nearest > w : nearest <= w;
             }
+          }
         });
         return;
     }

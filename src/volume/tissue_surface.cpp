@@ -21,18 +21,21 @@ TissueSurface extractTissue(const Volume& ct, const TissueSurfaceOptions& option
     out.cleanup = clean(mask);
     out.timings.cleanup = clock.elapsedMs();
     clock.restart();
-    if (mask.count() > 0) {
-        const float iso = static_cast<float>(options.threshold);
-        IsosurfaceOptions iso3;
-        iso3.isoValue = iso;
-        out.mesh = extractIsosurface(maskedLevelField(ct, mask, iso), iso3);
+    if (out.cleanup.voxelsAfter > 0) {
+        IsosurfaceOptions iso;
+        iso.isoValue = options.threshold;
+        iso.closeBorders = true;
+        iso.mask = &mask;
+        out.mesh = extractIsosurface(ct, iso);
+        out.timings.isosurface = clock.elapsedMs();
+        clock.restart();
         const mesh::Components pieces = mesh::connectedComponents(out.mesh);
         if (pieces.sizes.size() > 1)
             mesh::keepComponentsAbove(out.mesh, std::max<std::size_t>(
                                                     1, static_cast<std::size_t>(options.minPieceShare *
                                                                                 static_cast<double>(pieces.sizes[0]))));
+        out.timings.pieces = clock.elapsedMs();
     }
-    out.timings.isosurface = clock.elapsedMs();
     clock.restart();
     if (options.smoothIterations > 0 && !out.mesh.faces.empty()) {
         mesh::TaubinOptions t;

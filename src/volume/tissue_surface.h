@@ -19,8 +19,8 @@ struct TissueSurfaceOptions {
 };
 
 struct TissueSurfaceTimings {  // wall-clock ms per stage
-    double threshold = 0, cleanup = 0, isosurface = 0, smooth = 0, decimate = 0;
-    double total() const { return threshold + cleanup + isosurface + smooth + decimate; }
+    double threshold = 0, cleanup = 0, isosurface = 0, pieces = 0, smooth = 0, decimate = 0;
+    double total() const { return threshold + cleanup + isosurface + pieces + smooth + decimate; }
 };
 
 struct TissueSurface {

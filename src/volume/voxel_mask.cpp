@@ -42,28 +42,4 @@ Volume applyMask(const Volume& volume, const VoxelMask& mask, float background) 
     return out;
 }
 
-Volume maskedLevelField(const Volume& volume, const VoxelMask& mask, float isoValue, float margin) {
-    assert(mask.dims == volume.dims());
-    const int nx = volume.nx(), ny = volume.ny(), nz = volume.nz();
-    Volume out(volume.dims() + Vec3i::Constant(2), volume.spacing(), volume.indexToWorld(Vec3::Constant(-1.0)),
-               volume.direction());
-    out.setHounsfield(volume.hounsfield());
-    const float up = isoValue + margin, down = isoValue - margin;
-    std::vector<float>& g = out.voxels();
-    std::fill(g.begin(), g.begin() + static_cast<std::ptrdiff_t>(out.index(0, 0, 1)), down);
-    std::fill(g.begin() + static_cast<std::ptrdiff_t>(out.index(0, 0, nz + 1)), g.end(), down);
-    tbb::parallel_for(0, nz, [&](int k) {
-        float* plane = &out.at(0, 0, k + 1);
-        std::fill_n(plane, static_cast<std::size_t>(nx + 2) * (ny + 2), down);
-        for (int j = 0; j < ny; ++j) {
-            const std::size_t q = volume.index(0, j, k);
-            const float* f = volume.voxels().data() + q;
-            const std::uint8_t* m = mask.inside.data() + q;
-            float* row = plane + static_cast<std::size_t>(j + 1) * (nx + 2) + 1;
-            for (int i = 0; i < nx; ++i) row[i] = m[i] ? std::max(f[i], up) : std::min(f[i], down);
-        }
-    });
-    return out;
-}
-
 }  // namespace likeness::volume

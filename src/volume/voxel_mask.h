@@ -29,10 +29,4 @@ std::size_t keepLargestComponent(VoxelMask& mask);
 // A copy of `volume` with every voxel outside `mask` set to `background`. Precondition: equal dims.
 Volume applyMask(const Volume& volume, const VoxelMask& mask, float background);
 
-// The field whose {value >= isoValue} is exactly `mask`, for extractIsosurface without closeBorders:
-// inside voxels are raised to at least isoValue + margin (filled holes), outside ones lowered to at
-// most isoValue - margin (dropped table, sheet), elsewhere the CT values keep the surface sub-voxel
-// accurate; one layer of outside voxels pads the grid so the surface closes at the scan border.
-Volume maskedLevelField(const Volume& volume, const VoxelMask& mask, float isoValue, float margin = 1.0f);
-
 }  // namespace likeness::volume

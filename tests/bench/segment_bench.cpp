@@ -57,15 +57,15 @@ volume::Volume syntheticCt(const Vec3i& dims, const Vec3& spacing) {
 }
 
 void header() {
-    std::printf("| case | voxels | threshold ms | cleanup ms | isosurface ms | decimate ms | total ms | triangles |"
-                " components kept |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("| case | voxels | threshold ms | cleanup ms | isosurface ms | pieces ms | decimate ms | total ms |"
+                " triangles | components kept |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
 }
 
 void row(const char* name, const volume::Volume& ct, const volume::TissueSurface& s) {
     const auto& t = s.timings;
-    std::printf("| %s | %d x %d x %d | %.0f | %.0f | %.0f | %.0f | %.0f | %zu | %zu of %zu |\n", name, ct.nx(), ct.ny(),
-                ct.nz(), t.threshold, t.cleanup, t.isosurface, t.decimate, t.total(), s.mesh.faceCount(),
+    std::printf("| %s | %d x %d x %d | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f | %zu | %zu of %zu |\n", name, ct.nx(),
+                ct.ny(), ct.nz(), t.threshold, t.cleanup, t.isosurface, t.pieces, t.decimate, t.total(), s.mesh.faceCount(),
                 s.cleanup.kept, s.cleanup.components);
     std::fflush(stdout);
 }

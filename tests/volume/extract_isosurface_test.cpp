@@ -154,3 +154,30 @@ TEST_CASE("512x512x300 extraction time", "[.timing]") {
     CHECK(e.nonManifoldEdges == 0);
     CHECK(e.inconsistentEdges == 0);
 }
+
+TEST_CASE("a mask restricts the surface exactly as a masked copy of the volume does", "[volume][isosurface]") {
+    // Two touching balls; the mask keeps one of them and fills a cavity in it.
+    auto f = [](const Vec3& p) {
+        return std::max({std::min(7.0 - (p - Vec3(-5, 0, 0)).norm(), (p - Vec3(-5, 0, 0)).norm() - 2.0),
+                         6.0 - (p - Vec3(7, 0, 0)).norm()});
+    };
+    const Volume v = sampledVolume(Vec3i(30, 18, 17), Vec3(1.0, 1.1, 0.9), f);
+    VoxelMask mask{v.dims(), std::vector<std::uint8_t>(v.voxelCount(), 0)};
+    for (int k = 0; k < v.nz(); ++k)
+        for (int j = 0; j < v.ny(); ++j)
+            for (int i = 0; i < v.nx(); ++i)
+                mask.inside[v.index(i, j, k)] = (v.indexToWorld(Vec3(i, j, k)) - Vec3(-5, 0, 0)).norm() <= 7.0;
+    Volume pushed = v;  // the same rule written out: in the mask >= 0.5, outside <= -0.5
+    for (std::size_t q = 0; q < v.voxelCount(); ++q)
+        pushed.voxels()[q] = mask.inside[q] ? std::max(v.voxels()[q], 0.5f) : std::min(v.voxels()[q], -0.5f);
+    IsosurfaceOptions o;
+    o.closeBorders = true;
+    const mesh::TriangleMesh expected = extractIsosurface(pushed, o);
+    o.mask = &mask;
+    o.maskMargin = 0.5f;
+    const mesh::TriangleMesh m = extractIsosurface(v, o);
+    CHECK(m.faces == expected.faces);
+    CHECK(m.positions == expected.positions);
+    CHECK(meshComponentCount(m) == 1);  // one ball, cavity filled
+    CHECK(m.signedVolume() == Approx(4.0 / 3.0 * M_PI * 343.0).epsilon(0.05));
+}
