@@ -12,7 +12,8 @@ namespace likeness::volume {
 
 struct BoneCleanupOptions {
     // Half-size (mm) of the thickness test: a component's core is what survives erosion by it.
-    // Table plates, sheets and head-holder shells have no or little core. 0 = use whole sizes.
+    // Table plates, sheets and head-holder shells have no or little core. 0 = use whole sizes. When the
+    // radius spans two voxels or more on every axis, the test runs at half resolution (eight times less work).
     double coreRadius = 1.5;
     // Keep every component whose core is at least this share of the largest core (cranium,
     // mandible, vertebrae; not loose streak fragments or table plates).

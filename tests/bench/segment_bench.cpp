@@ -9,6 +9,8 @@
 // Usage: likeness_bench_segment [--quick]   (--quick: the synthetic CT at half resolution, 256 x 256 x 150)
 #include <tbb/parallel_for.h>
 
+#include <time.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -56,16 +58,30 @@ volume::Volume syntheticCt(const Vec3i& dims, const Vec3& spacing) {
     return v;
 }
 
-void header() {
-    std::printf("| case | voxels | threshold ms | cleanup ms | isosurface ms | pieces ms | decimate ms | total ms |"
-                " triangles | components kept |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+// CPU time of the whole process (all threads), ms: with other jobs on the machine the wall-clock
+// figures stretch, this one much less.
+double cpuMs() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
 }
 
-void row(const char* name, const volume::Volume& ct, const volume::TissueSurface& s) {
+void header() {
+    std::printf("| case | voxels | threshold ms | cleanup ms | isosurface ms | pieces ms | decimate ms | total ms |"
+                " CPU ms | triangles | components kept |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+}
+
+// Runs `extract` and prints its row.
+template <class Extract>
+void row(const char* name, const volume::Volume& ct, Extract extract) {
+    const double cpu0 = cpuMs();
+    const volume::TissueSurface s = extract();
+    const double cpu = cpuMs() - cpu0;
     const auto& t = s.timings;
-    std::printf("| %s | %d x %d x %d | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f | %zu | %zu of %zu |\n", name, ct.nx(),
-                ct.ny(), ct.nz(), t.threshold, t.cleanup, t.isosurface, t.pieces, t.decimate, t.total(), s.mesh.faceCount(),
+    std::printf("| %s | %d x %d x %d | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f | %zu | %zu of %zu |\n", name,
+                ct.nx(), ct.ny(), ct.nz(), t.threshold, t.cleanup, t.isosurface, t.pieces, t.decimate, t.total(), cpu,
+                s.mesh.faceCount(),
                 s.cleanup.kept, s.cleanup.components);
     std::fflush(stdout);
 }
@@ -88,10 +104,10 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "cthead read in %.0f ms\n", read.elapsedMs());
             volume::TissueSurfaceOptions bone;
             bone.threshold = 1300.0;  // raw units, ~HU + 1024 (README)
-            row("cthead skull", ct, volume::extractBoneSurface(ct, bone));
+            row("cthead skull", ct, [&] { return volume::extractBoneSurface(ct, bone); });
             volume::TissueSurfaceOptions skin;
             skin.threshold = 600.0;
-            row("cthead skin", ct, volume::extractSkinSurface(ct, skin));
+            row("cthead skin", ct, [&] { return volume::extractSkinSurface(ct, skin); });
         } else {
             std::fprintf(stderr, "%s not found: cthead rows skipped\n", cthead.c_str());
         }
@@ -102,9 +118,9 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "synthetic CT made in %.0f ms\n", make.elapsedMs());
         volume::TissueSurfaceOptions bone;
         bone.threshold = 300.0;
-        row("synthetic skull", ct, volume::extractBoneSurface(ct, bone));
+        row("synthetic skull", ct, [&] { return volume::extractBoneSurface(ct, bone); });
         bone.decimate = 200000;
-        row("synthetic skull, decimated", ct, volume::extractBoneSurface(ct, bone));
+        row("synthetic skull, decimated", ct, [&] { return volume::extractBoneSurface(ct, bone); });
     } catch (const likeness::Error& e) {
         std::fprintf(stderr, "%s\n", e.what());
         return 1;
