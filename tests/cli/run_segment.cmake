@@ -1,5 +1,5 @@
 # Runs `likeness segment` on headsq and checks the skull and skin it reports (figures measured on
-# this data: skull 146.3 x 165.7 x 138.0 mm; skin wider than the skull on every axis but the scan height).
+# this data: skull 149.1 x 168.6 x 138.0 mm; skin wider than the skull on every axis but the scan height).
 if(NOT EXISTS ${CT})
   message("shared data not found (${CT}): skipped")
   return()
