@@ -3,6 +3,7 @@
 #include <istream>
 
 #include "core/error.h"
+#include "core/text_lines.h"
 #include "mesh/reader_support.h"
 
 namespace likeness::mesh {
@@ -39,13 +40,10 @@ TriangleMesh readObj(std::istream& in, const std::string& name) {
     bool everyCornerHasNormal = true;
     std::vector<std::string_view> tokens;
     std::vector<int> corners;
-    std::size_t line = 0;
-    for (std::size_t pos = 0; pos < text.size();) {
-        std::size_t end = text.find('\n', pos);
-        if (end == std::string::npos) end = text.size();
-        const std::string_view row(text.data() + pos, end - pos);
-        pos = end + 1;
-        ++line;
+    TextLines lines(text);
+    std::string_view row;
+    while (lines.next(row)) {
+        const std::size_t line = lines.lineNumber();
         detail::splitTokens(row, tokens);
         for (std::size_t t = 0; t < tokens.size(); ++t)  // a '#' token starts a trailing comment
             if (tokens[t][0] == '#') {

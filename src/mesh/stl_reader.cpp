@@ -5,6 +5,7 @@
 #include <istream>
 
 #include "core/error.h"
+#include "core/text_lines.h"
 #include "mesh/reader_support.h"
 #include "mesh/weld_vertices.h"
 
@@ -42,14 +43,11 @@ void readBinary(const std::string& bytes, std::size_t count, const std::string& 
 void readAscii(const std::string& text, const std::string& name, TriangleMesh& mesh) {
     std::vector<std::string_view> tokens;
     std::vector<int> corners;
-    std::size_t line = 0;
     bool inLoop = false, sawSolid = false;
-    for (std::size_t pos = 0; pos < text.size();) {
-        std::size_t end = text.find('\n', pos);
-        if (end == std::string::npos) end = text.size();
-        const std::string_view row(text.data() + pos, end - pos);
-        pos = end + 1;
-        ++line;
+    TextLines lines(text);
+    std::string_view row;
+    while (lines.next(row)) {
+        const std::size_t line = lines.lineNumber();
         detail::splitTokens(row, tokens);
         if (tokens.empty()) continue;
         const std::string_view key = tokens[0];
@@ -79,7 +77,7 @@ void readAscii(const std::string& text, const std::string& name, TriangleMesh& m
             throwFileError(name, "unexpected " + quoted(key) + " in ASCII STL" + atLine(line));
         }
     }
-    if (inLoop) throwFileError(name, "file ends inside a facet (truncated?)" + atLine(line));
+    if (inLoop) throwFileError(name, "file ends inside a facet (truncated?)" + atLine(lines.lineNumber()));
 }
 
 }  // namespace

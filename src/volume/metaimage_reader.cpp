@@ -6,6 +6,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/text_lines.h"
 #include "volume/gzip_decompress.h"
 #include "volume/header_fields.h"
 #include "volume/raw_reader.h"
@@ -34,16 +35,12 @@ Volume readMetaImage(const std::string& path) {
     const std::string text = readFile(path);
     std::map<std::string, std::string> fields;
     std::vector<std::string> listed;
-    std::size_t pos = 0;
     std::size_t dataOffset = std::string::npos;
     bool inList = false;
-    while (pos < text.size()) {
-        std::size_t end = text.find('\n', pos);
-        const bool last = end == std::string::npos;
-        if (last) end = text.size();
-        std::string line = text.substr(pos, end - pos);
-        pos = last ? end : end + 1;
-        line = trim(line);
+    TextLines lines(text);
+    std::string_view row;
+    while (lines.next(row)) {
+        const std::string line = trim(std::string(row));
         if (inList) {
             if (!line.empty()) listed.push_back(line);
             continue;
@@ -58,7 +55,7 @@ Volume readMetaImage(const std::string& path) {
             if (value == "LIST" || value.rfind("LIST ", 0) == 0)
                 inList = true;
             else {
-                dataOffset = pos;
+                dataOffset = lines.offset();
                 break;
             }
         }

@@ -11,6 +11,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/text_lines.h"
 #include "volume/gzip_decompress.h"
 #include "volume/header_fields.h"
 #include "volume/raw_reader.h"
@@ -36,13 +37,10 @@ Header parseHeader(const std::string& text, const std::string& path) {
     if (pos == std::string::npos) throwFileError(path, "header has only the magic line");
     ++pos;
     bool inList = false;
-    while (pos < text.size()) {
-        std::size_t end = text.find('\n', pos);
-        const bool last = end == std::string::npos;
-        if (last) end = text.size();
-        std::string line = text.substr(pos, end - pos);
-        if (!line.empty() && line.back() == '\r') line.pop_back();
-        pos = last ? end : end + 1;
+    TextLines lines(text, pos);
+    std::string_view row;
+    while (lines.next(row)) {
+        const std::string line(row);
         if (line.empty()) break;  // the blank line ending an attached header
         if (inList) {
             h.listedFiles.push_back(trim(line));
@@ -63,7 +61,7 @@ Header parseHeader(const std::string& text, const std::string& path) {
             inList = !words.empty() && words[0] == "LIST";
         }
     }
-    h.dataOffset = pos;
+    h.dataOffset = lines.offset();
     return h;
 }
 
