@@ -65,6 +65,7 @@ TEST_CASE("headsq: skull and skin, the skin enclosing the skull", "[volume][data
     const std::string data = likeness::testing::sharedDataDir();
     if (data.empty()) {
         WARN("LIKENESS_SHARED_DATA not set or missing: skipping headsq");
+        SUCCEED("skipped");
         return;
     }
     const Volume ct = readNrrd(data + "/headsq/quarter.nhdr");
@@ -87,6 +88,7 @@ TEST_CASE("cthead: the skin is the head's, not the wrapping sheet, and encloses 
     const std::string data = likeness::testing::sharedDataDir();
     if (data.empty()) {
         WARN("LIKENESS_SHARED_DATA not set or missing: skipping cthead");
+        SUCCEED("skipped");
         return;
     }
     const Volume ct = readNrrd(data + "/cthead/CThead.nhdr");
@@ -117,6 +119,7 @@ TEST_CASE("the CGAL skull (skull_2.9.inr) segments to one closed skull", "[volum
     const char* path = std::getenv("LIKENESS_CGAL_SKULL");
     if (!path || !std::filesystem::exists(path)) {
         WARN("LIKENESS_CGAL_SKULL not set or missing: skipping the CGAL skull");
+        SUCCEED("skipped");  // a skip, not a test without assertions
         return;
     }
     const Volume ct = readInr(path);
