@@ -19,6 +19,8 @@
 #include <memory>
 #include <vector>
 
+#include "core/huge_pages.h"
+
 namespace likeness::volume {
 namespace {
 
@@ -353,8 +355,8 @@ mesh::TriangleMesh extractIsosurface(const Volume& input, const IsosurfaceOption
         vertexBase[s + 1] = vertexBase[s] + slabs[s].points.size();
         faceBase[s + 1] = faceBase[s] + slabs[s].faces.size();
     }
-    mesh.positions.resize(vertexBase[slabCount]);
-    mesh.faces.resize(faceBase[slabCount]);
+    resizeWithHugePages(mesh.positions, vertexBase[slabCount]);
+    resizeWithHugePages(mesh.faces, faceBase[slabCount]);
     const bool flip = input.direction().determinant() < 0.0;  // a mirrored frame reverses the winding
     tbb::parallel_for(0, slabCount, [&](int s) {
         SlabOutput& slab = slabs[s];

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cstdint>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "core/huge_pages.h"
 #include "volume/mask_components.h"
 
 namespace likeness::volume {
@@ -15,7 +17,8 @@ std::size_t VoxelMask::count() const {
 }
 
 VoxelMask thresholdMask(const Volume& volume, float lower, float upper) {
-    VoxelMask mask{volume.dims(), std::vector<std::uint8_t>(volume.voxelCount())};
+    VoxelMask mask{volume.dims(), {}};
+    resizeWithHugePages(mask.inside, volume.voxelCount());
     const std::vector<float>& f = volume.voxels();
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, f.size(), 1 << 16), [&](const tbb::blocked_range<std::size_t>& r) {
         for (std::size_t q = r.begin(); q != r.end(); ++q) mask.inside[q] = f[q] >= lower && f[q] <= upper;
