@@ -4,7 +4,6 @@
 // streak fragments); skin: threshold, cut sheets and table off by an opening, fill cavities; then a
 // watertight isosurface (capped at the scan border), optional smoothing and decimation
 // (volume::extractBoneSurface / extractSkinSurface).
-#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <optional>

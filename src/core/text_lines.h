@@ -8,7 +8,7 @@
 namespace likeness {
 
 class TextLines {
-public:
+  public:
     // Walks `text` from byte `start`. `text` must outlive the walk.
     explicit TextLines(std::string_view text, std::size_t start = 0) : text_(text), pos_(start) {}
 
@@ -29,7 +29,7 @@ public:
     // The first byte after the last line returned and its '\n': where attached binary data begins.
     std::size_t offset() const { return pos_; }
 
-private:
+  private:
     std::string_view text_;
     std::size_t pos_ = 0;
     std::size_t number_ = 0;

@@ -100,15 +100,33 @@ void readPixels(const Slice& slice, int columns, int rows, float* out) {
         }
     };
     switch (image.GetPixelFormat().GetScalarType()) {
-        case gdcm::PixelFormat::UINT8: convert(std::uint8_t{}); break;
-        case gdcm::PixelFormat::INT8: convert(std::int8_t{}); break;
-        case gdcm::PixelFormat::UINT16: convert(std::uint16_t{}); break;
-        case gdcm::PixelFormat::INT16: convert(std::int16_t{}); break;
-        case gdcm::PixelFormat::UINT32: convert(std::uint32_t{}); break;
-        case gdcm::PixelFormat::INT32: convert(std::int32_t{}); break;
-        case gdcm::PixelFormat::FLOAT32: convert(float{}); break;
-        case gdcm::PixelFormat::FLOAT64: convert(double{}); break;
-        default: throwFileError(slice.file, std::string("unsupported pixel format ") + image.GetPixelFormat().GetScalarTypeAsString());
+        case gdcm::PixelFormat::UINT8:
+            convert(std::uint8_t{});
+            break;
+        case gdcm::PixelFormat::INT8:
+            convert(std::int8_t{});
+            break;
+        case gdcm::PixelFormat::UINT16:
+            convert(std::uint16_t{});
+            break;
+        case gdcm::PixelFormat::INT16:
+            convert(std::int16_t{});
+            break;
+        case gdcm::PixelFormat::UINT32:
+            convert(std::uint32_t{});
+            break;
+        case gdcm::PixelFormat::INT32:
+            convert(std::int32_t{});
+            break;
+        case gdcm::PixelFormat::FLOAT32:
+            convert(float{});
+            break;
+        case gdcm::PixelFormat::FLOAT64:
+            convert(double{});
+            break;
+        default:
+            throwFileError(slice.file,
+                           std::string("unsupported pixel format ") + image.GetPixelFormat().GetScalarTypeAsString());
     }
 }
 
@@ -136,7 +154,8 @@ Volume readDicomSeries(const std::string& path, const DicomSeriesOptions& option
     // Image files (those with rows and columns), grouped by series.
     std::map<std::string, std::vector<std::string>> series;
     for (const std::string& f : files)
-        if (scanner.IsKey(f.c_str()) && !value(scanner, f, kRows).empty()) series[value(scanner, f, kSeriesUid)].push_back(f);
+        if (scanner.IsKey(f.c_str()) && !value(scanner, f, kRows).empty())
+            series[value(scanner, f, kSeriesUid)].push_back(f);
     if (series.empty())
         throwFileError(where, "no DICOM image files among its " + std::to_string(files.size()) + " files");
     auto chosen = series.begin();
@@ -154,7 +173,8 @@ Volume readDicomSeries(const std::string& path, const DicomSeriesOptions& option
     };
     const int columns = sizeOf(first, kColumns, "Columns"), rows = sizeOf(first, kRows, "Rows");
     if (columns <= 0 || rows <= 0) throwFileError(first, "Rows/Columns must be positive");
-    const std::vector<double> iop = numbers(value(scanner, first, kOrientation), 6, first, "Image Orientation (Patient)");
+    const std::vector<double> iop =
+        numbers(value(scanner, first, kOrientation), 6, first, "Image Orientation (Patient)");
     const Vec3 r = Vec3(iop[0], iop[1], iop[2]).normalized(), c = Vec3(iop[3], iop[4], iop[5]).normalized();
     const Vec3 normal = r.cross(c).normalized();
     const std::vector<double> ps = numbers(value(scanner, first, kPixelSpacing), 2, first, "Pixel Spacing");
@@ -172,7 +192,8 @@ Volume readDicomSeries(const std::string& path, const DicomSeriesOptions& option
         if (!frames.empty() && detail::parseInteger(frames, f, "Number of Frames") > 1)
             throwFileError(f, "multi-frame DICOM images are not supported (expected one file per slice)");
         const std::vector<double> o = numbers(value(scanner, f, kOrientation), 6, f, "Image Orientation (Patient)");
-        if ((Vec3(o[0], o[1], o[2]).normalized() - r).norm() > 1e-4 || (Vec3(o[3], o[4], o[5]).normalized() - c).norm() > 1e-4)
+        if ((Vec3(o[0], o[1], o[2]).normalized() - r).norm() > 1e-4 ||
+            (Vec3(o[3], o[4], o[5]).normalized() - c).norm() > 1e-4)
             throwFileError(where, "mixed slice orientations: " + f + " differs from " + first);
         Slice s;
         s.file = f;
@@ -219,10 +240,13 @@ Volume readDicomSeries(const std::string& path, const DicomSeriesOptions& option
     if (!axisAligned(direction)) logInfo(where + ": the slice orientation is not aligned with the patient axes");
     const std::string modality = value(scanner, first, kModality);
     volume.setHounsfield(modality == "CT");
-    if (modality != "CT") logInfo(where + ": modality " + (modality.empty() ? "unknown" : modality) + ", values are not Hounsfield units");
+    if (modality != "CT")
+        logInfo(where + ": modality " + (modality.empty() ? "unknown" : modality) +
+                ", values are not Hounsfield units");
 
     const std::size_t sliceSize = static_cast<std::size_t>(columns) * rows;
-    for (std::size_t k = 0; k < slices.size(); ++k) readPixels(slices[k], columns, rows, volume.voxels().data() + k * sliceSize);
+    for (std::size_t k = 0; k < slices.size(); ++k)
+        readPixels(slices[k], columns, rows, volume.voxels().data() + k * sliceSize);
     return volume;
 }
 

@@ -35,7 +35,7 @@ struct CleanupReport {
     std::size_t components = 0;  // 26-connected components of the thresholded mask
     std::size_t kept = 0;        // components (or cores) kept
     std::size_t voxelsBefore = 0, voxelsAfter = 0;
-    std::size_t filled = 0;      // voxels added by hole filling
+    std::size_t filled = 0;  // voxels added by hole filling
 };
 
 // Keeps the components of `mask` with a large enough core. `spacing` is the voxel size (mm).

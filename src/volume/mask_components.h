@@ -13,7 +13,7 @@ namespace likeness::volume {
 
 struct MaskComponents {
     struct Run {
-        std::uint32_t row = 0;  // j + ny * k
+        std::uint32_t row = 0;   // j + ny * k
         int begin = 0, end = 0;  // inside voxels i in [begin, end)
         int component = 0;       // index into sizes
     };

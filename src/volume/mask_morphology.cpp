@@ -28,20 +28,22 @@ void axisPass(std::vector<Byte>& data, const Vec3i& n, int axis, int w, bool ero
     // Lines along `axis`: their count, length and stride; lines are processed in contiguous
     // bundles (a row of x for axis 1 and 2) so the sweeps vectorise.
     if (axis == 0) {
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ny * nz, 256), [&](const tbb::blocked_range<std::size_t>& rows) {
-          std::vector<Byte> fwd(nx);
-          for (std::size_t row = rows.begin(); row != rows.end(); ++row) {
-            Byte* line = data.data() + row * nx;
-            Byte d = start;
-            for (std::size_t i = 0; i < nx; ++i) fwd[i] = d = line[i] == target ? 0 : static_cast<Byte>(std::min(d + 1, 255));
-            d = start;
-            for (std::size_t i = nx; i-- > 0;) {
-                d = line[i] == target ? 0 : static_cast<Byte>(std::min(d + 1, 255));
-                const int nearest = std::min(d, fwd[i]);
-                line[i] = erode ? nearest > w : nearest <= w;
-            }
-          }
-        });
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ny * nz, 256),
+                          [&](const tbb::blocked_range<std::size_t>& rows) {
+                              std::vector<Byte> fwd(nx);
+                              for (std::size_t row = rows.begin(); row != rows.end(); ++row) {
+                                  Byte* line = data.data() + row * nx;
+                                  Byte d = start;
+                                  for (std::size_t i = 0; i < nx; ++i)
+                                      fwd[i] = d = line[i] == target ? 0 : static_cast<Byte>(std::min(d + 1, 255));
+                                  d = start;
+                                  for (std::size_t i = nx; i-- > 0;) {
+                                      d = line[i] == target ? 0 : static_cast<Byte>(std::min(d + 1, 255));
+                                      const int nearest = std::min(d, fwd[i]);
+                                      line[i] = erode ? nearest > w : nearest <= w;
+                                  }
+                              }
+                          });
         return;
     }
     // axis 1: within each k-plane, sweep rows j; axis 2: sweep planes k. A "bundle" is nx (axis 1)
@@ -60,7 +62,8 @@ void axisPass(std::vector<Byte>& data, const Vec3i& n, int axis, int w, bool ero
         for (std::size_t t = 0; t < length; ++t) {
             const Byte* in = base + t * bundle;
             Byte* f = fwd.data() + t * width;
-            for (std::size_t x = 0; x < width; ++x) f[x] = d[x] = in[x] == target ? 0 : static_cast<Byte>(std::min(d[x] + 1, 255));
+            for (std::size_t x = 0; x < width; ++x)
+                f[x] = d[x] = in[x] == target ? 0 : static_cast<Byte>(std::min(d[x] + 1, 255));
         }
         std::fill(d.begin(), d.end(), start);
         for (std::size_t t = length; t-- > 0;) {
@@ -143,7 +146,8 @@ std::vector<float> squaredDistance(const VoxelMask& mask, const Vec3& spacing, B
                 z[0] = -inf;
                 z[1] = inf;
                 const auto meet = [&](int q, int p) {  // where parabolas q and p cross (pos[q] > pos[p])
-                    return ((f[q] + w2 * pos[q] * pos[q]) - (f[p] + w2 * pos[p] * pos[p])) / (2.0 * w2 * (pos[q] - pos[p]));
+                    return ((f[q] + w2 * pos[q] * pos[q]) - (f[p] + w2 * pos[p] * pos[p])) /
+                           (2.0 * w2 * (pos[q] - pos[p]));
                 };
                 for (int q = 1; q < count; ++q) {
                     double s = meet(q, v[k]);
@@ -189,9 +193,13 @@ Vec3i cuboidHalfWidths(const Vec3& spacing, double radiusMm) {
     return w;
 }
 
-VoxelMask erodeMask(const VoxelMask& mask, const Vec3i& w) { return filtered(mask, w, true); }
+VoxelMask erodeMask(const VoxelMask& mask, const Vec3i& w) {
+    return filtered(mask, w, true);
+}
 
-VoxelMask dilateMask(const VoxelMask& mask, const Vec3i& w) { return filtered(mask, w, false); }
+VoxelMask dilateMask(const VoxelMask& mask, const Vec3i& w) {
+    return filtered(mask, w, false);
+}
 
 std::size_t fillHoles(VoxelMask& mask) {
     const int nx = mask.dims.x(), ny = mask.dims.y(), nz = mask.dims.z();

@@ -31,9 +31,9 @@ TissueSurface extractTissue(const Volume& ct, const TissueSurfaceOptions& option
         clock.restart();
         const mesh::Components pieces = mesh::connectedComponents(out.mesh);
         if (pieces.sizes.size() > 1)
-            mesh::keepComponentsAbove(out.mesh, std::max<std::size_t>(
-                                                    1, static_cast<std::size_t>(options.minPieceShare *
-                                                                                static_cast<double>(pieces.sizes[0]))));
+            mesh::keepComponentsAbove(
+                out.mesh, std::max<std::size_t>(1, static_cast<std::size_t>(options.minPieceShare *
+                                                                            static_cast<double>(pieces.sizes[0]))));
         out.timings.pieces = clock.elapsedMs();
     }
     clock.restart();

@@ -12,10 +12,10 @@
 namespace likeness::volume {
 
 struct TissueSurfaceOptions {
-    double threshold = 0.0;        // iso level in the volume's units (HU when hounsfield())
-    double minPieceShare = 0.01;   // drop surface pieces with fewer faces than this share of the largest
-    int smoothIterations = 0;      // Taubin lambda|mu pairs (0 = none)
-    std::size_t decimate = 0;      // at most this many triangles (0 = keep all)
+    double threshold = 0.0;       // iso level in the volume's units (HU when hounsfield())
+    double minPieceShare = 0.01;  // drop surface pieces with fewer faces than this share of the largest
+    int smoothIterations = 0;     // Taubin lambda|mu pairs (0 = none)
+    std::size_t decimate = 0;     // at most this many triangles (0 = keep all)
 };
 
 struct TissueSurfaceTimings {  // wall-clock ms per stage

@@ -35,10 +35,10 @@ namespace volume = likeness::volume;
 float syntheticHu(const Vec3& p) {
     const Vec3 axes(75.0, 95.0, 80.0);  // outer skull semi-axes, mm
     const double rho = p.cwiseQuotient(axes).norm();
-    const double depth = (1.0 - rho) * 80.0;  // ~mm below the outer skull surface
+    const double depth = (1.0 - rho) * 80.0;                             // ~mm below the outer skull surface
     auto ramp = [](double x) { return std::clamp(x + 0.5, 0.0, 1.0); };  // 1 mm soft edge
-    double hu = -1000.0 + 1040.0 * ramp(depth + 8.0);                     // air -> soft tissue, 8 mm scalp
-    double bone = ramp(std::min(depth, 6.0 - depth));                     // the 6 mm shell
+    double hu = -1000.0 + 1040.0 * ramp(depth + 8.0);                    // air -> soft tissue, 8 mm scalp
+    double bone = ramp(std::min(depth, 6.0 - depth));                    // the 6 mm shell
     const bool foramen = p.z() < -40.0 && std::hypot(p.x(), p.y() + 10.0) < 18.0;
     const bool orbit = p.y() > 60.0 && p.z() > -5.0 && p.z() < 30.0 && std::abs(std::abs(p.x()) - 32.0) < 17.0;
     if (foramen || orbit) bone = 0.0;
@@ -67,8 +67,9 @@ double cpuMs() {
 }
 
 void header() {
-    std::printf("| case | voxels | threshold ms | cleanup ms | isosurface ms | pieces ms | decimate ms | total ms |"
-                " CPU ms | triangles | components kept |\n");
+    std::printf(
+        "| case | voxels | threshold ms | cleanup ms | isosurface ms | pieces ms | decimate ms | total ms |"
+        " CPU ms | triangles | components kept |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
 }
 
@@ -81,8 +82,7 @@ void row(const char* name, const volume::Volume& ct, Extract extract) {
     const auto& t = s.timings;
     std::printf("| %s | %d x %d x %d | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f | %zu | %zu of %zu |\n", name,
                 ct.nx(), ct.ny(), ct.nz(), t.threshold, t.cleanup, t.isosurface, t.pieces, t.decimate, t.total(), cpu,
-                s.mesh.faceCount(),
-                s.cleanup.kept, s.cleanup.components);
+                s.mesh.faceCount(), s.cleanup.kept, s.cleanup.components);
     std::fflush(stdout);
 }
 

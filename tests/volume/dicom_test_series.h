@@ -10,8 +10,8 @@
 namespace likeness::testing {
 
 struct DicomTestSeries {
-    Vec3i dims = Vec3i(64, 64, 20);  // columns, rows, slices
-    Vec3 spacing = Vec3(0.6, 0.7, 1.5);  // between columns, between rows, between slices (mm)
+    Vec3i dims = Vec3i(64, 64, 20);           // columns, rows, slices
+    Vec3 spacing = Vec3(0.6, 0.7, 1.5);       // between columns, between rows, between slices (mm)
     Vec3 origin = Vec3(-19.0, -22.0, -14.0);  // Image Position (Patient) of slice 0, mm
     Mat3 direction = Mat3::Identity();        // columns: row direction, column direction, slice step
     double slope = 2.0, intercept = -1024.0;  // HU = slope * stored + intercept

@@ -20,7 +20,8 @@ VoxelMask boxMask(const Vec3i& dims, const Vec3i& lo, const Vec3i& hi) {  // ins
     VoxelMask m{dims, std::vector<std::uint8_t>(static_cast<std::size_t>(dims.prod()), 0)};
     for (int k = lo.z(); k < hi.z(); ++k)
         for (int j = lo.y(); j < hi.y(); ++j)
-            for (int i = lo.x(); i < hi.x(); ++i) m.inside[(static_cast<std::size_t>(k) * dims.y() + j) * dims.x() + i] = 1;
+            for (int i = lo.x(); i < hi.x(); ++i)
+                m.inside[(static_cast<std::size_t>(k) * dims.y() + j) * dims.x() + i] = 1;
     return m;
 }
 
@@ -38,7 +39,8 @@ std::size_t bruteForceComponents(const VoxelMask& m, std::vector<std::size_t>& s
             const std::size_t v = q.front();
             q.pop();
             ++size;
-            const int i = static_cast<int>(v % nx), j = static_cast<int>(v / nx % ny), k = static_cast<int>(v / nx / ny);
+            const int i = static_cast<int>(v % nx), j = static_cast<int>(v / nx % ny),
+                      k = static_cast<int>(v / nx / ny);
             for (int c = -1; c <= 1; ++c)
                 for (int b = -1; b <= 1; ++b)
                     for (int a = -1; a <= 1; ++a) {
@@ -93,8 +95,8 @@ TEST_CASE("cuboid erosion and dilation have the physical size asked for", "[volu
         for (int c = -1; c <= noisy.dims.z(); ++c)
             for (int b = -1; b <= noisy.dims.y(); ++b)
                 for (int a = -1; a <= noisy.dims.x(); ++a) {
-                    const bool beyond = a < 0 || b < 0 || c < 0 || a >= noisy.dims.x() || b >= noisy.dims.y() ||
-                                        c >= noisy.dims.z();
+                    const bool beyond =
+                        a < 0 || b < 0 || c < 0 || a >= noisy.dims.x() || b >= noisy.dims.y() || c >= noisy.dims.z();
                     const bool value = !beyond && noisy.inside[(static_cast<std::size_t>(c) * 12 + b) * 14 + a];
                     if (value != wantInside || (beyond && wantInside)) continue;
                     if (Vec3(a - i, b - j, c - k).cwiseProduct(sp).norm() <= r) return true;
@@ -143,16 +145,18 @@ TEST_CASE("bone cleanup keeps thick components and drops a table plate and fragm
     };
     const Volume v = sampledVolume(Vec3i(70, 64, 70), Vec3::Ones(), f);
     VoxelMask m = thresholdMask(v, 0.0f);
-    const std::size_t plateVoxels = thresholdMask(sampledVolume(Vec3i(70, 64, 70), Vec3::Ones(), [](const Vec3& p) {
-                                                      return std::min(1.0 - std::abs(p.y() + 28.0),
-                                                                      30.0 - std::max(std::abs(p.x()), std::abs(p.z())));
-                                                  }),
-                                                  0.0f)
-                                        .count();
+    const std::size_t plateVoxels =
+        thresholdMask(sampledVolume(Vec3i(70, 64, 70), Vec3::Ones(),
+                                    [](const Vec3& p) {
+                                        return std::min(1.0 - std::abs(p.y() + 28.0),
+                                                        30.0 - std::max(std::abs(p.x()), std::abs(p.z())));
+                                    }),
+                      0.0f)
+            .count();
     const CleanupReport r = cleanBoneMask(m, v.spacing());
     CHECK(r.components == 4u);
     CHECK(r.kept == 2u);
-    CHECK(plateVoxels > 4200u);  // larger than the mandible (~4190 voxels): size alone would keep it
+    CHECK(plateVoxels > 4200u);                 // larger than the mandible (~4190 voxels): size alone would keep it
     CHECK(m.inside[v.index(34, 31, 42)] == 1);  // cranium centre (0, 0, 8)
     CHECK(m.inside[v.index(34, 31, 10)] == 1);  // mandible centre (0, 0, -24)
     CHECK(m.inside[v.index(34, 3, 34)] == 0);   // the plate at y = -28
@@ -172,9 +176,8 @@ TEST_CASE("skin cleanup cuts a touching sheet off the head and fills its cavitie
     CHECK(before.sizes.size() == 1u);  // the sheet touches the head at x = +20
     const CleanupReport r = cleanSkinMask(m, v.spacing());
     CHECK(r.filled > 800u);  // the cavity, 4/3 pi 6^3 ~ 905 voxels
-    const VoxelMask ball = thresholdMask(sampledVolume(Vec3i(56, 56, 56), Vec3::Ones(),
-                                                       [](const Vec3& p) { return 20.0 - p.norm(); }),
-                                         0.0f);
+    const VoxelMask ball = thresholdMask(
+        sampledVolume(Vec3i(56, 56, 56), Vec3::Ones(), [](const Vec3& p) { return 20.0 - p.norm(); }), 0.0f);
     std::size_t extra = 0, missing = 0;
     for (std::size_t q = 0; q < m.inside.size(); ++q) {
         extra += m.inside[q] && !ball.inside[q];
@@ -187,7 +190,8 @@ TEST_CASE("skin cleanup cuts a touching sheet off the head and fills its cavitie
     std::size_t far = 0;
     for (int k = 0; k < v.nz(); ++k)
         for (int j = 0; j < v.ny(); ++j)
-            for (int i = 0; i < v.nx(); ++i) far += m.inside[v.index(i, j, k)] && v.indexToWorld(Vec3(i, j, k)).norm() > 22.0;
+            for (int i = 0; i < v.nx(); ++i)
+                far += m.inside[v.index(i, j, k)] && v.indexToWorld(Vec3(i, j, k)).norm() > 22.0;
     CHECK(far == 0u);
     CHECK(extra < 2000u);
     const TissueSurface s = extractSkinSurface(v, {0.0});
