@@ -2,6 +2,13 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cstdint>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "core/huge_pages.h"
+#include "volume/mask_components.h"
 
 namespace likeness::volume {
 
@@ -10,49 +17,24 @@ std::size_t VoxelMask::count() const {
 }
 
 VoxelMask thresholdMask(const Volume& volume, float lower, float upper) {
-    VoxelMask mask{volume.dims(), std::vector<std::uint8_t>(volume.voxelCount())};
+    VoxelMask mask{volume.dims(), {}};
+    resizeWithHugePages(mask.inside, volume.voxelCount());
     const std::vector<float>& f = volume.voxels();
-    for (std::size_t q = 0; q < f.size(); ++q) mask.inside[q] = f[q] >= lower && f[q] <= upper;
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, f.size(), 1 << 16), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t q = r.begin(); q != r.end(); ++q) mask.inside[q] = f[q] >= lower && f[q] <= upper;
+    });
     return mask;
 }
 
 std::size_t keepLargestComponent(VoxelMask& mask) {
-    const int nx = mask.dims.x(), ny = mask.dims.y(), nz = mask.dims.z();
-    const std::size_t n = mask.inside.size();
-    std::vector<int> label(n, 0);  // 0 = unvisited, component number otherwise
-    std::vector<std::size_t> stack;
-    std::size_t bestSize = 0;
-    int best = 0, next = 0;
-    for (std::size_t seed = 0; seed < n; ++seed) {
-        if (!mask.inside[seed] || label[seed]) continue;
-        label[seed] = ++next;
-        std::size_t size = 0;
-        stack.push_back(seed);
-        while (!stack.empty()) {
-            const std::size_t q = stack.back();
-            stack.pop_back();
-            ++size;
-            const int i = static_cast<int>(q % nx), j = static_cast<int>((q / nx) % ny),
-                      k = static_cast<int>(q / nx / ny);
-            for (int dk = -1; dk <= 1; ++dk)
-                for (int dj = -1; dj <= 1; ++dj)
-                    for (int di = -1; di <= 1; ++di) {
-                        const int a = i + di, b = j + dj, c = k + dk;
-                        if (a < 0 || b < 0 || c < 0 || a >= nx || b >= ny || c >= nz) continue;
-                        const std::size_t r = (static_cast<std::size_t>(c) * ny + b) * nx + a;
-                        if (mask.inside[r] && !label[r]) {
-                            label[r] = next;
-                            stack.push_back(r);
-                        }
-                    }
-        }
-        if (size > bestSize) {
-            bestSize = size;
-            best = next;
-        }
-    }
-    for (std::size_t q = 0; q < n; ++q) mask.inside[q] = mask.inside[q] && label[q] == best;
-    return bestSize;
+    const MaskComponents components = labelComponents(mask);
+    if (components.sizes.empty()) return 0;
+    // max_element returns the first maximum, and components are numbered in voxel order.
+    const auto best = std::max_element(components.sizes.begin(), components.sizes.end()) - components.sizes.begin();
+    std::vector<char> keep(components.sizes.size(), 0);
+    keep[best] = 1;
+    keepComponents(mask, components, keep);
+    return components.sizes[best];
 }
 
 Volume applyMask(const Volume& volume, const VoxelMask& mask, float background) {

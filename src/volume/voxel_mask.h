@@ -23,7 +23,7 @@ struct VoxelMask {
 VoxelMask thresholdMask(const Volume& volume, float lower, float upper = std::numeric_limits<float>::infinity());
 
 // Clears every voxel outside the largest 26-connected component (ties: the first found in voxel
-// order). Returns the size of that component (0 for an empty mask). Cost O(#voxels), one int per voxel.
+// order). Returns the size of that component (0 for an empty mask). Cost O(#voxels) (see labelComponents).
 std::size_t keepLargestComponent(VoxelMask& mask);
 
 // A copy of `volume` with every voxel outside `mask` set to `background`. Precondition: equal dims.
