@@ -1,5 +1,6 @@
 #include "mesh/ply_reader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -250,12 +251,15 @@ TriangleMesh readPly(std::istream& in, const std::string& name) {
             sawVertex = true;
             const int ix = indexOf(e, {"x"}), iy = indexOf(e, {"y"}), iz = indexOf(e, {"z"});
             const int inx = indexOf(e, {"nx"}), iny = indexOf(e, {"ny"}), inz = indexOf(e, {"nz"});
+            const int ir = indexOf(e, {"red"}), ig = indexOf(e, {"green"}), ib = indexOf(e, {"blue"});
             if (ix < 0 || iy < 0 || iz < 0) throwFileError(name, "vertex element lacks x, y or z");
             if (e.count > static_cast<std::uint64_t>(std::numeric_limits<int>::max()))
                 throwFileError(name, "vertex count " + std::to_string(e.count) + " is too large");
             const bool normals = inx >= 0 && iny >= 0 && inz >= 0;
             mesh.positions.reserve(std::min<std::uint64_t>(e.count, cap));
             if (normals) mesh.normals.reserve(std::min<std::uint64_t>(e.count, cap));
+            const bool colors = ir >= 0 && ig >= 0 && ib >= 0;
+            if (colors) mesh.colors.reserve(std::min<std::uint64_t>(e.count, cap));
             values.assign(e.properties.size(), 0.0);
             for (std::uint64_t i = 0; i < e.count; ++i) {
                 for (std::size_t k = 0; k < e.properties.size(); ++k) {
@@ -274,6 +278,17 @@ TriangleMesh readPly(std::istream& in, const std::string& name) {
                 if (normals) {
                     const Vec3 n(values[inx], values[iny], values[inz]);
                     mesh.normals.push_back(n.allFinite() ? n : Vec3::Zero());
+                }
+                if (colors) {
+                    // Integer channels are 0-255; float channels (some writers) are 0-1.
+                    Rgb8 c{};
+                    const int channels[3] = {ir, ig, ib};
+                    for (int k = 0; k < 3; ++k) {
+                        const Property& p = e.properties[channels[k]];
+                        const double v = isInteger(p.type) ? values[channels[k]] : 255.0 * values[channels[k]];
+                        c[k] = static_cast<std::uint8_t>(std::isfinite(v) ? std::clamp(std::lround(v), 0L, 255L) : 0L);
+                    }
+                    mesh.colors.push_back(c);
                 }
             }
         } else if (e.name == "face") {

@@ -20,12 +20,15 @@ void put(std::ostream& out, T value) {
 void writePly(std::ostream& out, const TriangleMesh& mesh, const PlyWriteOptions& options) {
     const bool normals = options.withNormals && mesh.normals.size() == mesh.positions.size() && !mesh.normals.empty();
     const bool uvs = options.withUvs && mesh.uvs.size() == mesh.positions.size() && !mesh.uvs.empty();
+    const bool colors =
+        options.withColors && mesh.colors.size() == mesh.positions.size() && !mesh.colors.empty();
     out << "ply\nformat " << (options.binary ? "binary_little_endian" : "ascii") << " 1.0\n";
     out << "comment units mm\ncomment written by Likeness\n";
     out << "element vertex " << mesh.positions.size() << "\n";
     out << "property float x\nproperty float y\nproperty float z\n";
     if (normals) out << "property float nx\nproperty float ny\nproperty float nz\n";
     if (uvs) out << "property float u\nproperty float v\n";
+    if (colors) out << "property uchar red\nproperty uchar green\nproperty uchar blue\n";
     out << "element face " << mesh.faces.size() << "\n";
     out << "property list uchar int vertex_indices\nend_header\n";
     if (options.binary) {
@@ -35,6 +38,8 @@ void writePly(std::ostream& out, const TriangleMesh& mesh, const PlyWriteOptions
                 for (int k = 0; k < 3; ++k) put(out, static_cast<float>(mesh.normals[i][k]));
             if (uvs)
                 for (int k = 0; k < 2; ++k) put(out, static_cast<float>(mesh.uvs[i][k]));
+            if (colors)
+                for (int k = 0; k < 3; ++k) put(out, static_cast<unsigned char>(mesh.colors[i][k]));
         }
         for (const auto& f : mesh.faces) {
             put(out, static_cast<unsigned char>(3));
@@ -47,6 +52,8 @@ void writePly(std::ostream& out, const TriangleMesh& mesh, const PlyWriteOptions
             out << p.x() << ' ' << p.y() << ' ' << p.z();
             if (normals) out << ' ' << mesh.normals[i].x() << ' ' << mesh.normals[i].y() << ' ' << mesh.normals[i].z();
             if (uvs) out << ' ' << mesh.uvs[i].x() << ' ' << mesh.uvs[i].y();
+            if (colors)
+                for (int k = 0; k < 3; ++k) out << ' ' << static_cast<int>(mesh.colors[i][k]);
             out << '\n';
         }
         for (const auto& f : mesh.faces) out << "3 " << f[0] << ' ' << f[1] << ' ' << f[2] << '\n';

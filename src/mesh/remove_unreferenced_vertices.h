@@ -1,5 +1,5 @@
 #pragma once
-// Drops vertices no face uses and renumbers the faces (keeps normals and (u,v) in step).
+// Drops vertices no face uses and renumbers the faces (keeps normals, (u,v) and colours in step).
 
 #include "mesh/triangle_mesh.h"
 

@@ -44,6 +44,9 @@ void TriangleMesh::validate(const std::string& context) const {
     if (!uvs.empty() && uvs.size() != positions.size())
         throw Error(context + ": " + std::to_string(uvs.size()) + " (u,v) pairs for " +
                     std::to_string(positions.size()) + " vertices");
+    if (!colors.empty() && colors.size() != positions.size())
+        throw Error(context + ": " + std::to_string(colors.size()) + " colours for " +
+                    std::to_string(positions.size()) + " vertices");
     const auto n = static_cast<long long>(positions.size());
     for (std::size_t i = 0; i < faces.size(); ++i)
         for (int k = 0; k < 3; ++k)

@@ -1,7 +1,8 @@
 #pragma once
-// The triangle mesh every module exchanges: positions in mm, optional per-vertex normals and
-// (u,v) surface parameters, and triangles as vertex-index triples.
+// The triangle mesh every module exchanges: positions in mm, optional per-vertex normals, (u,v)
+// surface parameters and colours, and triangles as vertex-index triples.
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -21,10 +22,14 @@ struct AxisBox {
     bool empty() const { return !(min.x() <= max.x()); }
 };
 
+// An 8-bit (red, green, blue) colour.
+using Rgb8 = std::array<std::uint8_t, 3>;
+
 struct TriangleMesh {
     std::vector<Vec3> positions;          // #V, mm
     std::vector<Vec3> normals;            // #V unit normals, or empty
     std::vector<Vec2> uvs;                // #V surface parameters (u,v), or empty
+    std::vector<Rgb8> colors;             // #V vertex colours (e.g. a heat map), or empty
     std::vector<Eigen::Vector3i> faces;   // #F, counter-clockwise seen from outside
 
     std::size_t vertexCount() const { return positions.size(); }

@@ -4,6 +4,7 @@ likeness_add_test_suite(likeness_mesh_tests
     obj_reader_test.cpp
     stl_reader_test.cpp
     ply_reader_test.cpp
+    ply_colors_test.cpp
     off_reader_test.cpp
     gltf_writer_test.cpp
     mesh_reader_test.cpp
