@@ -12,5 +12,6 @@ using Runner = std::function<int()>;
 
 void addDemoCommand(CLI::App& app, Runner& run);
 void addSegmentCommand(CLI::App& app, Runner& run);
+void addEvalCommand(CLI::App& app, Runner& run);
 
 }  // namespace likeness::cli

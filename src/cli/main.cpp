@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
     likeness::cli::Runner run;
     likeness::cli::addDemoCommand(app, run);
     likeness::cli::addSegmentCommand(app, run);
+    likeness::cli::addEvalCommand(app, run);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -15,3 +15,9 @@ if(LIKENESS_CLI)
   add_test(NAME likeness_cli_segment_missing_file COMMAND likeness segment --ct /nonexistent/ct.nhdr --bone 300 --skull x.ply)
   set_tests_properties(likeness_cli_segment_missing_file PROPERTIES WILL_FAIL TRUE LABELS cli)
 endif()
+if(LIKENESS_CLI)
+  # Evaluation on two concentric cubes written by the script, and its one-line errors.
+  add_test(NAME likeness_cli_eval COMMAND ${CMAKE_COMMAND} -DLIKENESS=$<TARGET_FILE:likeness>
+           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/eval -P ${CMAKE_CURRENT_SOURCE_DIR}/run_eval.cmake)
+  set_tests_properties(likeness_cli_eval PROPERTIES LABELS cli)
+endif()

@@ -1,0 +1,165 @@
+// `likeness eval`: how far a reconstructed face is from the true skin, both ways, over the face region
+// (forensic/evaluation.h), optionally against the naive "skull plus depths" baseline, with a heat map.
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "cli/commands.h"
+#include "cli/eval_landmarks.h"
+#include "core/error.h"
+#include "core/json_file.h"
+#include "forensic/evaluation.h"
+#include "forensic/face_region.h"
+#include "forensic/heatmap.h"
+#include "forensic/naive_offset.h"
+#include "mesh/mesh_reader.h"
+#include "mesh/mesh_writer.h"
+#include "raycast/ray_scene.h"
+
+namespace likeness::cli {
+namespace {
+
+struct EvalOptions {
+    std::string recon;
+    std::string truth;
+    std::string skull;
+    std::string dowels;
+    std::string region;  // "face", "all", or empty: face when dowels are given
+    std::string heatmap;
+    std::string baselineOut;
+    double spacing = 1.0;
+    bool json = false;
+};
+
+constexpr const char* kRule =
+    "between beneath-chin and supraglabella (+/-15 mm), in front of the supraglenoid plane (+10 mm), "
+    "within the zygomatic arches (+10 mm); sub-regions by nearest landmark";
+
+void printRows(const forensic::Evaluation& e) {
+    std::printf("%-10s %-13s %9s %8s %8s %9s %8s %8s %8s %8s %9s %10s\n", "region", "direction", "area_cm2",
+                "mean_mm", "rms_mm", "median_mm", "p95_mm", "max_mm", "<=2.5mm", "<=5mm", "signed_mm", "symmetric");
+    const auto line = [](const char* region, const char* direction, const forensic::DistanceStatistics& s,
+                         const std::string& symmetric) {
+        std::printf("%-10s %-13s %9.1f %8.3f %8.3f %9.3f %8.3f %8.3f %7.1f%% %7.1f%% %+9.3f %10s\n", region,
+                    direction, s.area / 100.0, s.meanAbsolute, s.rms, s.median, s.p95, s.max, 100.0 * s.within2_5mm,
+                    100.0 * s.within5mm, s.signedMean, symmetric.c_str());
+    };
+    for (const forensic::RegionEvaluation& r : e.regions) {
+        char symmetric[32];
+        std::snprintf(symmetric, sizeof symmetric, "%.3f", r.symmetricMean);
+        line(r.name.c_str(), "truth->recon", r.truthToReconstruction, symmetric);
+        line("", "recon->truth", r.reconstructionToTruth, "");
+    }
+}
+
+int runEval(const EvalOptions& o) {
+    if (!(o.spacing > 0.0)) throw Error("--spacing must be positive");
+    if (!o.heatmap.empty() && !(o.heatmap.size() > 4 && o.heatmap.ends_with(".ply")))
+        throw Error(o.heatmap + ": the heat map is written as PLY (per-vertex colours); use a .ply name");
+    const std::string regionMode = !o.region.empty() ? o.region : (o.dowels.empty() ? "all" : "face");
+    if (regionMode == "face" && o.dowels.empty()) throw Error("--region face needs landmarks: give --dowels");
+    if (!o.skull.empty() && o.dowels.empty()) throw Error("--skull needs --dowels with depths for the naive baseline");
+
+    const mesh::TriangleMesh truth = mesh::readMesh(o.truth);
+    const mesh::TriangleMesh recon = mesh::readMesh(o.recon);
+    std::vector<EvalDowel> dowels;
+    if (!o.dowels.empty()) dowels = readEvalDowels(o.dowels);
+    std::optional<forensic::FaceRegion> region;
+    if (regionMode == "face") {
+        std::vector<forensic::FaceLandmark> landmarks;
+        for (const EvalDowel& d : dowels)
+            if (!d.name.empty()) landmarks.push_back({d.name, d.position});
+        region.emplace(landmarks, forensic::FaceRegionOptions{}, o.dowels);
+    }
+    const forensic::FaceRegion* regionPtr = region ? &*region : nullptr;
+
+    forensic::EvaluationOptions eo;
+    eo.sampling.spacing = o.spacing;
+    eo.truthName = o.truth;
+    eo.reconstructionName = o.recon;
+    const forensic::Evaluation evaluation = forensic::evaluateReconstruction(recon, truth, regionPtr, eo);
+
+    std::optional<forensic::Evaluation> baseline;
+    std::size_t baselineDropped = 0;
+    if (!o.skull.empty()) {
+        const mesh::TriangleMesh skull = mesh::readMesh(o.skull);
+        std::vector<forensic::OffsetDowel> depths;
+        for (const EvalDowel& d : dowels) {
+            if (!d.depth)
+                throw Error(o.dowels + ": dowel '" + (d.name.empty() ? std::string("(unnamed)") : d.name) +
+                            "' has no depth_mm (the naive baseline for --skull needs every depth)");
+            depths.push_back({d.position, *d.depth});
+        }
+        const forensic::NaiveOffsetResult naive = forensic::naiveOffsetReconstruction(skull, depths);
+        baselineDropped = naive.droppedVertices;
+        if (!o.baselineOut.empty()) mesh::writeMesh(o.baselineOut, naive.mesh);
+        forensic::EvaluationOptions bo = eo;
+        bo.reconstructionName = "naive baseline from " + o.skull;
+        baseline = forensic::evaluateReconstruction(naive.mesh, truth, regionPtr, bo);
+    }
+    if (!o.heatmap.empty()) {
+        const raycast::RayScene reconScene(recon);
+        mesh::writeMesh(o.heatmap, forensic::heatmapMesh(truth, reconScene, regionPtr));
+    }
+
+    const std::string regionNote =
+        region ? std::string("face, from the landmarks of ") + o.dowels + ": " + kRule
+               : std::string("all: whole surfaces compared (") +
+                     (o.dowels.empty() ? "no landmarks given" : "--region all") + ")";
+    if (o.json) {
+        Json j = forensic::evaluationToJson(evaluation);
+        j["format"] = "likeness-eval/1";
+        j["units"] = "mm";
+        j["truth"] = o.truth;
+        j["reconstruction"] = o.recon;
+        j["region_rule"] = regionNote;
+        j["sampling_mm"] = o.spacing;
+        j["sign"] = "positive where the reconstruction lies outside the true skin";
+        if (baseline) {
+            Json b = forensic::evaluationToJson(*baseline);
+            b["skull"] = o.skull;
+            b["dropped_inner_vertices"] = baselineDropped;
+            j["naive_baseline"] = b;
+        }
+        if (!o.heatmap.empty()) j["heatmap"] = o.heatmap;
+        std::printf("%s\n", j.dump(1).c_str());
+        return 0;
+    }
+    std::printf("truth: %s (%zu triangles)\nreconstruction: %s (%zu triangles)\n", o.truth.c_str(),
+                truth.faceCount(), o.recon.c_str(), recon.faceCount());
+    std::printf("region: %s\n", regionNote.c_str());
+    std::printf("sampling: %.3g mm; signed > 0 where the reconstruction lies outside the true skin\n\n", o.spacing);
+    printRows(evaluation);
+    std::printf("\nsymmetric mean (%s): %.3f mm\n", evaluation.regions[0].name.c_str(),
+                evaluation.regions[0].symmetricMean);
+    if (baseline) {
+        std::printf("\nnaive baseline (%s offset by inverse-distance depths, %zu inner vertices dropped):\n",
+                    o.skull.c_str(), baselineDropped);
+        printRows(*baseline);
+        std::printf("\nsymmetric mean of the baseline (%s): %.3f mm\n", baseline->regions[0].name.c_str(),
+                    baseline->regions[0].symmetricMean);
+    }
+    if (!o.heatmap.empty()) std::printf("heat map: %s (+/-5 mm, red = reconstruction outside)\n", o.heatmap.c_str());
+    return 0;
+}
+
+}  // namespace
+
+void addEvalCommand(CLI::App& app, Runner& run) {
+    auto o = std::make_shared<EvalOptions>();
+    CLI::App* cmd = app.add_subcommand("eval", "Distances between a reconstructed face and the true skin, both ways");
+    cmd->add_option("--recon", o->recon, "Reconstructed head mesh")->required();
+    cmd->add_option("--truth", o->truth, "True skin surface mesh (same coordinates)")->required();
+    cmd->add_option("--skull", o->skull, "Skull mesh: also evaluate the naive baseline (skull offset by the depths)");
+    cmd->add_option("--dowels", o->dowels, "Dowel file (likeness-dowels/1): landmarks for the face region, depths");
+    cmd->add_option("--region", o->region, "face (needs --dowels; the default with them) or all")
+        ->check(CLI::IsMember({"face", "all"}));
+    cmd->add_option("--heatmap", o->heatmap, "Write the truth coloured by signed distance (.ply)");
+    cmd->add_option("--baseline-out", o->baselineOut, "With --skull: write the naive baseline mesh");
+    cmd->add_option("--spacing", o->spacing, "Sample spacing on both surfaces, mm (default 1)");
+    cmd->add_flag("--json", o->json, "Print the figures as JSON");
+    cmd->callback([o, &run] { run = [o] { return runEval(*o); }; });
+}
+
+}  // namespace likeness::cli

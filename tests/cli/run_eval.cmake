@@ -1,0 +1,62 @@
+# Runs `likeness eval` on two concentric cubes written here (half-sizes 10 and 12 mm): every point of the
+# inner cube is exactly 2 mm from the outer one, so truth -> reconstruction is 2 mm in every statistic.
+# Then the JSON form, the heat map, and the one-line errors for a missing file and bad landmarks.
+file(REMOVE_RECURSE ${OUT})
+file(MAKE_DIRECTORY ${OUT})
+function(write_cube path a)
+  set(m "-${a}")
+  file(WRITE ${path} "v ${m} ${m} ${m}\nv ${a} ${m} ${m}\nv ${a} ${a} ${m}\nv ${m} ${a} ${m}\n"
+                     "v ${m} ${m} ${a}\nv ${a} ${m} ${a}\nv ${a} ${a} ${a}\nv ${m} ${a} ${a}\n"
+                     "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\n"
+                     "f 4 8 7\nf 4 7 3\nf 1 5 8\nf 1 8 4\nf 2 3 7\nf 2 7 6\n")
+endfunction()
+write_cube(${OUT}/truth.obj 10)
+write_cube(${OUT}/recon.obj 12)
+
+execute_process(COMMAND ${LIKENESS} eval --truth ${OUT}/truth.obj --recon ${OUT}/recon.obj
+                        --heatmap ${OUT}/heat.ply
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message("${out}${err}")
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "likeness eval exited with ${rc}")
+endif()
+if(NOT out MATCHES "region: all: whole surfaces compared \\(no landmarks given\\)")
+  message(FATAL_ERROR "the output does not say that whole surfaces were compared")
+endif()
+if(NOT out MATCHES "all +truth->recon +[0-9.]+ +2\\.000 +2\\.000 +2\\.000 +2\\.000 +2\\.000 +100\\.0% +100\\.0% +\\+2\\.000")
+  message(FATAL_ERROR "truth -> reconstruction is not 2 mm everywhere")
+endif()
+file(READ ${OUT}/heat.ply heat LIMIT 400)
+if(NOT heat MATCHES "property uchar red")
+  message(FATAL_ERROR "the heat map has no vertex colours")
+endif()
+
+execute_process(COMMAND ${LIKENESS} eval --truth ${OUT}/truth.obj --recon ${OUT}/recon.obj --json
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "likeness eval --json exited with ${rc}: ${err}")
+endif()
+string(JSON format GET "${out}" format)
+string(JSON mean GET "${out}" regions 0 truth_to_reconstruction mean_abs_mm)
+string(JSON within GET "${out}" regions 0 truth_to_reconstruction within_5mm)
+if(NOT format STREQUAL "likeness-eval/1" OR mean LESS 1.999999 OR mean GREATER 2.000001 OR NOT within EQUAL 1)
+  message(FATAL_ERROR "unexpected JSON: ${out}")
+endif()
+
+# Errors: one line on stderr naming the file, exit status 1.
+function(expect_error what pattern)
+  execute_process(COMMAND ${LIKENESS} eval ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  string(REGEX MATCHALL "\n" lines "${err}")
+  list(LENGTH lines n)
+  if(NOT rc EQUAL 1 OR NOT n EQUAL 1 OR NOT err MATCHES "${pattern}")
+    message(FATAL_ERROR "${what}: exit ${rc}, stderr '${err}'")
+  endif()
+endfunction()
+expect_error("missing mesh" "^likeness: error: .*missing\\.obj" --truth ${OUT}/missing.obj --recon ${OUT}/recon.obj)
+file(WRITE ${OUT}/few.json "{\"format\": \"likeness-dowels/1\", \"units\": \"mm\", \"dowels\": [{\"name\": \"nasion\", \"position\": [0, 0, 10]}]}")
+expect_error("landmarks missing" "few\\.json.*missing landmarks.*supraglabella" --truth ${OUT}/truth.obj
+             --recon ${OUT}/recon.obj --dowels ${OUT}/few.json)
+expect_error("face without landmarks" "--dowels" --truth ${OUT}/truth.obj --recon ${OUT}/recon.obj --region face)
+file(WRITE ${OUT}/broken.json "{\"format\": \"likeness-dowels/1\", \"dowels\": [{\"name\": \"nasion\"}]}")
+expect_error("dowel without position" "broken\\.json: dowels\\[0\\].*position" --truth ${OUT}/truth.obj
+             --recon ${OUT}/recon.obj --dowels ${OUT}/broken.json --region all)
