@@ -1,10 +1,13 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 
 #include "core/error.h"
 #include "forensic/evaluation.h"
 #include "forensic_fixtures.h"
+#include "mesh/mesh_reader.h"
 #include "raycast/raycast_fixtures.h"
 
 using namespace likeness;
@@ -120,4 +123,28 @@ TEST_CASE("evaluation errors name the surface", "[forensic][evaluation][errors]"
     const FaceRegion region(test::syntheticLandmarks());
     CHECK_THROWS_WITH(evaluateReconstruction(sphere50(), away, &region, o),
                       Contains("truth.ply") && Contains("face region"));
+}
+
+TEST_CASE("mean skin against itself and against the mean skull (shared data)", "[forensic][evaluation][data]") {
+    const char* env = std::getenv("LIKENESS_SHARED_DATA");
+    const std::string dir = env ? std::string(env) + "/mean-skull-skin" : std::string();
+    if (dir.empty() || !std::filesystem::exists(dir + "/skin.obj")) {
+        WARN("LIKENESS_SHARED_DATA not set or missing: skipped");
+        return;
+    }
+    const mesh::TriangleMesh skin = mesh::readMesh(dir + "/skin.obj");
+    const mesh::TriangleMesh skull = mesh::readMesh(dir + "/skull.obj");
+    const Evaluation self = evaluateReconstruction(skin, skin, nullptr);
+    CHECK(self.regions[0].symmetricMean < 1e-9);
+    CHECK(self.regions[0].truthToReconstruction.max < 1e-9);
+    // The skull as a "reconstruction" of the skin: the face is missing by the tissue depth, inside the skin
+    // (README: skin-to-skull distances 3.5 / 10.5 / 24 mm at the 5th / 50th / 95th percentile, by vertex).
+    EvaluationOptions coarse;
+    coarse.sampling.spacing = 3.0;  // loose figures, so a quicker sampling will do
+    const Evaluation bone = evaluateReconstruction(skull, skin, nullptr, coarse);
+    const DistanceStatistics& t = bone.regions[0].truthToReconstruction;
+    CHECK(t.median > 6.0);
+    CHECK(t.median < 15.0);
+    CHECK(t.signedMean < -5.0);  // the skull lies inside the skin
+    CHECK(t.within2_5mm < 0.1);
 }
