@@ -37,12 +37,12 @@ constexpr const char* kRule =
     "within the zygomatic arches (+10 mm); sub-regions by nearest landmark";
 
 void printRows(const forensic::Evaluation& e) {
-    std::printf("%-10s %-13s %9s %8s %8s %9s %8s %8s %8s %8s %9s %10s\n", "region", "direction", "area_cm2",
-                "mean_mm", "rms_mm", "median_mm", "p95_mm", "max_mm", "<=2.5mm", "<=5mm", "signed_mm", "symmetric");
+    std::printf("%-10s %-13s %9s %8s %8s %9s %8s %8s %8s %8s %9s %10s\n", "region", "direction", "area_cm2", "mean_mm",
+                "rms_mm", "median_mm", "p95_mm", "max_mm", "<=2.5mm", "<=5mm", "signed_mm", "symmetric");
     const auto line = [](const char* region, const char* direction, const forensic::DistanceStatistics& s,
                          const std::string& symmetric) {
-        std::printf("%-10s %-13s %9.1f %8.3f %8.3f %9.3f %8.3f %8.3f %7.1f%% %7.1f%% %+9.3f %10s\n", region,
-                    direction, s.area / 100.0, s.meanAbsolute, s.rms, s.median, s.p95, s.max, 100.0 * s.within2_5mm,
+        std::printf("%-10s %-13s %9.1f %8.3f %8.3f %9.3f %8.3f %8.3f %7.1f%% %7.1f%% %+9.3f %10s\n", region, direction,
+                    s.area / 100.0, s.meanAbsolute, s.rms, s.median, s.p95, s.max, 100.0 * s.within2_5mm,
                     100.0 * s.within5mm, s.signedMean, symmetric.c_str());
     };
     for (const forensic::RegionEvaluation& r : e.regions) {
@@ -60,6 +60,7 @@ int runEval(const EvalOptions& o) {
     const std::string regionMode = !o.region.empty() ? o.region : (o.dowels.empty() ? "all" : "face");
     if (regionMode == "face" && o.dowels.empty()) throw Error("--region face needs landmarks: give --dowels");
     if (!o.skull.empty() && o.dowels.empty()) throw Error("--skull needs --dowels with depths for the naive baseline");
+    if (!o.baselineOut.empty() && o.skull.empty()) throw Error("--baseline-out needs --skull");
 
     const mesh::TriangleMesh truth = mesh::readMesh(o.truth);
     const mesh::TriangleMesh recon = mesh::readMesh(o.recon);
@@ -103,10 +104,9 @@ int runEval(const EvalOptions& o) {
         mesh::writeMesh(o.heatmap, forensic::heatmapMesh(truth, reconScene, regionPtr));
     }
 
-    const std::string regionNote =
-        region ? std::string("face, from the landmarks of ") + o.dowels + ": " + kRule
-               : std::string("all: whole surfaces compared (") +
-                     (o.dowels.empty() ? "no landmarks given" : "--region all") + ")";
+    const std::string regionNote = region ? std::string("face, from the landmarks of ") + o.dowels + ": " + kRule
+                                          : std::string("all: whole surfaces compared (") +
+                                                (o.dowels.empty() ? "no landmarks given" : "--region all") + ")";
     if (o.json) {
         Json j = forensic::evaluationToJson(evaluation);
         j["format"] = "likeness-eval/1";
@@ -126,8 +126,8 @@ int runEval(const EvalOptions& o) {
         std::printf("%s\n", j.dump(1).c_str());
         return 0;
     }
-    std::printf("truth: %s (%zu triangles)\nreconstruction: %s (%zu triangles)\n", o.truth.c_str(),
-                truth.faceCount(), o.recon.c_str(), recon.faceCount());
+    std::printf("truth: %s (%zu triangles)\nreconstruction: %s (%zu triangles)\n", o.truth.c_str(), truth.faceCount(),
+                o.recon.c_str(), recon.faceCount());
     std::printf("region: %s\n", regionNote.c_str());
     std::printf("sampling: %.3g mm; signed > 0 where the reconstruction lies outside the true skin\n\n", o.spacing);
     printRows(evaluation);

@@ -13,8 +13,8 @@ namespace {
 double sortedQuantile(const std::vector<double>& sorted, const std::vector<double>& cumulative, double q) {
     const double target = q * cumulative.back();
     const auto it = std::lower_bound(cumulative.begin(), cumulative.end(), target);
-    const auto k = static_cast<std::size_t>(std::min<std::ptrdiff_t>(it - cumulative.begin(),
-                                                                     static_cast<std::ptrdiff_t>(sorted.size()) - 1));
+    const auto k = static_cast<std::size_t>(
+        std::min<std::ptrdiff_t>(it - cumulative.begin(), static_cast<std::ptrdiff_t>(sorted.size()) - 1));
     return sorted[k];
 }
 

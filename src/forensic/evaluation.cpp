@@ -39,9 +39,15 @@ DistanceStatistics statisticsWhere(const std::vector<double>& d, const SurfaceSa
 }
 
 Json statisticsToJson(const DistanceStatistics& s) {
-    return Json{{"samples", s.samples},           {"area_mm2", s.area},       {"mean_abs_mm", s.meanAbsolute},
-                {"rms_mm", s.rms},                {"median_mm", s.median},    {"p95_mm", s.p95},
-                {"max_mm", s.max},                {"within_2_5mm", s.within2_5mm}, {"within_5mm", s.within5mm},
+    return Json{{"samples", s.samples},
+                {"area_mm2", s.area},
+                {"mean_abs_mm", s.meanAbsolute},
+                {"rms_mm", s.rms},
+                {"median_mm", s.median},
+                {"p95_mm", s.p95},
+                {"max_mm", s.max},
+                {"within_2_5mm", s.within2_5mm},
+                {"within_5mm", s.within5mm},
                 {"signed_mean_mm", s.signedMean}};
 }
 

@@ -23,8 +23,8 @@
 namespace likeness::forensic {
 
 struct EvaluationOptions {
-    SurfaceSampleOptions sampling;  // both surfaces are sampled this densely (default 1 mm)
-    std::string truthName = "truth surface";          // names used in error messages (e.g. the file paths)
+    SurfaceSampleOptions sampling;            // both surfaces are sampled this densely (default 1 mm)
+    std::string truthName = "truth surface";  // names used in error messages (e.g. the file paths)
     std::string reconstructionName = "reconstruction";
 };
 
@@ -37,7 +37,7 @@ struct RegionEvaluation {
 };
 
 struct Evaluation {
-    bool faceRegion = false;               // false: the whole surfaces were compared
+    bool faceRegion = false;                // false: the whole surfaces were compared
     std::vector<RegionEvaluation> regions;  // [0] "face" or "all"; then each sub-region sampled on both sides
 };
 

@@ -21,10 +21,9 @@ const std::array<std::vector<std::string_view>, kFaceSubRegionCount> kGroups = {
     {"chin-lip-fold", "mental-eminence", "beneath-chin", "sub-m2"},
 }};
 
-const std::array<std::string_view, 10> kMidline = {"supraglabella",    "glabella",         "nasion",
-                                                   "end-of-nasals",    "mid-philtrum",     "upper-lip-margin",
-                                                   "lower-lip-margin", "chin-lip-fold",    "mental-eminence",
-                                                   "beneath-chin"};
+const std::array<std::string_view, 10> kMidline = {
+    "supraglabella",    "glabella",         "nasion",        "end-of-nasals",   "mid-philtrum",
+    "upper-lip-margin", "lower-lip-margin", "chin-lip-fold", "mental-eminence", "beneath-chin"};
 
 std::string_view baseName(std::string_view name) {
     if (name.size() > 2 && (name.ends_with("-l") || name.ends_with("-r"))) return name.substr(0, name.size() - 2);
@@ -35,13 +34,13 @@ std::string_view baseName(std::string_view name) {
 
 std::string_view faceSubRegionName(FaceSubRegion region) {
     static constexpr std::array<std::string_view, kFaceSubRegionCount> kNames = {"forehead", "orbits", "nose",
-                                                                                "cheeks",   "mouth",  "chin"};
+                                                                                 "cheeks",   "mouth",  "chin"};
     return kNames[static_cast<std::size_t>(region)];
 }
 
 const std::vector<std::string>& FaceRegion::requiredLandmarks() {
-    static const std::vector<std::string> kRequired = {"supraglabella",    "beneath-chin",     "nasion",
-                                                       "supraglenoid-l",   "supraglenoid-r",   "zygomatic-arch-l",
+    static const std::vector<std::string> kRequired = {"supraglabella",   "beneath-chin",   "nasion",
+                                                       "supraglenoid-l",  "supraglenoid-r", "zygomatic-arch-l",
                                                        "zygomatic-arch-r"};
     return kRequired;
 }

@@ -47,7 +47,7 @@ struct FaceRegionOptions {
 };
 
 class FaceRegion {
-public:
+  public:
     // The landmarks the rule needs: supraglabella, beneath-chin, nasion, supraglenoid-l/-r, zygomatic-arch-l/-r.
     static const std::vector<std::string>& requiredLandmarks();
 
@@ -69,7 +69,7 @@ public:
     const Vec3& lateral() const { return lateral_; }
     const Vec3& anterior() const { return anterior_; }
 
-private:
+  private:
     Vec3 up_, lateral_, anterior_;
     double bottom_ = 0.0, top_ = 0.0, back_ = 0.0, midline_ = 0.0, halfWidth_ = 0.0;
     std::vector<std::pair<Vec3, FaceSubRegion>> grouped_;  // landmarks that belong to a sub-region group

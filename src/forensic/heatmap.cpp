@@ -28,8 +28,8 @@ mesh::TriangleMesh heatmapMesh(const mesh::TriangleMesh& truth, const raycast::R
     const std::vector<double> d = signedDistances(vertices, reconstruction, SignFrom::SampleNormal);
     out.colors.resize(out.positions.size());
     for (std::size_t i = 0; i < out.positions.size(); ++i)
-        out.colors[i] = region && !region->contains(out.positions[i]) ? options.outsideRegion
-                                                                       : heatmapColor(d[i], options.clampMm);
+        out.colors[i] =
+            region && !region->contains(out.positions[i]) ? options.outsideRegion : heatmapColor(d[i], options.clampMm);
     return out;
 }
 

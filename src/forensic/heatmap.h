@@ -8,7 +8,7 @@
 namespace likeness::forensic {
 
 struct HeatmapOptions {
-    double clampMm = 5.0;                     // |signed distance| at which the colour saturates, > 0
+    double clampMm = 5.0;                        // |signed distance| at which the colour saturates, > 0
     mesh::Rgb8 outsideRegion = {128, 128, 128};  // vertices outside the face region
 };
 

@@ -86,7 +86,8 @@ NaiveOffsetResult naiveOffsetReconstruction(const mesh::TriangleMesh& skull, std
                 faces.push_back(f);
         m.faces = std::move(faces);
         result.droppedVertices = mesh::removeUnreferencedVertices(m);
-        if (m.faces.empty()) throw Error("naive offset: no outer skull surface remains (every outward ray meets the skull)");
+        if (m.faces.empty())
+            throw Error("naive offset: no outer skull surface remains (every outward ray meets the skull)");
     }
     return result;
 }

@@ -29,7 +29,7 @@ struct NaiveOffsetOptions {
 };
 
 struct NaiveOffsetResult {
-    mesh::TriangleMesh mesh;           // the offset surface, mm, with the smoothed normals
+    mesh::TriangleMesh mesh;          // the offset surface, mm, with the smoothed normals
     std::size_t droppedVertices = 0;  // by outerSurfaceOnly
 };
 

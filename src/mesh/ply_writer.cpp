@@ -20,8 +20,7 @@ void put(std::ostream& out, T value) {
 void writePly(std::ostream& out, const TriangleMesh& mesh, const PlyWriteOptions& options) {
     const bool normals = options.withNormals && mesh.normals.size() == mesh.positions.size() && !mesh.normals.empty();
     const bool uvs = options.withUvs && mesh.uvs.size() == mesh.positions.size() && !mesh.uvs.empty();
-    const bool colors =
-        options.withColors && mesh.colors.size() == mesh.positions.size() && !mesh.colors.empty();
+    const bool colors = options.withColors && mesh.colors.size() == mesh.positions.size() && !mesh.colors.empty();
     out << "ply\nformat " << (options.binary ? "binary_little_endian" : "ascii") << " 1.0\n";
     out << "comment units mm\ncomment written by Likeness\n";
     out << "element vertex " << mesh.positions.size() << "\n";

@@ -10,9 +10,9 @@ namespace likeness::forensic::test {
 
 inline std::vector<FaceLandmark> syntheticLandmarks() {
     std::vector<FaceLandmark> l = {
-        {"supraglabella", {0, 60, 90}},     {"glabella", {0, 50, 95}},          {"nasion", {0, 40, 92}},
-        {"end-of-nasals", {0, 20, 100}},    {"mid-philtrum", {0, -10, 95}},     {"upper-lip-margin", {0, -15, 96}},
-        {"lower-lip-margin", {0, -25, 95}}, {"chin-lip-fold", {0, -35, 92}},    {"mental-eminence", {0, -45, 93}},
+        {"supraglabella", {0, 60, 90}},     {"glabella", {0, 50, 95}},       {"nasion", {0, 40, 92}},
+        {"end-of-nasals", {0, 20, 100}},    {"mid-philtrum", {0, -10, 95}},  {"upper-lip-margin", {0, -15, 96}},
+        {"lower-lip-margin", {0, -25, 95}}, {"chin-lip-fold", {0, -35, 92}}, {"mental-eminence", {0, -45, 93}},
         {"beneath-chin", {0, -60, 80}},
     };
     const std::vector<FaceLandmark> left = {
