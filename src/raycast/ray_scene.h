@@ -48,7 +48,8 @@ public:
 
     // The closest point of the surface to `point` (mm).
     ClosestPoint closestPoint(const Vec3& point) const;
-    // closestPoint() for each point, in parallel (TBB).
+    // closestPoint() for each point, in parallel (TBB), visited in Z-curve order of position for cache locality
+    // (up to 2^32 points).
     std::vector<ClosestPoint> closestPoints(std::span<const Vec3> points) const;
     // Whether `point` is enclosed by the surface, by the parity of the crossings of a ray from it; meaningful
     // for closed meshes only. Rays passing within ~1e-7 (barycentric) of an edge are recast along another
