@@ -1,6 +1,8 @@
 add_executable(likeness
   main.cpp
   demo_command.cpp
+  eval_command.cpp
+  eval_landmarks.cpp
   segment_command.cpp
   snapshot_command.cpp
   snapshot_render.cpp

@@ -15,5 +15,6 @@ void addSegmentCommand(CLI::App& app, Runner& run);
 void addSnapshotCommand(CLI::App& app, Runner& run);
 void addTablesCommand(CLI::App& app, Runner& run);
 void addTemplateCommand(CLI::App& app, Runner& run);
+void addEvalCommand(CLI::App& app, Runner& run);
 
 }  // namespace likeness::cli

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
     likeness::cli::addSnapshotCommand(app, run);
     likeness::cli::addTablesCommand(app, run);
     likeness::cli::addTemplateCommand(app, run);
+    likeness::cli::addEvalCommand(app, run);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

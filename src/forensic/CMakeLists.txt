@@ -1,19 +1,25 @@
 add_library(likeness_forensic
   assets_directory.cpp
   depth_lookup.cpp
+  distance_statistics.cpp
   dowel_association.cpp
   dowel_file.cpp
   dowel_mesh.cpp
   dowel_placement.cpp
+  evaluation.cpp
   extra_dowels.cpp
+  face_region.cpp
   head_alignment.cpp
   head_mesh_fit.cpp
+  heatmap.cpp
   landmark_catalogue.cpp
   landmark_network.cpp
+  naive_offset.cpp
   reconstructor.cpp
   similarity_fit.cpp
   skin_landmarks.cpp
   skull_model.cpp
+  surface_distance.cpp
   template_head.cpp
   tissue_depth_library.cpp
   tissue_depth_table.cpp

@@ -114,7 +114,7 @@ void fitLevel(spline::HierarchicalSurface& s, int level, const std::vector<Vec2>
     s.addDisplacements(level, dofs, deltas);
 }
 
-double distanceToBox(const FaceRegion& f, const Vec3& p) {
+double distanceToBox(const FaceBox& f, const Vec3& p) {
     const double dz = std::max(0.0, f.minZ - p.z());
     const double dy = std::max({0.0, f.minY - p.y(), p.y() - f.maxY});
     return std::hypot(dy, dz);

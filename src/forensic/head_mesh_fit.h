@@ -29,7 +29,7 @@
 namespace likeness::forensic {
 
 // The face, for refinement and for the report, as a box in the template frame (mm).
-struct FaceRegion {
+struct FaceBox {
     double minZ = 50.0;    // anterior of the ears' coronal plane by at least this much
     double minY = -125.0;  // from below the chin (menton lies near -105 mm on the default template)
     double maxY = 65.0;    // to the hairline
@@ -44,7 +44,7 @@ struct HeadMeshFitOptions {
     Vec3 centre = Vec3::Zero();  // ray centre (on the vertical axis), template frame, mm
     double coneDegrees = 30.0;   // rays of the neck part point this far below horizontal
     double neckShare = 0.2;      // share of v whose rays start on the axis below the centre
-    FaceRegion face;
+    FaceBox face;
     int uniformLevels = 2;           // levels 1..uniformLevels are refined everywhere
     int faceLevels = 1;              // levels refined over the face beyond those
     double faceMargin = 15.0;        // mm: a cell is refined when its centre is within this of the face box

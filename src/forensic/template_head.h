@@ -37,7 +37,7 @@ struct TemplateHead {
     std::vector<TemplateLandmark> landmarks;  // catalogue order
     std::string sourceMesh;
     HeadTransform transform;  // source mesh -> template frame
-    FaceRegion face;
+    FaceBox face;
     HeadFitReport report;
 
     // The landmark called `name`, or nullptr.

@@ -46,4 +46,8 @@ if(LIKENESS_CLI)
   set_tests_properties(likeness_cli_tables PROPERTIES LABELS cli)
   add_test(NAME likeness_cli_tables_unknown_id COMMAND likeness tables --id unknown)
   set_tests_properties(likeness_cli_tables_unknown_id PROPERTIES WILL_FAIL TRUE LABELS cli)
+  # Evaluation on two concentric cubes written by the script, and its one-line errors.
+  add_test(NAME likeness_cli_eval COMMAND ${CMAKE_COMMAND} -DLIKENESS=$<TARGET_FILE:likeness>
+           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/eval -P ${CMAKE_CURRENT_SOURCE_DIR}/run_eval.cmake)
+  set_tests_properties(likeness_cli_eval PROPERTIES LABELS cli)
 endif()

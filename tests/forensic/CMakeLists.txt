@@ -2,14 +2,20 @@ likeness_add_test_suite(likeness_forensic_tests
   SOURCES
     cgal_template_test.cpp
     depth_lookup_test.cpp
+    distance_statistics_test.cpp
     dowel_file_test.cpp
     dowel_placement_test.cpp
+    evaluation_test.cpp
     extra_dowels_test.cpp
+    face_region_test.cpp
     head_mesh_fit_test.cpp
+    heatmap_test.cpp
     landmark_catalogue_test.cpp
     landmark_network_test.cpp
+    naive_offset_test.cpp
     reconstructor_test.cpp
     similarity_fit_test.cpp
+    surface_distance_test.cpp
     template_head_test.cpp
     tissue_depth_table_test.cpp
   LIBS likeness::forensic
