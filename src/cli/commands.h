@@ -11,6 +11,7 @@ namespace likeness::cli {
 using Runner = std::function<int()>;
 
 void addDemoCommand(CLI::App& app, Runner& run);
+void addReconstructCommand(CLI::App& app, Runner& run);
 void addSegmentCommand(CLI::App& app, Runner& run);
 void addSnapshotCommand(CLI::App& app, Runner& run);
 void addTablesCommand(CLI::App& app, Runner& run);

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
     app.add_flag("-q,--quiet", quiet, "Print errors only");
     likeness::cli::Runner run;
     likeness::cli::addDemoCommand(app, run);
+    likeness::cli::addReconstructCommand(app, run);
     likeness::cli::addSegmentCommand(app, run);
     likeness::cli::addSnapshotCommand(app, run);
     likeness::cli::addTablesCommand(app, run);

@@ -23,6 +23,8 @@ std::string sha256Hex(const std::string& bytes) {
     return out;
 }
 
-std::string sha256File(const std::string& path) { return sha256Hex(readFile(path)); }
+std::string sha256File(const std::string& path) {
+    return sha256Hex(readFile(path));
+}
 
 }  // namespace likeness

@@ -1,0 +1,307 @@
+// `likeness reconstruct`: a skull and its dowels in, one face per depth set out (seed 002, "Facial
+// Reconstruction"). With no arguments it reconstructs the sample case: the CGAL sample skull with
+// Rhine's 32 dowels, the three Rhine American Caucasian male builds, one glTF scene and a report.
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <sstream>
+
+#include "cli/commands.h"
+#include "core/error.h"
+#include "core/json_file.h"
+#include "core/log.h"
+#include "core/sha256.h"
+#include "core/stopwatch.h"
+#include "forensic/assets_directory.h"
+#include "forensic/depth_lookup.h"
+#include "forensic/dowel_file.h"
+#include "forensic/dowel_mesh.h"
+#include "forensic/dowel_placement.h"
+#include "forensic/landmark_catalogue.h"
+#include "forensic/reconstructor.h"
+#include "forensic/template_head.h"
+#include "forensic/tissue_depth_library.h"
+#include "mesh/gltf_writer.h"
+#include "mesh/mesh_reader.h"
+#include "mesh/mesh_writer.h"
+
+namespace likeness::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The sample case prepared by tools/setup.sh (tools/prepare_sample.sh): LIKENESS_SAMPLE_DIR, else the
+// build tree's sample folder.
+std::string sampleDirectory() {
+    if (const char* env = std::getenv("LIKENESS_SAMPLE_DIR"); env && *env) return env;
+    return LIKENESS_DEFAULT_SAMPLE_DIR;
+}
+
+struct ReconstructArgs {
+    std::string skull;
+    std::string dowels;
+    std::string table = "rhine:american-caucasian:male:normal";
+    std::vector<std::string> variants;
+    std::vector<std::string> tables;
+    std::vector<std::string> csv;
+    std::string templatePath;
+    std::string fill = "none";
+    std::string out;
+    std::string report;
+    bool noExtra = false;
+    bool anisotropic = false;
+};
+
+struct DepthSet {
+    std::string name;  // variant label used in node and file names
+    std::string tableId;
+    forensic::DepthLookup lookup;
+    std::vector<double> depths;         // per dowel, mm
+    std::vector<std::string> sources;   // per dowel: "file" or the table id it came from
+    std::vector<std::optional<int>> n;  // per dowel, the table cell's N
+};
+
+std::string replaceGroup(const std::string& id, const std::string& group) {
+    const auto colon = id.rfind(':');
+    if (colon == std::string::npos) throw Error("--table '" + id + "' has no group to replace with --variants");
+    return id.substr(0, colon + 1) + group;
+}
+
+std::string labelOf(const std::string& id) {
+    std::string s = id.substr(id.rfind(':') + 1);
+    for (char& c : s)
+        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-') c = '-';
+    return s;
+}
+
+Json vec(const Vec3& v) {
+    return vec3ToJson(v);
+}
+
+int runReconstruct(ReconstructArgs a) {
+    Stopwatch total;
+    const std::string sample = sampleDirectory();
+    const std::string assets = forensic::assetsDirectory();
+    if (a.skull.empty()) a.skull = sample + "/skull.ply";
+    if (a.dowels.empty()) a.dowels = assets + "/cases/cgal-skull/dowels.json";
+    if (a.templatePath.empty()) a.templatePath = sample + "/template.json";
+    if (a.out.empty()) a.out = sample + "/reconstruction.glb";
+    if (a.variants.empty() && a.tables.empty()) a.variants = {"emaciated", "normal", "obese"};
+    for (const std::string& path : {a.skull, a.templatePath})
+        if (!fs::exists(path))
+            throw Error(path +
+                        ": not found (the sample case is prepared by tools/setup.sh; or pass --skull/--template)");
+
+    // Inputs.
+    const forensic::TemplateHead head = forensic::readTemplate(a.templatePath);
+    std::map<std::string, Vec2> landmarkUv;
+    for (const forensic::TemplateLandmark& l : head.landmarks) landmarkUv[l.name] = l.uv;
+    forensic::DowelSet dowels = forensic::readDowelFile(a.dowels);
+    mesh::ReadOptions readOptions;
+    readOptions.expectSkull = true;
+    const forensic::SkullModel skull(mesh::readMesh(a.skull, readOptions));
+    forensic::PlacementOptions placement;
+    placement.context = a.dowels;
+    const forensic::PlacementReport placed = forensic::placeDowels(skull, dowels, placement);
+
+    // Depth sets.
+    forensic::TissueDepthLibrary library = forensic::TissueDepthLibrary::loadDirectory(assets + "/tissue-depth");
+    for (const std::string& path : a.csv) library.addFile(path);
+    const std::string catalogueName = dowels.landmarkSet.empty() ? "rhine" : dowels.landmarkSet;
+    const forensic::LandmarkCatalogue catalogue = forensic::loadLandmarkCatalogue(assets, catalogueName);
+    forensic::DepthLookupOptions lookupOptions;
+    lookupOptions.fill = forensic::parseFillPolicy(a.fill);
+    lookupOptions.catalogue = &catalogue;
+    std::vector<std::string> ids = a.tables;
+    if (ids.empty())
+        for (const std::string& v : a.variants) ids.push_back(replaceGroup(a.table, v));
+    std::vector<DepthSet> sets;
+    for (const std::string& id : ids) {
+        DepthSet set;
+        set.tableId = library.resolve(id).id();
+        set.name = a.tables.empty() ? labelOf(id) : labelOf(id);
+        for (const DepthSet& other : sets)
+            if (other.name == set.name) set.name = id;  // two tables with the same group: use the id
+        std::vector<std::string> names;
+        for (const forensic::Dowel& d : dowels.dowels)
+            if (!d.depthMm) {
+                if (d.name.empty()) throw Error(a.dowels + ": an unnamed dowel has no depth_mm");
+                names.push_back(d.name);
+            }
+        set.lookup = forensic::lookupDepths(library, set.tableId, names, lookupOptions);
+        std::size_t next = 0;
+        for (const forensic::Dowel& d : dowels.dowels) {
+            if (d.depthMm) {
+                set.depths.push_back(*d.depthMm);
+                set.sources.push_back("dowel file");
+                set.n.push_back(std::nullopt);
+            } else {
+                const forensic::LandmarkDepth& ld = set.lookup.depths[next++];
+                set.depths.push_back(ld.depthMm);
+                set.sources.push_back(ld.tableId);
+                set.n.push_back(ld.n);
+            }
+        }
+        sets.push_back(std::move(set));
+    }
+
+    // Validation with the first set's depths; the dowels are still used.
+    {
+        forensic::DowelSet withDepths = dowels;
+        for (std::size_t i = 0; i < withDepths.dowels.size(); ++i) withDepths.dowels[i].depthMm = sets[0].depths[i];
+        for (const forensic::PlacementIssue& issue : forensic::validateDowels(skull, withDepths, placement))
+            logWarning(a.dowels + ": " + issue.message);
+    }
+
+    forensic::ReconstructionOptions options;
+    options.extraDowels = !a.noExtra;
+    options.alignment.anisotropic = a.anisotropic;
+    forensic::Reconstructor recon(head.surface, landmarkUv, skull, dowels.dowels, sets[0].depths, options);
+    const forensic::AlignmentResult& al = recon.alignment();
+    std::printf(
+        "reconstruct: %zu dowels (%d named in the template) + %zu extra dowels (%d candidates, %d over no bone, "
+        "%d turned away); alignment rms %.2f mm named, %.2f mm all; set-up %.1f ms\n",
+        dowels.dowels.size(), al.namedPairs, recon.extraDowels().size(), recon.extraReport().candidates,
+        recon.extraReport().droppedNoBone, recon.extraReport().droppedTurned, al.rmsNamedMm, al.rmsAllMm,
+        recon.setupMs());
+
+    std::vector<forensic::Variant> variants;
+    for (const DepthSet& set : sets) {
+        forensic::Variant v = recon.reconstruct(set.depths);
+        double maxTip = 0, maxAngle = 0;
+        for (std::size_t i = 0; i < dowels.dowels.size(); ++i) {
+            maxTip = std::max(maxTip, v.fit.residuals[i].distance);
+            maxAngle = std::max(maxAngle, v.fit.residuals[i].normalAngleDeg);
+        }
+        std::printf("  %-12s %-42s tips max %.3f mm, normals max %.2f deg, fit %.1f ms, tessellate %.1f ms%s\n",
+                    set.name.c_str(), set.tableId.c_str(), maxTip, maxAngle, v.fitMs, v.tessellateMs,
+                    set.lookup.fills.empty()
+                        ? ""
+                        : (", " + std::to_string(set.lookup.fills.size()) + " depths filled").c_str());
+        variants.push_back(std::move(v));
+    }
+
+    // Output by extension.
+    const std::string ext = fs::path(a.out).extension().string();
+    std::vector<std::string> written;
+    if (ext == ".glb" || ext == ".gltf") {
+        std::vector<mesh::NamedMesh> scene;
+        scene.push_back({"skull", skull.mesh()});
+        for (std::size_t k = 0; k < sets.size(); ++k) scene.push_back({"face-" + sets[k].name, variants[k].mesh});
+        std::vector<Vec3> bases;
+        for (const forensic::Dowel& d : dowels.dowels) bases.push_back(d.position);
+        std::vector<Vec3> tips(variants[0].tips.begin(),
+                               variants[0].tips.begin() + static_cast<std::ptrdiff_t>(bases.size()));
+        scene.push_back({"dowels", forensic::dowelMesh(bases, tips)});
+        mesh::writeGltfScene(a.out, scene);
+        written.push_back(a.out);
+    } else if (sets.size() == 1) {
+        mesh::writeMesh(a.out, variants[0].mesh);
+        written.push_back(a.out);
+    } else {
+        const fs::path p(a.out);
+        for (std::size_t k = 0; k < sets.size(); ++k) {
+            const std::string path = (p.parent_path() / (p.stem().string() + "-" + sets[k].name + ext)).string();
+            mesh::writeMesh(path, variants[k].mesh);
+            written.push_back(path);
+        }
+    }
+
+    // Report.
+    const std::string reportPath =
+        a.report.empty() ? (fs::path(a.out).replace_extension("").string() + "-report.json") : a.report;
+    Json report{{"format", "likeness-reconstruction-report/1"}, {"units", "mm"}};
+    report["inputs"] = {{"skull", {{"path", a.skull}, {"sha256", sha256File(a.skull)}}},
+                        {"dowels", {{"path", a.dowels}, {"sha256", sha256File(a.dowels)}}},
+                        {"template", {{"path", a.templatePath}, {"sha256", sha256File(a.templatePath)}}}};
+    Json csvs = Json::array();
+    for (const std::string& path : a.csv) csvs.push_back({{"path", path}, {"sha256", sha256File(path)}});
+    report["inputs"]["user_tables"] = csvs;
+    report["plan"] = recon.plan().describe();
+    report["extra_dowels"] = {{"count", recon.extraDowels().size()},
+                              {"candidates", recon.extraReport().candidates},
+                              {"dropped_no_bone", recon.extraReport().droppedNoBone},
+                              {"dropped_turned", recon.extraReport().droppedTurned}};
+    Json rotation = Json::array();
+    for (int r = 0; r < 3; ++r)
+        rotation.push_back({al.transform.rotation(r, 0), al.transform.rotation(r, 1), al.transform.rotation(r, 2)});
+    report["alignment"] = {{"rotation", rotation},
+                           {"scale", vec(al.transform.scale)},
+                           {"translation", vec(al.transform.translation)},
+                           {"named_pairs", al.namedPairs},
+                           {"iterations", al.iterations},
+                           {"rms_named_mm", al.rmsNamedMm},
+                           {"rms_all_mm", al.rmsAllMm}};
+    Json dowelList = Json::array();
+    for (std::size_t i = 0; i < dowels.dowels.size(); ++i) {
+        const forensic::Dowel& d = dowels.dowels[i];
+        Json e{{"name", d.name},
+               {"position", vec(d.position)},
+               {"direction", vec(d.direction)},
+               {"snap_mm", placed.snapDistanceMm[i]},
+               {"uv", {recon.parameters()[i].x(), recon.parameters()[i].y()}}};
+        Json per = Json::object();
+        for (std::size_t k = 0; k < sets.size(); ++k) {
+            Json v{{"depth_mm", sets[k].depths[i]},
+                   {"source", sets[k].sources[i]},
+                   {"residual_mm", variants[k].fit.residuals[i].distance},
+                   {"normal_angle_deg", variants[k].fit.residuals[i].normalAngleDeg}};
+            if (sets[k].n[i]) v["n"] = *sets[k].n[i];
+            per[sets[k].name] = v;
+        }
+        e["variants"] = per;
+        dowelList.push_back(e);
+    }
+    report["dowels"] = dowelList;
+    Json variantList = Json::array();
+    for (std::size_t k = 0; k < sets.size(); ++k) {
+        Json fills = Json::array();
+        for (const forensic::DepthFill& f : sets[k].lookup.fills)
+            fills.push_back(
+                {{"landmark", f.landmark}, {"from", f.fromTableId}, {"depth_mm", f.depthMm}, {"reason", f.reason}});
+        const fitting::FitResult& r = variants[k].fit;
+        variantList.push_back({{"name", sets[k].name},
+                               {"table", sets[k].tableId},
+                               {"fill_policy", a.fill},
+                               {"fills", fills},
+                               {"converged", r.converged},
+                               {"iterations", r.iterations},
+                               {"fit_ms", variants[k].fitMs},
+                               {"tessellate_ms", variants[k].tessellateMs},
+                               {"faces", variants[k].mesh.faceCount()}});
+    }
+    report["variants"] = variantList;
+    report["setup_ms"] = recon.setupMs();
+    report["total_ms"] = total.elapsedMs();
+    report["outputs"] = written;
+    writeJsonFile(reportPath, report);
+    for (const std::string& w : written) std::printf("wrote %s\n", w.c_str());
+    std::printf("wrote %s (%.0f ms in all)\n", reportPath.c_str(), total.elapsedMs());
+    return 0;
+}
+
+}  // namespace
+
+void addReconstructCommand(CLI::App& app, Runner& run) {
+    auto a = std::make_shared<ReconstructArgs>();
+    CLI::App* cmd = app.add_subcommand(
+        "reconstruct", "Fit the template head to a skull's dowels, one face per depth set (default: the sample case)");
+    cmd->add_option("--skull", a->skull, "Skull mesh, mm (default: the sample skull)");
+    cmd->add_option("--dowels", a->dowels, "Dowel file, likeness-dowels/1 (default: the sample case's)");
+    cmd->add_option("--table", a->table, "Depth table id; --variants replaces its last part")->capture_default_str();
+    auto* variants =
+        cmd->add_option("--variants", a->variants, "Builds or age groups of --table, e.g. emaciated,normal,obese")
+            ->delimiter(',');
+    cmd->add_option("--tables", a->tables, "Explicit table ids, one face each")->delimiter(',')->excludes(variants);
+    cmd->add_option("--csv", a->csv, "Extra depth table CSV (same columns); repeatable")->check(CLI::ExistingFile);
+    cmd->add_option("--template", a->templatePath, "Template head, likeness-template/1 (default: the sample's)");
+    cmd->add_option("--fill", a->fill, "Missing depths: none, nearest-build, nearest-age-group")->capture_default_str();
+    cmd->add_option("--out", a->out, "Output: .glb/.gltf scene, or .ply/.obj/.stl face(s)");
+    cmd->add_option("--report", a->report, "Report JSON (default: <out>-report.json)");
+    cmd->add_flag("--no-extra", a->noExtra, "No extra dowels between the standard ones");
+    cmd->add_flag("--anisotropic", a->anisotropic, "Per-axis scale when aligning the template");
+    cmd->callback([&run, a] { run = [a] { return runReconstruct(*a); }; });
+}
+
+}  // namespace likeness::cli
