@@ -93,6 +93,19 @@ int runReconstruct(ReconstructArgs a) {
             throw Error(path +
                         ": not found (the sample case is prepared by tools/setup.sh; or pass --skull/--template)");
 
+    // Depth tables first: an unknown id fails before any heavy work.
+    forensic::TissueDepthLibrary library = forensic::TissueDepthLibrary::loadDirectory(assets + "/tissue-depth");
+    for (const std::string& path : a.csv) library.addFile(path);
+    std::vector<std::string> ids = a.tables;
+    if (ids.empty())
+        for (const std::string& v : a.variants) ids.push_back(replaceGroup(a.table, v));
+    for (const std::string& id : ids) library.resolve(id);
+    const forensic::FillPolicy fill = forensic::parseFillPolicy(a.fill);
+    for (const std::string& path : {a.skull, a.templatePath})
+        if (!fs::exists(path))
+            throw Error(path +
+                        ": not found (the sample case is prepared by tools/setup.sh; or pass --skull/--template)");
+
     // Inputs.
     const forensic::TemplateHead head = forensic::readTemplate(a.templatePath);
     std::map<std::string, Vec2> landmarkUv;
@@ -105,17 +118,11 @@ int runReconstruct(ReconstructArgs a) {
     placement.context = a.dowels;
     const forensic::PlacementReport placed = forensic::placeDowels(skull, dowels, placement);
 
-    // Depth sets.
-    forensic::TissueDepthLibrary library = forensic::TissueDepthLibrary::loadDirectory(assets + "/tissue-depth");
-    for (const std::string& path : a.csv) library.addFile(path);
     const std::string catalogueName = dowels.landmarkSet.empty() ? "rhine" : dowels.landmarkSet;
     const forensic::LandmarkCatalogue catalogue = forensic::loadLandmarkCatalogue(assets, catalogueName);
     forensic::DepthLookupOptions lookupOptions;
-    lookupOptions.fill = forensic::parseFillPolicy(a.fill);
+    lookupOptions.fill = fill;
     lookupOptions.catalogue = &catalogue;
-    std::vector<std::string> ids = a.tables;
-    if (ids.empty())
-        for (const std::string& v : a.variants) ids.push_back(replaceGroup(a.table, v));
     std::vector<DepthSet> sets;
     for (const std::string& id : ids) {
         DepthSet set;

@@ -51,3 +51,30 @@ if(LIKENESS_CLI)
            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/eval -P ${CMAKE_CURRENT_SOURCE_DIR}/run_eval.cmake)
   set_tests_properties(likeness_cli_eval PROPERTIES LABELS cli)
 endif()
+if(LIKENESS_CLI)
+  # likeness reconstruct's one-line errors. The ones that need the sample skull and template (prepared by
+  # tools/setup.sh in build/sample) are skipped when it is missing.
+  set(sample ${CMAKE_BINARY_DIR}/sample)
+  set(cases ${PROJECT_SOURCE_DIR}/tests/data/forensic)
+  add_test(NAME likeness_cli_reconstruct_unknown_table
+           COMMAND likeness reconstruct --tables rhine:american-caucasian:male:robust --dowels ${cases}/off-skull.json)
+  set_tests_properties(likeness_cli_reconstruct_unknown_table PROPERTIES LABELS cli
+                       PASS_REGULAR_EXPRESSION "error: unknown table id 'rhine:american-caucasian:male:robust'")
+  add_test(NAME likeness_cli_reconstruct_unreadable_skull
+           COMMAND likeness reconstruct --skull /nonexistent/skull.ply --dowels ${cases}/off-skull.json)
+  set_tests_properties(likeness_cli_reconstruct_unreadable_skull PROPERTIES LABELS cli
+                       PASS_REGULAR_EXPRESSION "error: /nonexistent/skull.ply: not found")
+  add_test(NAME likeness_cli_reconstruct_dowel_off_skull
+           COMMAND likeness reconstruct --skull ${sample}/skull.ply --template ${sample}/template.json
+                   --dowels ${cases}/off-skull.json --out ${CMAKE_CURRENT_BINARY_DIR}/off.glb)
+  set_tests_properties(likeness_cli_reconstruct_dowel_off_skull PROPERTIES LABELS cli
+                       PASS_REGULAR_EXPRESSION "off-skull.json: nasion lies .* mm from the skull .*: it misses the skull"
+                       SKIP_REGULAR_EXPRESSION "sample case is prepared by")
+  add_test(NAME likeness_cli_reconstruct_missing_depth
+           COMMAND likeness reconstruct --skull ${sample}/skull.ply --template ${sample}/template.json
+                   --dowels ${cases}/one-on-cgal-skull.json --tables helmer:white-european:male:20-29
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/missing.glb)
+  set_tests_properties(likeness_cli_reconstruct_missing_depth PROPERTIES LABELS cli
+                       PASS_REGULAR_EXPRESSION "error: helmer:white-european:male:20-29: no depth for 1 of 1 landmarks: supraglabella"
+                       SKIP_REGULAR_EXPRESSION "sample case is prepared by")
+endif()
