@@ -15,3 +15,9 @@ target_link_libraries(likeness_bench_raycast PRIVATE likeness::raycast likeness:
 add_executable(likeness_bench_segment segment_bench.cpp)
 target_link_libraries(likeness_bench_segment PRIVATE likeness::volume likeness::mesh likeness::core likeness::options
                                                      TBB::tbb)
+
+# A reconstruction's speed with the sample template (build/sample/template.json from tools/setup.sh):
+#   cmake --build build --target likeness_bench_reconstruct && build/bin/likeness_bench_reconstruct
+add_executable(likeness_bench_reconstruct reconstruct_bench.cpp)
+target_link_libraries(likeness_bench_reconstruct PRIVATE likeness::forensic likeness::options TBB::tbb)
+target_compile_definitions(likeness_bench_reconstruct PRIVATE LIKENESS_BENCH_SAMPLE_DIR="${CMAKE_BINARY_DIR}/sample")
