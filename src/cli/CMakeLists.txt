@@ -3,6 +3,7 @@ add_executable(likeness
   demo_command.cpp
   eval_command.cpp
   eval_landmarks.cpp
+  place_command.cpp
   segment_command.cpp
   snapshot_command.cpp
   snapshot_render.cpp

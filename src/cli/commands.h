@@ -16,5 +16,6 @@ void addSnapshotCommand(CLI::App& app, Runner& run);
 void addTablesCommand(CLI::App& app, Runner& run);
 void addTemplateCommand(CLI::App& app, Runner& run);
 void addEvalCommand(CLI::App& app, Runner& run);
+void addPlaceCommand(CLI::App& app, Runner& run);
 
 }  // namespace likeness::cli

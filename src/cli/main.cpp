@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
     likeness::cli::addTablesCommand(app, run);
     likeness::cli::addTemplateCommand(app, run);
     likeness::cli::addEvalCommand(app, run);
+    likeness::cli::addPlaceCommand(app, run);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -6,6 +6,7 @@ add_library(likeness_forensic
   dowel_file.cpp
   dowel_mesh.cpp
   dowel_placement.cpp
+  rhine_placement.cpp
   evaluation.cpp
   extra_dowels.cpp
   face_region.cpp

@@ -1,0 +1,527 @@
+// Automatic placement of Rhine's 32 dowels (seed 001, Appendix B; the landmark definitions of
+// assets/landmarks/rhine.json). All rules work in a "sagittal frame": the options' rigid pre-transform
+// into the anatomical frame (+X subject's left, +Y up, +Z anterior), then re-centred and re-oriented so
+// that x = 0 is the mid-sagittal plane fitted by reflective symmetry (below). Distances are mm.
+//
+// Mid-sagittal plane: skull vertices p are reflected through the current plane, the closest skull point
+// q of each reflection is found, pairs beyond 2.5 × the median distance are dropped, and the plane is
+// refitted from the pairs: its normal the dominant direction of Σ (p − q)(p − q)ᵀ, its offset the mean of
+// n · (p + q) / 2 (a reflection ICP; a few iterations from the bounding-box centre).
+//
+// The midline profile P(y) is the z of the first hit of a ray along −Z in the plane x = 0 at height y
+// (0.5 mm steps, top to bottom): the most anterior bone of the mid-sagittal section.
+//   end-of-nasals   the last profile point above the first backward jump (> 8 mm in one step, or no bone)
+//                   below the forehead: where the rays slip off the nasal bones into the nasal aperture.
+//   glabella        the most anterior profile point 15–60 mm above end-of-nasals, refined to the most
+//                   anterior point within 30 mm above nasion.
+//   nasion          the most posterior profile point between end-of-nasals and glabella.
+//   supraglabella   the profile 12 mm above glabella (1–1.5 cm above the brow ridges).
+//   (ANS)           the first forward jump of the profile below the aperture back to within 25 mm of
+//                   end-of-nasals: the anterior nasal spine, upper end of the lower face.
+//   beneath-chin    menton: the lowest hit of rays along +Y in x = 0 under the front 50 mm of the skull.
+//   mid-philtrum, upper-lip-margin, lower-lip-margin: the profile at 0.135, 0.27 and 0.56 of the height
+//                   from ANS down to menton (halfway ANS–prosthion, prosthion, infradentale in average
+//                   proportions; the crown/root junction is not visible to ray casts).
+//   mental-eminence the most anterior profile point within 0.35 of that height above menton.
+//   chin-lip-fold   the most posterior profile point between mental eminence and lower-lip-margin.
+// Bilateral rules run on each side s = ±1 independently (so that symmetry is a check, not an assumption).
+//   orbit           rays along −Z in a vertical line, then a horizontal line: the longest run of heights
+//                   (widths) where the rays pass 25 mm behind nasion (into the orbit), bridging up to 5 mm
+//                   of thin bone inside, at most 40 mm wide, twice alternating,
+//                   from 0.23 × skull width lateral; gives the orbit's top, bottom, medial and lateral ends.
+//   supraorbital    the most anterior point of the vertical line through the orbit centre within 12 mm
+//                   above the orbit (the brow ridge over the rim).
+//   suborbital      the most anterior point of that line within 12 mm below the orbit (the front of the
+//                   infraorbital rim).
+//   frontal-eminence the front of the frontal bone 32 mm above supraorbital, 0.85 × the orbit-centre offset
+//                   lateral of the midline.
+//   lateral-orbit   a ray at 45° from anterolateral, 10 mm below the orbit centre, aimed at the lateral
+//                   orbit rim: the frontal process of the zygomatic bone behind and below the rim.
+//   inferior-malar  down a vertical line of −Z rays halfway between the orbit centre and its lateral end,
+//                   from suborbital: the last point on the zygomatic body before the rays jump backwards
+//                   (> 8 mm) below its lower border.
+//   zygomatic-arch  the most lateral hit of rays along ∓X over heights from 15 mm below to 3 mm above the
+//                   orbit's bottom and 10–60 mm behind lateral-orbit (zygion, mid-arch).
+//   supraglenoid    the lateral surface 5 mm above and 22 mm behind zygion: the root of the arch.
+//   occlusal-line   the bite height is taken at 0.42 of ANS–menton below ANS; along it, rays along ∓X
+//                   find the teeth (median lateral offset 25–45 mm behind the incisors) and the ramus (the
+//                   first run more than 6 mm lateral of the teeth, at most 35 mm long); the point is the middle of the
+//                   ramus.
+//   supra-m2        12 mm in front of the ramus' anterior border (second molar), halfway between the upper
+//                   gum line (bite + 7 mm) and inferior-malar: the first bone of a lateral ray within 8 mm
+//                   of the teeth (not the cheekbone lateral of it).
+//   sub-m2          there, halfway between the lower gum line (bite − 7 mm) and the mandible's lower
+//                   border (a +Y ray): the first bone of a lateral ray (the body of the mandible).
+//   gonion          the skull vertex extreme in the direction (0, −1, −1) (down and back) among those more
+//                   than 0.2 × width lateral, 5 mm below the bite and 25 mm behind menton: the angle.
+// Every point is then snapped to the closest skull point and given the stable skull normal (placeDowels).
+#include "forensic/rhine_placement.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <limits>
+#include <optional>
+
+#include <Eigen/Eigenvalues>
+
+#include "core/error.h"
+#include "forensic/dowel_placement.h"
+
+namespace likeness::forensic {
+namespace {
+
+constexpr double kStep = 0.5;           // scan step, mm
+constexpr int kOrbitGap = 10;           // samples (5 mm) of bone inside an orbit run that are bridged
+constexpr double kOrbitBreadth = 40.0;  // mm, an upper bound of the adult orbit breadth
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+[[noreturn]] void fail(const std::string& landmark, const std::string& what) {
+    throw Error("Rhine placement: " + landmark + ": " + what);
+}
+
+std::string fmt(const char* f, double a, double b = 0.0, double c = 0.0) {
+    char buffer[160];
+    std::snprintf(buffer, sizeof buffer, f, a, b, c);
+    return buffer;
+}
+
+// Skull coordinates -> sagittal frame: local = R × skull + t.
+class Placer {
+  public:
+    Placer(const SkullModel& skull, Mat3 R, Vec3 t) : skull_(skull), R_(std::move(R)), t_(std::move(t)) {}
+
+    Vec3 toLocal(const Vec3& p) const { return R_ * p + t_; }
+    Vec3 toSkull(const Vec3& q) const { return R_.transpose() * (q - t_); }
+
+    // Reflection ICP of the mid-sagittal plane; re-bases the frame on it. Returns the RMS of the kept pairs.
+    double fitSymmetry(int iterations, int samples) {
+        const auto& V = skull_.mesh().positions;
+        const std::size_t stride = std::max<std::size_t>(1, V.size() / std::max(1, samples));
+        std::vector<Vec3> sample;
+        for (std::size_t i = 0; i < V.size(); i += stride) sample.push_back(V[i]);
+        {  // start at the bounding-box centre in x
+            double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+            for (const Vec3& p : sample) {
+                const double x = toLocal(p).x();
+                lo = std::min(lo, x);
+                hi = std::max(hi, x);
+            }
+            t_.x() -= 0.5 * (lo + hi);
+        }
+        double rms = 0.0;
+        for (int it = 0; it < iterations; ++it) {
+            std::vector<Vec3> P, Q;
+            std::vector<double> d;
+            for (const Vec3& s : sample) {
+                const Vec3 p = toLocal(s);
+                const Vec3 r(-p.x(), p.y(), p.z());
+                const Vec3 q = toLocal(skull_.scene().closestPoint(toSkull(r)).point);
+                P.push_back(p);
+                Q.push_back(q);
+                d.push_back((q - r).norm());
+            }
+            std::vector<double> sorted = d;
+            std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+            const double limit = 2.5 * std::max(sorted[sorted.size() / 2], 1e-3);
+            Mat3 S = Mat3::Zero();
+            double sum2 = 0.0;
+            int kept = 0;
+            for (std::size_t i = 0; i < P.size(); ++i) {
+                if (d[i] > limit) continue;
+                const Vec3 e = P[i] - Q[i];
+                S += e * e.transpose();
+                sum2 += d[i] * d[i];
+                ++kept;
+            }
+            if (kept < 10) fail("mid-sagittal plane", "too few symmetric vertex pairs");
+            rms = std::sqrt(sum2 / kept);
+            Eigen::SelfAdjointEigenSolver<Mat3> eig(S);
+            Vec3 n = eig.eigenvectors().col(2);
+            if (n.x() < 0) n = -n;
+            double c = 0.0;
+            for (std::size_t i = 0; i < P.size(); ++i)
+                if (d[i] <= limit) c += n.dot(0.5 * (P[i] + Q[i]));
+            c /= kept;
+            const Vec3 ey = (Vec3::UnitY() - Vec3::UnitY().dot(n) * n).normalized();
+            Mat3 Rn;
+            Rn.row(0) = n.transpose();
+            Rn.row(1) = ey.transpose();
+            Rn.row(2) = n.cross(ey).transpose();
+            R_ = Rn * R_;
+            t_ = Rn * (t_ - c * n);
+        }
+        box_ = mesh::AxisBox();
+        for (const Vec3& p : V) box_.extend(toLocal(p));
+        return rms;
+    }
+
+    const mesh::AxisBox& box() const { return box_; }
+    const Mat3& rotation() const { return R_; }
+    const Vec3& translation() const { return t_; }
+
+    // First hit (local point) of the local ray origin + t·dir whose point satisfies `accept`.
+    std::optional<Vec3> cast(const Vec3& origin, const Vec3& dir,
+                             const std::function<bool(const Vec3&)>& accept = {}) const {
+        raycast::Ray ray;
+        ray.origin = toSkull(origin);
+        ray.direction = R_.transpose() * dir.normalized();
+        if (!accept) {
+            const raycast::Hit h = skull_.scene().intersect(ray);
+            if (!h.hit) return std::nullopt;
+            return toLocal(h.point);
+        }
+        for (const raycast::Hit& h : skull_.scene().intersectAll(ray)) {
+            const Vec3 q = toLocal(h.point);
+            if (accept(q)) return q;
+        }
+        return std::nullopt;
+    }
+    std::optional<Vec3> front(double x, double y) const {
+        return cast(Vec3(x, y, box_.max.z() + 20.0), -Vec3::UnitZ());
+    }
+    // Along −s·X from outside side s; `lateral` = s·x of the hit.
+    std::optional<Vec3> lateral(int s, double y, double z, const std::function<bool(const Vec3&)>& accept = {}) const {
+        const double xo = std::max(std::abs(box_.min.x()), std::abs(box_.max.x())) + 20.0;
+        return cast(Vec3(s * xo, y, z), Vec3(-s, 0, 0), accept);
+    }
+    std::optional<Vec3> below(double x, double z) const { return cast(Vec3(x, box_.min.y() - 20.0, z), Vec3::UnitY()); }
+
+  private:
+    const SkullModel& skull_;
+    Mat3 R_;
+    Vec3 t_;
+    mesh::AxisBox box_;
+};
+
+double zOf(const std::optional<Vec3>& h) {
+    return h ? h->z() : kNaN;
+}
+
+// The midline profile P(y), top to bottom.
+struct Profile {
+    std::vector<double> y, z;
+    std::vector<Vec3> point;
+
+    // Index of the extreme z (max when `most`, else min) over heights [y0, y1]; -1 if none. Ties (within
+    // 0.01 mm, flat stretches of a coarse scan) go to the lowest height when `lowest`, else to the middle.
+    int extreme(double y0, double y1, bool most, bool lowest = false) const {
+        int best = -1;
+        for (std::size_t i = 0; i < y.size(); ++i) {
+            if (y[i] < y0 || y[i] > y1 || std::isnan(z[i])) continue;
+            if (best < 0 || (most ? z[i] > z[best] : z[i] < z[best])) best = int(i);
+        }
+        if (best < 0) return best;
+        std::vector<int> ties;
+        for (std::size_t i = 0; i < y.size(); ++i)
+            if (y[i] >= y0 && y[i] <= y1 && !std::isnan(z[i]) && std::abs(z[i] - z[best]) <= 0.01)
+                ties.push_back(int(i));
+        return lowest ? ties.back() : ties[ties.size() / 2];
+    }
+    // The valid index nearest to height h (within 4 mm), or -1.
+    int near(double h) const {
+        int best = -1;
+        for (std::size_t i = 0; i < y.size(); ++i)
+            if (!std::isnan(z[i]) && std::abs(y[i] - h) <= 4.0 &&
+                (best < 0 || std::abs(y[i] - h) < std::abs(y[best] - h)))
+                best = int(i);
+        return best;
+    }
+};
+
+// Longest run of consecutive `deep` samples, after closing gaps of up to `maxGap` samples (thin struts
+// inside the orbit); returns [first, last] indices or {-1, -1}.
+std::pair<int, int> longestRun(std::vector<bool> deep, int maxGap) {
+    for (int i = 0; i < int(deep.size());) {
+        if (deep[i]) {
+            ++i;
+            continue;
+        }
+        int j = i;
+        while (j < int(deep.size()) && !deep[j]) ++j;
+        if (i > 0 && j < int(deep.size()) && j - i <= maxGap) std::fill(deep.begin() + i, deep.begin() + j, true);
+        i = j;
+    }
+    std::pair<int, int> best{-1, -1};
+    for (int i = 0; i < int(deep.size());) {
+        if (!deep[i]) {
+            ++i;
+            continue;
+        }
+        int j = i;
+        while (j + 1 < int(deep.size()) && deep[j + 1]) ++j;
+        if (best.first < 0 || j - i > best.second - best.first) best = {i, j};
+        i = j + 1;
+    }
+    return best;
+}
+
+struct Placed {
+    std::string name;
+    Vec3 local;
+    std::string method;
+};
+
+}  // namespace
+
+DowelSet placeRhineDowels(const SkullModel& skull, const RhinePlacementOptions& options, RhinePlacementReport* report) {
+    Placer F(skull, options.rotation, options.translation);
+    const double symmetryRms = F.fitSymmetry(options.symmetryIterations, options.symmetrySamples);
+    const mesh::AxisBox& box = F.box();
+    const double width = box.max.x() - box.min.x();
+    std::vector<Placed> out;
+
+    // ==== midline ====
+    Profile P;
+    for (double y = box.max.y(); y >= box.min.y(); y -= kStep) {
+        const auto h = F.front(0.0, y);
+        P.y.push_back(y);
+        P.z.push_back(zOf(h));
+        P.point.push_back(h ? *h : Vec3::Zero());
+    }
+    const int n = int(P.y.size());
+    int top = 0;
+    while (top < n && std::isnan(P.z[top])) ++top;
+    if (top == n) fail("end-of-nasals", "no bone on the midline");
+    int ien = -1;
+    for (int i = top + 1; i < n; ++i) {
+        if (P.y[i] > P.y[top] - 40.0 || std::isnan(P.z[i - 1])) continue;
+        if (std::isnan(P.z[i]) || P.z[i] < P.z[i - 1] - 8.0) {
+            ien = i - 1;
+            break;
+        }
+    }
+    if (ien < 0) fail("end-of-nasals", "no nasal aperture found on the midline profile");
+    const double yEN = P.y[ien];
+    int ig = P.extreme(yEN + 15.0, yEN + 60.0, true, true);
+    if (ig < 0) fail("glabella", "no bone 15-60 mm above end-of-nasals");
+    const int in = P.extreme(yEN, P.y[ig], false);
+    ig = P.extreme(P.y[in] + kStep, P.y[in] + 30.0, true, true);
+    const int isg = P.near(P.y[ig] + 12.0);
+    if (isg < 0) fail("supraglabella", "no bone 12 mm above glabella");
+    int ians = -1;
+    for (int i = ien + 2; i < n; ++i) {
+        const bool wasDeep = std::isnan(P.z[i - 1]) || P.z[i - 1] < P.z[ien] - 25.0;
+        if (!std::isnan(P.z[i]) && wasDeep && P.z[i] >= P.z[ien] - 25.0) {
+            ians = i;
+            break;
+        }
+    }
+    if (ians < 0) fail("mid-philtrum", "no maxilla below the nasal aperture");
+    const double yANS = P.y[ians];
+
+    std::optional<Vec3> menton;
+    for (double z = box.max.z(); z >= box.max.z() - 50.0; z -= kStep) {
+        const auto h = F.below(0.0, z);
+        if (h && h->y() < yANS - 30.0 && (!menton || h->y() < menton->y())) menton = h;
+    }
+    if (!menton) fail("beneath-chin", "no mandible under the front of the skull");
+    const double L = yANS - menton->y();
+    // Upper and lower jaw on the profile: the maxilla runs down from ANS, the mandible up from menton, each
+    // until the profile jumps back; a gap between them is an open mouth (the incisal edges).
+    int iUpper = ians;
+    while (iUpper + 1 < n && !std::isnan(P.z[iUpper + 1]) && P.z[iUpper + 1] >= P.z[iUpper] - 8.0) ++iUpper;
+    int iLower = std::max(P.near(menton->y()), 0);
+    while (iLower - 1 > iUpper && !std::isnan(P.z[iLower - 1]) && P.z[iLower - 1] >= P.z[iLower] - 8.0) --iLower;
+    const bool open = iLower > iUpper + 1;
+    const double yUpperTip = open ? P.y[iUpper] : yANS - 0.42 * L;  // closed: average bite proportion
+    const double yLowerTip = open ? P.y[iLower] : yUpperTip;
+    auto profileAt = [&](const std::string& name, double y) {
+        const int i = P.near(y);
+        if (i < 0) fail(name, "no bone on the midline profile at its height");
+        return i;
+    };
+    const double yProsthion = yUpperTip + std::min(10.0, 0.36 * (yANS - yUpperTip));
+    const double yInfradentale = yLowerTip - std::min(9.0, 0.3 * (yLowerTip - menton->y()));
+    const int imp = profileAt("mid-philtrum", 0.5 * (yANS + yProsthion));
+    const int iulm = profileAt("upper-lip-margin", yProsthion);
+    const int illm = profileAt("lower-lip-margin", yInfradentale);
+    const int ime = P.extreme(menton->y(), menton->y() + 0.6 * (yInfradentale - menton->y()), true);
+    if (ime < 0) fail("mental-eminence", "no chin on the midline profile");
+    const int iclf = P.extreme(P.y[ime] + kStep, P.y[illm], false);
+    if (iclf < 0) fail("chin-lip-fold", "no bone between mental eminence and lower-lip-margin");
+
+    out.push_back({"supraglabella", P.point[isg], "midline profile 12 mm above glabella"});
+    out.push_back({"glabella", P.point[ig], "most anterior midline profile point within 30 mm above nasion"});
+    out.push_back({"nasion", P.point[in], "most posterior midline profile point between end-of-nasals and glabella"});
+    out.push_back({"end-of-nasals", P.point[ien], "last midline profile point before the nasal aperture"});
+    const std::string bite =
+        open ? "open mouth, incisal edges from the profile" : "closed mouth, bite at 0.42 of ANS-menton";
+    out.push_back({"mid-philtrum", P.point[imp], "midline profile halfway between ANS and upper-lip-margin"});
+    out.push_back(
+        {"upper-lip-margin", P.point[iulm], "midline profile up to 10 mm above the upper incisal edge (" + bite + ")"});
+    out.push_back(
+        {"lower-lip-margin", P.point[illm], "midline profile up to 9 mm below the lower incisal edge (" + bite + ")"});
+    out.push_back({"chin-lip-fold", P.point[iclf], "most posterior midline profile point above mental eminence"});
+    out.push_back({"mental-eminence", P.point[ime], "most anterior midline profile point above menton"});
+    out.push_back({"beneath-chin", *menton, "lowest hit of upward midline rays under the front 50 mm"});
+
+    // ==== bilateral ====
+    const double zN = P.z[in], yN = P.y[in];
+    const double yBite = yUpperTip;
+    const double zIncisor = P.z[profileAt("occlusal-line", yUpperTip)];
+    std::vector<std::vector<Placed>> sides(2);
+    for (int side = 0; side < 2; ++side) {
+        const int s = side == 0 ? 1 : -1;
+        const std::string sfx = s > 0 ? "-l" : "-r";
+        auto need = [&](const std::optional<Vec3>& h, const std::string& name, const std::string& what) {
+            if (!h) fail(name + sfx, what);
+            return *h;
+        };
+        auto deepAt = [&](double x, double y) {
+            const auto h = F.front(x, y);
+            return !h || h->z() < zN - 25.0;
+        };
+        // orbit: alternate vertical and horizontal scans of the deep (orbit) run
+        double xc = 0.23 * width, yTop = 0, yBot = 0, uMed = 0, uLat = 0;
+        for (int pass = 0; pass < 2; ++pass) {
+            std::vector<double> ys;
+            std::vector<bool> deep;
+            for (double y = yN + 25.0; y >= yN - 45.0; y -= kStep) {
+                ys.push_back(y);
+                deep.push_back(deepAt(s * xc, y));
+            }
+            const auto [a, b] = longestRun(deep, kOrbitGap);
+            if (a < 0 || ys[a] - ys[b] < 15.0) fail("supraorbital" + sfx, "no orbit found below the brow");
+            yTop = ys[a];
+            yBot = ys[b];
+            const double yc = 0.5 * (yTop + yBot);
+            std::vector<double> us;
+            deep.clear();
+            for (double u = 3.0; u <= 0.45 * width; u += kStep) {
+                us.push_back(u);
+                deep.push_back(deepAt(s * u, yc));
+            }
+            const auto [c, d] = longestRun(deep, kOrbitGap);
+            if (c < 0 || us[d] - us[c] < 15.0) fail("lateral-orbit" + sfx, "no orbit found across the face");
+            uMed = us[c];
+            uLat = std::min(us[d], uMed + kOrbitBreadth);  // behind a thin lateral rim the temporal fossa is deep too
+            xc = 0.5 * (uMed + uLat);
+        }
+        const double yc = 0.5 * (yTop + yBot);
+        std::optional<Vec3> so, sub;
+        for (double y = yTop; y <= yTop + 12.0; y += kStep) {
+            const auto h = F.front(s * xc, y);
+            if (h && (!so || h->z() > so->z())) so = h;
+        }
+        for (double y = yBot; y >= yBot - 12.0; y -= kStep) {
+            const auto h = F.front(s * xc, y);
+            if (h && (!sub || h->z() > sub->z())) sub = h;
+        }
+        need(so, "supraorbital", "no brow ridge above the orbit");
+        need(sub, "suborbital", "no rim below the orbit");
+        const Vec3 fe = need(F.front(s * 0.85 * xc, so->y() + 32.0), "frontal-eminence", "no frontal bone");
+        const auto rim = F.front(s * uLat, yc);
+        const double zRim = rim ? rim->z() : zN - 20.0;
+        const Vec3 lo = need(F.cast(Vec3(s * (uLat + 80.0), yc - 10.0, zRim + 80.0), Vec3(-s, 0, -1)), "lateral-orbit",
+                             "no bone behind the lateral orbit rim");
+        // inferior malar: down the zygomatic body until the rays jump behind it
+        const double um = 0.5 * (xc + uLat);
+        std::optional<Vec3> im, prev;
+        for (double y = sub->y(); y >= sub->y() - 40.0; y -= kStep) {
+            const auto h = F.front(s * um, y);
+            if (prev && (!h || h->z() < prev->z() - 8.0)) {
+                im = prev;
+                break;
+            }
+            if (h) prev = h;
+        }
+        need(im, "inferior-malar", "no lower border of the zygomatic body found");
+        std::optional<Vec3> zy;
+        for (double y = yBot - 15.0; y <= yBot + 3.0; y += 1.0)
+            for (double z = lo.z() - 60.0; z <= lo.z() - 10.0; z += 1.0) {
+                const auto h = F.lateral(s, y, z);
+                if (h && (!zy || s * h->x() > s * zy->x())) zy = h;
+            }
+        need(zy, "zygomatic-arch", "no arch lateral of the temporal fossa");
+        const Vec3 sg = need(F.lateral(s, zy->y() + 5.0, zy->z() - 22.0), "supraglenoid", "no arch root");
+        // teeth and ramus along the bite height
+        std::vector<double> zs, ws;
+        for (double z = zIncisor - 10.0; z >= zIncisor - 100.0; z -= kStep) {
+            const auto h = F.lateral(s, yBite, z);
+            zs.push_back(z);
+            ws.push_back(h ? s * h->x() : kNaN);
+        }
+        std::vector<double> teeth;
+        for (std::size_t i = 0; i < zs.size(); ++i)
+            if (zs[i] <= zIncisor - 25.0 && zs[i] >= zIncisor - 45.0 && !std::isnan(ws[i])) teeth.push_back(ws[i]);
+        if (teeth.empty()) fail("occlusal-line" + sfx, "no teeth along the bite height");
+        std::nth_element(teeth.begin(), teeth.begin() + teeth.size() / 2, teeth.end());
+        const double wTeeth = teeth[teeth.size() / 2];
+        int ra = -1, rp = -1;
+        for (int i = 0; i < int(zs.size()); ++i) {
+            if (zs[i] > zIncisor - 30.0) continue;
+            const bool ramus = !std::isnan(ws[i]) && ws[i] > wTeeth + 6.0;
+            if (ra < 0 && ramus) ra = i;
+            if (ra >= 0 && (!ramus || zs[i] < zs[ra] - 35.0)) {  // a ramus is about 30 mm wide
+                rp = i - 1;
+                break;
+            }
+        }
+        if (ra < 0 || rp < 0) fail("occlusal-line" + sfx, "no ramus lateral of the teeth along the bite height");
+        const Vec3 ol = need(F.lateral(s, yBite, 0.5 * (zs[ra] + zs[rp])), "occlusal-line", "no ramus");
+        const double zM2 = zs[ra] + 12.0;
+        auto nearTeeth = [&](const Vec3& q) { return s * q.x() < wTeeth + 8.0; };
+        const double ySupra = 0.5 * (yBite + 7.0 + im->y());
+        const Vec3 sm = need(F.lateral(s, ySupra, zM2, nearTeeth), "supra-m2", "no maxilla above the second molar");
+        const Vec3 border = need(F.below(s * wTeeth, zM2), "sub-m2", "no mandible under the second molar");
+        const double ySub = 0.5 * (yLowerTip - 7.0 + border.y());
+        const Vec3 bm = need(F.lateral(s, ySub, zM2), "sub-m2", "no mandible below the second molar");
+        std::optional<Vec3> go;
+        for (const Vec3& v : skull.mesh().positions) {
+            const Vec3 q = F.toLocal(v);
+            if (s * q.x() < 0.2 * width || q.y() > yBite - 5.0 || q.z() > menton->z() - 25.0) continue;
+            if (!go || -q.y() - q.z() > -go->y() - go->z()) go = q;
+        }
+        need(go, "gonion", "no mandibular angle");
+
+        auto& o = sides[side];
+        o.push_back(
+            {"frontal-eminence" + sfx, fe, fmt("frontal bone 32 mm above supraorbital, %.1f mm lateral", 0.85 * xc)});
+        o.push_back({"supraorbital" + sfx, *so,
+                     fmt("most anterior point within 12 mm above the orbit (top %.1f mm) at x %.1f", yTop, xc)});
+        o.push_back({"suborbital" + sfx, *sub,
+                     fmt("most anterior point within 12 mm below the orbit (bottom %.1f mm) at x %.1f", yBot, xc)});
+        o.push_back(
+            {"inferior-malar" + sfx, *im, fmt("last zygomatic point before the rays jump behind it, x %.1f", um)});
+        o.push_back({"lateral-orbit" + sfx, lo,
+                     fmt("45-degree ray 10 mm below the orbit centre at the lateral rim (%.1f mm)", uLat)});
+        o.push_back({"zygomatic-arch" + sfx, *zy, "most lateral hit of lateral rays around the orbit-floor level"});
+        o.push_back({"supraglenoid" + sfx, sg, "lateral surface 5 mm above and 22 mm behind zygion"});
+        o.push_back({"gonion" + sfx, *go, "vertex extreme down-and-back on the lateral mandible below the bite"});
+        o.push_back(
+            {"supra-m2" + sfx, sm, fmt("maxilla over the second molar (12 mm before the ramus), height %.1f", ySupra)});
+        o.push_back({"occlusal-line" + sfx, ol, fmt("middle of the ramus at the bite height %.1f", yBite)});
+        o.push_back({"sub-m2" + sfx, bm, fmt("mandible under the second molar, height %.1f", ySub)});
+    }
+    for (std::size_t k = 0; k < sides[0].size(); ++k) {
+        out.push_back(sides[0][k]);
+        out.push_back(sides[1][k]);
+    }
+
+    DowelSet set;
+    set.landmarkSet = "rhine";
+    for (const Placed& p : out) {
+        Dowel d;
+        d.name = p.name;
+        d.position = F.toSkull(p.local);
+        set.dowels.push_back(d);
+    }
+    PlacementOptions po;
+    po.normalRadiusMm = options.normalRadiusMm;
+    po.context = "Rhine placement";
+    const PlacementReport pr = placeDowels(skull, set, po);
+    if (report) {
+        const Mat3& R = F.rotation();
+        report->planeNormal = R.row(0).transpose();  // local x axis in skull coordinates
+        report->planeOffset = -F.translation().x();
+        report->symmetryRmsMm = symmetryRms;
+        report->methods.clear();
+        for (const Placed& p : out) report->methods.push_back(p.method);
+        report->snapDistanceMm = pr.snapDistanceMm;
+    }
+    return set;
+}
+
+}  // namespace likeness::forensic
