@@ -168,9 +168,9 @@ int runReconstruct(ReconstructArgs a) {
     const forensic::AlignmentResult& al = recon.alignment();
     std::printf(
         "reconstruct: %zu dowels (%d named in the template) + %zu extra dowels (%d candidates, %d over no bone, "
-        "%d turned away); alignment rms %.2f mm named, %.2f mm all; set-up %.1f ms\n",
+        "%d turned away); %d tangent planes dropped; alignment rms %.2f mm named, %.2f mm all; set-up %.1f ms\n",
         dowels.dowels.size(), al.namedPairs, recon.extraDowels().size(), recon.extraReport().candidates,
-        recon.extraReport().droppedNoBone, recon.extraReport().droppedTurned, al.rmsNamedMm, al.rmsAllMm,
+        recon.extraReport().droppedNoBone, recon.extraReport().droppedTurned, recon.droppedTangents(), al.rmsNamedMm, al.rmsAllMm,
         recon.setupMs());
 
     std::vector<forensic::Variant> variants;
@@ -230,6 +230,7 @@ int runReconstruct(ReconstructArgs a) {
                               {"candidates", recon.extraReport().candidates},
                               {"dropped_no_bone", recon.extraReport().droppedNoBone},
                               {"dropped_turned", recon.extraReport().droppedTurned}};
+    report["tangent_planes_dropped"] = recon.droppedTangents();
     Json rotation = Json::array();
     for (int r = 0; r < 3; ++r)
         rotation.push_back({al.transform.rotation(r, 0), al.transform.rotation(r, 1), al.transform.rotation(r, 2)});

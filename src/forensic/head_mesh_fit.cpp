@@ -146,8 +146,8 @@ struct Accumulator {
         max = std::max(max, d);
         ++count;
     }
-    DistanceStatistics result() const {
-        DistanceStatistics s;
+    FitDistances result() const {
+        FitDistances s;
         s.samples = count;
         if (count > 0) {
             s.mean = sum / count;
@@ -316,7 +316,7 @@ std::string formatHeadFitReport(const HeadFitReport& r) {
     std::snprintf(line, sizeof line, "; %d re-parameterisations; %.0f ms\n", r.reparameterisations, r.timeMs);
     text += line;
     text += "distance, mm            samples      rms     mean      max\n";
-    auto row = [&](const char* name, const DistanceStatistics& d) {
+    auto row = [&](const char* name, const FitDistances& d) {
         std::snprintf(line, sizeof line, "%-22s %8d %8.3f %8.3f %8.3f\n", name, d.samples, d.rms, d.mean, d.max);
         text += line;
     };

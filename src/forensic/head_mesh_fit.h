@@ -55,18 +55,18 @@ struct HeadMeshFitOptions {
 };
 
 // Distances between the fitted surface and the mesh, mm.
-struct DistanceStatistics {
+struct FitDistances {
     int samples = 0;
     double rms = 0.0, mean = 0.0, max = 0.0;
 };
 
 struct HeadFitReport {
-    DistanceStatistics meshToSurface;      // area samples of the mesh -> closest point of the surface
-    DistanceStatistics meshToSurfaceFace;  // the same, samples inside the face region
+    FitDistances meshToSurface;      // area samples of the mesh -> closest point of the surface
+    FitDistances meshToSurfaceFace;  // the same, samples inside the face region
     // Tessellation vertices of the surface -> closest point of the mesh, leaving out vertices whose
     // nearest mesh point lies on a boundary edge (over the neck opening or a hole).
-    DistanceStatistics surfaceToMesh;
-    DistanceStatistics surfaceToMeshFace;
+    FitDistances surfaceToMesh;
+    FitDistances surfaceToMeshFace;
     int rays = 0;               // rays cast
     int fitSamples = 0;         // rays that hit: the targets of the fit
     std::vector<int> unknowns;  // per level

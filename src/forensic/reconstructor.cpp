@@ -105,6 +105,14 @@ Reconstructor::Reconstructor(const spline::HierarchicalSurface& head, std::map<s
         c.uv.x() -= std::floor(c.uv.x());
         c.target = tipsAll[i];
         c.normal = extra ? extras_[i - standard_.size()].dowel.direction : standard_[i].direction;
+        // The tangent plane asks the skin to stand normal to the dowel. A dowel turned far from the head's
+        // own normal there (a rim normal pointing into an orbit, bone too coarse to orient) would fold the
+        // face; it keeps its tip and drops its tangent plane.
+        const Vec3 headNormal = aligned_.evaluate(c.uv.x(), c.uv.y()).normal;
+        if (headNormal.dot(*c.normal) < std::cos(options_.maxTangentTurnDeg * M_PI / 180.0)) {
+            c.normal.reset();
+            ++droppedTangents_;
+        }
         c.weight = extra ? options_.extraWeight : 1.0;
         c.dataSet = extra ? 1 : 0;
     }

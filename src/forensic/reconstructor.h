@@ -36,6 +36,9 @@ struct ReconstructionOptions {
     fitting::FitOptions fit = defaultFitOptions();
     spline::TessellationOptions tessellation;
     double extraWeight = 0.5;  // an extra dowel's weight against a standard one's (1)
+    // A dowel whose direction turns more than this from the aligned head's normal at its (u,v) is fitted
+    // by its tip only (no tangent plane): the plane would fold the face.
+    double maxTangentTurnDeg = 60.0;
 };
 
 // The default plan for a head of `levels` levels: every level in turn, the coarse ones taking part of
@@ -75,6 +78,8 @@ class Reconstructor {
     // The aligned template before fitting.
     const spline::HierarchicalSurface& alignedHead() const { return aligned_; }
     double setupMs() const { return setupMs_; }
+    // Dowels fitted without their tangent plane (see maxTangentTurnDeg).
+    int droppedTangents() const { return droppedTangents_; }
 
   private:
     std::vector<Vec3> tipsFor(const std::vector<double>& depths) const;
@@ -88,6 +93,7 @@ class Reconstructor {
     std::vector<Vec2> uvs_;
     std::unique_ptr<fitting::SurfaceFitter> fitter_;
     double setupMs_ = 0;
+    int droppedTangents_ = 0;
 };
 
 }  // namespace likeness::forensic

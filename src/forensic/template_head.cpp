@@ -10,12 +10,12 @@
 namespace likeness::forensic {
 namespace {
 
-Json statisticsToJson(const DistanceStatistics& d) {
+Json statisticsToJson(const FitDistances& d) {
     return {{"samples", d.samples}, {"rms", d.rms}, {"mean", d.mean}, {"max", d.max}};
 }
 
-DistanceStatistics statisticsFromJson(const Json& j, const std::string& context) {
-    DistanceStatistics d;
+FitDistances statisticsFromJson(const Json& j, const std::string& context) {
+    FitDistances d;
     d.samples = requireField(j, "samples", context).get<int>();
     d.rms = requireField(j, "rms", context).get<double>();
     d.mean = requireField(j, "mean", context).get<double>();

@@ -21,3 +21,10 @@ target_link_libraries(likeness_bench_segment PRIVATE likeness::volume likeness::
 add_executable(likeness_bench_reconstruct reconstruct_bench.cpp)
 target_link_libraries(likeness_bench_reconstruct PRIVATE likeness::forensic likeness::options TBB::tbb)
 target_compile_definitions(likeness_bench_reconstruct PRIVATE LIKENESS_BENCH_SAMPLE_DIR="${CMAKE_BINARY_DIR}/sample")
+
+# Reconstruction accuracy against the true skin on mean-skull-skin and cthead (../shared/data):
+#   cmake --build build --target likeness_bench_accuracy && build/bin/likeness_bench_accuracy
+add_executable(likeness_bench_accuracy accuracy_bench.cpp)
+target_link_libraries(likeness_bench_accuracy PRIVATE likeness::forensic likeness::volume likeness::options TBB::tbb)
+target_compile_definitions(likeness_bench_accuracy PRIVATE LIKENESS_BENCH_SAMPLE_DIR="${CMAKE_BINARY_DIR}/sample"
+                                                           LIKENESS_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

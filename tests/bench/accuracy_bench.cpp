@@ -1,0 +1,215 @@
+// likeness_bench_accuracy: how close reconstructions come to the true skin.
+//
+// Cases (read in place from ../shared/data): mean-skull-skin (skull and registered skin, mm) and cthead
+// (skull and skin from the segmentation, thresholds 1300 / 600; see the frame below). On each skull the 32 Rhine dowels are
+// placed by the automatic placement (placeRhineDowels; cthead first turned into the anatomical frame by
+// the rotation below), directions the stable skull normal. Depths: (a) "oracle", measured on the true
+// skin along each dowel (first hit of the ray from the base); (b) Rhine American Caucasian male normal.
+// Each is reconstructed with the default template (build/sample/template.json) with and without extra
+// dowels, and compared with the naive baseline (the skull offset along its normals by the inverse-distance
+// interpolated depths). Figures: `likeness eval` on the face region of the dowels.
+// Targets: oracle on mean-skull-skin — symmetric mean <= 1.5 mm and >= 85 % of the face within 2.5 mm in
+// both directions; the H-spline better than the baseline in both cases.
+//
+// Usage: likeness_bench_accuracy [--data DIR] [--template T.json] [--heatmaps OUTDIR]
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "core/stopwatch.h"
+#include "forensic/assets_directory.h"
+#include "forensic/depth_lookup.h"
+#include "forensic/dowel_placement.h"
+#include "forensic/evaluation.h"
+#include "forensic/naive_offset.h"
+#include "forensic/reconstructor.h"
+#include "forensic/rhine_placement.h"
+#include "forensic/template_head.h"
+#include "forensic/tissue_depth_library.h"
+#include "mesh/mesh_reader.h"
+#include "mesh/mesh_writer.h"
+#include "volume/read_volume.h"
+#include "volume/tissue_surface.h"
+
+using namespace likeness;
+using namespace likeness::forensic;
+
+namespace {
+
+struct Case {
+    std::string name;
+    mesh::TriangleMesh skull, skin;
+    RhinePlacementOptions placement;
+};
+
+struct Row {
+    std::string caseName, depths, method;
+    Evaluation eval;
+    double ms = 0;
+};
+
+std::vector<double> oracleDepths(const raycast::RayScene& skin, const DowelSet& dowels) {
+    std::vector<double> depths;
+    for (const Dowel& d : dowels.dowels) {
+        raycast::Ray ray;
+        ray.origin = d.position;
+        ray.direction = d.direction;
+        const raycast::Hit h = skin.intersect(ray);
+        depths.push_back(h.hit ? h.distance : 0.0);
+    }
+    return depths;
+}
+
+void printRow(const Row& r) {
+    const RegionEvaluation& f = r.eval.regions[0];
+    std::printf("| %s | %s | %s | %.2f | %.2f | %.1f %% | %.2f | %.1f %% | %.2f | %.0f |\n", r.caseName.c_str(),
+                r.depths.c_str(), r.method.c_str(), f.symmetricMean, f.truthToReconstruction.meanAbsolute,
+                100 * f.truthToReconstruction.within2_5mm, f.reconstructionToTruth.meanAbsolute,
+                100 * f.reconstructionToTruth.within2_5mm, f.truthToReconstruction.signedMean, r.ms);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::string data = std::string(LIKENESS_BENCH_SOURCE_DIR) + "/../shared/data";
+    std::string templatePath = LIKENESS_BENCH_SAMPLE_DIR "/template.json";
+    std::string heatmaps;
+    for (int i = 1; i + 1 < argc; i += 2) {
+        if (!std::strcmp(argv[i], "--data")) data = argv[i + 1];
+        else if (!std::strcmp(argv[i], "--template")) templatePath = argv[i + 1];
+        else if (!std::strcmp(argv[i], "--heatmaps")) heatmaps = argv[i + 1];
+    }
+    try {
+        const TemplateHead head = readTemplate(templatePath);
+        std::map<std::string, Vec2> landmarkUv;
+        for (const auto& l : head.landmarks) landmarkUv[l.name] = l.uv;
+        const std::string assets = assetsDirectory();
+        const TissueDepthLibrary library = TissueDepthLibrary::loadDirectory(assets + "/tissue-depth");
+        const LandmarkCatalogue catalogue = loadLandmarkCatalogue(assets, "rhine");
+
+        std::vector<Case> cases;
+        {
+            Case c;
+            c.name = "mean-skull-skin";
+            c.skull = mesh::readMesh(data + "/mean-skull-skin/skull.obj");
+            c.skin = mesh::readMesh(data + "/mean-skull-skin/skin.obj");
+            cases.push_back(std::move(c));
+        }
+        {
+            Case c;
+            c.name = "cthead";
+            const volume::Volume ct = volume::readVolume(data + "/cthead/CThead.nhdr");
+            c.skull = volume::extractBoneSurface(ct, {1300.0}).mesh;
+            c.skin = volume::extractSkinSurface(ct, {600.0}).mesh;
+            // cthead's grid: slice 1 is the vertex (superior = -z), row 0 the face (anterior = -y); taken
+            // as a proper (unmirrored) scan, the subject's left is then -x.
+            c.placement.rotation = (Mat3() << -1, 0, 0, 0, 0, -1, 0, -1, 0).finished();
+            cases.push_back(std::move(c));
+        }
+
+        std::printf("# likeness_bench_accuracy — face region of the dowels, 1 mm sampling; template %s\n\n",
+                    templatePath.c_str());
+        std::printf("| case | depths | method | symmetric mean (mm) | truth→recon mean (mm) | within 2.5 mm | "
+                    "recon→truth mean (mm) | within 2.5 mm | signed mean (mm) | time (ms) |\n");
+        std::printf("|---|---|---|---:|---:|---:|---:|---:|---:|---:|\n");
+        for (Case& c : cases) {
+            const SkullModel skull(c.skull);
+            RhinePlacementReport placementReport;
+            DowelSet dowels = placeRhineDowels(skull, c.placement, &placementReport);
+            placeDowels(skull, dowels);
+            const raycast::RayScene skinScene(c.skin);
+            std::vector<FaceLandmark> landmarks;
+            for (const Dowel& d : dowels.dowels) landmarks.push_back({d.name, d.position});
+            const FaceRegion region(landmarks);
+            std::vector<std::string> names;
+            for (const Dowel& d : dowels.dowels) names.push_back(d.name);
+            DepthLookupOptions lookupOptions;
+            lookupOptions.catalogue = &catalogue;
+            const DepthLookup rhine = lookupDepths(library, "rhine:american-caucasian:male:normal", names, lookupOptions);
+            std::vector<double> rhineDepths;
+            for (const LandmarkDepth& ld : rhine.depths) rhineDepths.push_back(ld.depthMm);
+            const std::vector<std::pair<std::string, std::vector<double>>> sources{
+                {"oracle", oracleDepths(skinScene, dowels)}, {"rhine male normal", rhineDepths}};
+            for (const auto& [sourceName, depths] : sources) {
+                for (bool extras : {false, true}) {
+                    ReconstructionOptions options;
+                    options.extraDowels = extras;
+                    Stopwatch clock;
+                    Reconstructor recon(head.surface, landmarkUv, skull, dowels.dowels, depths, options);
+                    const Variant v = recon.reconstruct(depths);
+                    Row row{c.name, sourceName, extras ? "H-spline + extras" : "H-spline", {}, clock.elapsedMs()};
+                    row.eval = evaluateReconstruction(v.mesh, c.skin, &region);
+                    printRow(row);
+                    if (!heatmaps.empty())
+                        mesh::writeMesh(heatmaps + "/" + c.name + "-" + (sourceName == "oracle" ? "oracle" : "rhine") +
+                                            (extras ? "-extras" : "") + ".ply",
+                                        v.mesh);
+                }
+                std::vector<OffsetDowel> offset;
+                for (std::size_t i = 0; i < dowels.dowels.size(); ++i)
+                    offset.push_back({dowels.dowels[i].position, depths[i]});
+                Stopwatch clock;
+                const NaiveOffsetResult naive = naiveOffsetReconstruction(c.skull, offset);
+                Row row{c.name, sourceName, "naive offset", {}, clock.elapsedMs()};
+                row.eval = evaluateReconstruction(naive.mesh, c.skin, &region);
+                printRow(row);
+            }
+            std::fflush(stdout);
+            if (c.name != "mean-skull-skin") continue;
+
+            // Incomplete skulls: the same skull without its mandible (faces below the occlusal plane of the
+            // occlusal-line dowels, in front of the supraglenoid points less 15 mm, so the skull base stays) and, separately, with a 20 mm hole in the frontal bone (around the point
+            // between supraglabella and frontal-eminence-l); dowels standing on removed bone are dropped, the
+            // face region stays that of the whole skull.
+            const Dowel& occlusalL = *dowels.find("occlusal-line-l");
+            const Dowel& occlusalR = *dowels.find("occlusal-line-r");
+            const double occlusalY = 0.5 * (occlusalL.position.y() + occlusalR.position.y());
+            const double glenoidZ =
+                0.5 * (dowels.find("supraglenoid-l")->position.z() + dowels.find("supraglenoid-r")->position.z());
+            const Vec3 holeCentre = 0.5 * (dowels.find("supraglabella")->position + dowels.find("frontal-eminence-l")->position);
+            const std::vector<std::pair<std::string, std::function<bool(const Vec3&)>>> damages{
+                {"no mandible", [&](const Vec3& p) { return p.y() < occlusalY && p.z() > glenoidZ - 15.0; }},
+                {"frontal hole", [&](const Vec3& p) { return (p - holeCentre).norm() < 20.0; }}};
+            for (const auto& [damageName, removed] : damages) {
+                mesh::TriangleMesh broken = c.skull;
+                std::erase_if(broken.faces, [&](const Eigen::Vector3i& f) {
+                    return removed((broken.positions[f[0]] + broken.positions[f[1]] + broken.positions[f[2]]) / 3.0);
+                });
+                const SkullModel damaged(broken);
+                std::vector<Dowel> kept;
+                std::vector<double> keptDepths;
+                for (std::size_t i = 0; i < dowels.dowels.size(); ++i) {
+                    // A dowel keeps its bone when the damaged skull still has a surface within 1 mm of its base.
+                    if (removed(dowels.dowels[i].position) ||
+                        damaged.scene().closestPoint(dowels.dowels[i].position).distance > 1.0)
+                        continue;
+                    kept.push_back(dowels.dowels[i]);
+                    keptDepths.push_back(rhineDepths[i]);
+                }
+                Stopwatch clock;
+                Reconstructor recon(head.surface, landmarkUv, damaged, kept, keptDepths, {});
+                const Variant v = recon.reconstruct(keptDepths);
+                int overMissing = 0;
+                for (const ExtraDowel& x : recon.extraDowels()) overMissing += removed(x.dowel.position) ? 1 : 0;
+                Row row{c.name + " (" + damageName + ", " + std::to_string(kept.size()) + " dowels, " +
+                            std::to_string(recon.extraDowels().size()) + " extras, " + std::to_string(overMissing) +
+                            " over missing bone)",
+                        "rhine male normal", "H-spline + extras", {}, clock.elapsedMs()};
+                row.eval = evaluateReconstruction(v.mesh, c.skin, &region);
+                printRow(row);
+                if (!heatmaps.empty())
+                    mesh::writeMesh(heatmaps + "/" + c.name + "-" + (damageName[0] == 'n' ? "no-mandible" : "frontal-hole") +
+                                        ".ply",
+                                    v.mesh);
+            }
+        }
+    } catch (const Error& e) {
+        std::fprintf(stderr, "likeness_bench_accuracy: %s\n", e.what());
+        return 1;
+    }
+    return 0;
+}
