@@ -14,6 +14,7 @@ likeness_add_test_suite(likeness_forensic_tests
     landmark_network_test.cpp
     naive_offset_test.cpp
     reconstructor_test.cpp
+    rhine_placement_test.cpp
     similarity_fit_test.cpp
     surface_distance_test.cpp
     template_head_test.cpp
@@ -25,4 +26,9 @@ target_compile_definitions(likeness_forensic_tests PRIVATE LIKENESS_ASSETS_DIR="
 set(LIKENESS_CGAL_HEAD "" CACHE FILEPATH "CGAL's data/meshes/head.off, for the default template test")
 if(LIKENESS_CGAL_HEAD)
   set_property(TEST likeness_forensic_tests APPEND PROPERTY ENVIRONMENT "LIKENESS_CGAL_HEAD=${LIKENESS_CGAL_HEAD}")
+endif()
+# The CGAL sample skull segmented by `likeness segment --ct skull_2.9.inr --bone 2.9`, for the Rhine placement test.
+set(LIKENESS_CGAL_SKULL_MESH "" CACHE FILEPATH "Skull mesh segmented from CGAL's skull_2.9.inr, for the Rhine placement test")
+if(LIKENESS_CGAL_SKULL_MESH)
+  set_property(TEST likeness_forensic_tests APPEND PROPERTY ENVIRONMENT "LIKENESS_CGAL_SKULL_MESH=${LIKENESS_CGAL_SKULL_MESH}")
 endif()

@@ -1,0 +1,202 @@
+// Automatic placement of Rhine's 32 dowels on real skulls: the Bielefeld mean skull (shared data) and the
+// CGAL sample skull segmented from skull_2.9.inr (LIKENESS_CGAL_SKULL_MESH), each checked for complete
+// placement on the bone, left/right mirror symmetry through the fitted plane, the vertical order of the
+// midline and anthropometric distances. The figures in the comments were measured on these skulls.
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <set>
+
+#include <catch2/catch.hpp>
+
+#include "core/error.h"
+#include "forensic/dowel_file.h"
+#include "forensic/rhine_placement.h"
+#include "mesh/mesh_reader.h"
+#include "mesh/test_meshes.h"
+
+using namespace likeness;
+using namespace likeness::forensic;
+
+namespace {
+
+const std::vector<std::string> kMidline = {"supraglabella",   "glabella",         "nasion",           "end-of-nasals",
+                                           "mid-philtrum",    "upper-lip-margin", "lower-lip-margin", "chin-lip-fold",
+                                           "mental-eminence", "beneath-chin"};
+const std::vector<std::string> kBilateral = {"frontal-eminence", "supraorbital",   "suborbital",   "inferior-malar",
+                                             "lateral-orbit",    "zygomatic-arch", "supraglenoid", "gonion",
+                                             "supra-m2",         "occlusal-line",  "sub-m2"};
+
+struct Measured {
+    double maxMirrorMm = 0.0;  // largest |reflect(left) − right| over the 11 pairs
+    double nasionMenton = 0.0, bizygomatic = 0.0, bigonial = 0.0, orbitHeightL = 0.0, orbitHeightR = 0.0;
+    std::vector<double> heights;  // of the midline points along the anatomical up axis, kMidline order
+};
+
+// Checks a Rhine dowel set on `skull` (bases within `onBoneMm` of the bone) and measures it against the
+// mid-sagittal plane of `report`.
+Measured measure(const SkullModel& skull, const DowelSet& set, const RhinePlacementReport& report,
+                 const RhinePlacementOptions& options, double onBoneMm) {
+    REQUIRE(set.dowels.size() == 32);
+    CHECK(set.landmarkSet == "rhine");
+    std::set<std::string> names;
+    for (const Dowel& d : set.dowels) {
+        names.insert(d.name);
+        CHECK(skull.scene().closestPoint(d.position).distance < onBoneMm);
+    }
+    for (const std::string& m : kMidline) CHECK(names.count(m) == 1);
+    for (const std::string& b : kBilateral) CHECK((names.count(b + "-l") == 1 && names.count(b + "-r") == 1));
+    CHECK(std::abs(report.planeNormal.norm() - 1.0) < 1e-9);
+
+    auto at = [&](const std::string& name) {
+        const Dowel* d = set.find(name);
+        REQUIRE(d != nullptr);
+        return d->position;
+    };
+    const Vec3 n = report.planeNormal;
+    auto reflect = [&](const Vec3& p) { return Vec3(p - 2.0 * (n.dot(p) - report.planeOffset) * n); };
+    const Vec3 up = options.rotation.row(1).transpose();  // anatomical +Y in skull coordinates
+    const Vec3 left = options.rotation.row(0).transpose();
+    Measured m;
+    for (const std::string& b : kBilateral) {
+        const Vec3 l = at(b + "-l"), r = at(b + "-r");
+        CHECK(left.dot(l - r) > 0.0);  // -l on the subject's left
+        m.maxMirrorMm = std::max(m.maxMirrorMm, (reflect(l) - r).norm());
+    }
+    for (const std::string& name : kMidline) {
+        m.heights.push_back(up.dot(at(name)));
+        CHECK(std::abs(n.dot(at(name)) - report.planeOffset) < 1.0);  // midline points on the plane
+    }
+    m.nasionMenton = (at("nasion") - at("beneath-chin")).norm();
+    m.bizygomatic = (at("zygomatic-arch-l") - at("zygomatic-arch-r")).norm();
+    m.bigonial = (at("gonion-l") - at("gonion-r")).norm();
+    m.orbitHeightL = up.dot(at("supraorbital-l") - at("suborbital-l"));
+    m.orbitHeightR = up.dot(at("supraorbital-r") - at("suborbital-r"));
+    std::printf(
+        "mirror max %.2f mm, nasion-menton %.1f, bizygomatic %.1f, bigonial %.1f, orbit heights %.1f %.1f, "
+        "symmetry RMS %.2f mm\n",
+        m.maxMirrorMm, m.nasionMenton, m.bizygomatic, m.bigonial, m.orbitHeightL, m.orbitHeightR, report.symmetryRmsMm);
+    return m;
+}
+
+Measured placeAndMeasure(const SkullModel& skull, const RhinePlacementOptions& options,
+                         RhinePlacementReport* reportOut = nullptr) {
+    RhinePlacementReport report;
+    const DowelSet set = placeRhineDowels(skull, options, &report);
+    REQUIRE(report.methods.size() == set.dowels.size());
+    for (const Dowel& d : set.dowels) {
+        CHECK(d.hasDirection);
+        CHECK(d.direction.dot(skull.stableNormal(d.position, 5.0)) > 0.999);
+    }
+    if (reportOut) *reportOut = report;
+    return measure(skull, set, report, options, 1e-6);
+}
+
+void checkMidlineOrder(const Measured& m) {
+    for (std::size_t i = 1; i < m.heights.size(); ++i) {
+        INFO(kMidline[i - 1] << " above " << kMidline[i]);
+        CHECK(m.heights[i - 1] > m.heights[i]);
+    }
+}
+
+}  // namespace
+
+TEST_CASE("Rhine placement on the mean skull: complete, symmetric, ordered, plausible", "[rhine][data]") {
+    const char* root = std::getenv("LIKENESS_SHARED_DATA");
+    const std::filesystem::path path = root ? std::filesystem::path(root) / "mean-skull-skin/skull.obj" : "";
+    if (!root || !std::filesystem::exists(path)) {
+        WARN("shared data not found; skipped");
+        SUCCEED("skipped");  // a skip, not a test without assertions
+        return;
+    }
+    const SkullModel skull(mesh::readMesh(path.string()));
+    const Measured m = placeAndMeasure(skull, {});
+    checkMidlineOrder(m);
+    // Measured: mirror max 5.8 mm (the mean skull's orbits sit ~2.5 mm off its cranial plane), nasion-menton
+    // 115.1, bizygomatic 126.8, bigonial 91.9, orbit heights 43.0 / 44.5 mm (supraorbital to suborbital).
+    CHECK(m.maxMirrorMm < 7.0);
+    CHECK(m.nasionMenton > 100.0);
+    CHECK(m.nasionMenton < 135.0);
+    CHECK(m.bizygomatic > 110.0);
+    CHECK(m.bizygomatic < 150.0);
+    CHECK(m.bigonial > 85.0);
+    CHECK(m.bigonial < 115.0);
+    CHECK(m.orbitHeightL > 30.0);
+    CHECK(m.orbitHeightL < 50.0);
+    CHECK(m.orbitHeightR > 30.0);
+    CHECK(m.orbitHeightR < 50.0);
+}
+
+TEST_CASE("Rhine placement follows a rigid pre-transform: the same points on a rotated mean skull", "[rhine][data]") {
+    const char* root = std::getenv("LIKENESS_SHARED_DATA");
+    const std::filesystem::path path = root ? std::filesystem::path(root) / "mean-skull-skin/skull.obj" : "";
+    if (!root || !std::filesystem::exists(path)) {
+        WARN("shared data not found; skipped");
+        SUCCEED("skipped");  // a skip, not a test without assertions
+        return;
+    }
+    mesh::TriangleMesh anatomical = mesh::readMesh(path.string());
+    mesh::TriangleMesh turned = anatomical;
+    Mat3 R;  // skull = R × anatomical + t: the skull lies face down along −Y, crown along +Z (as CGAL's)
+    R << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+    const Vec3 t(120.0, 40.0, 100.0);
+    for (Vec3& p : turned.positions) p = R * p + t;
+    const SkullModel a(std::move(anatomical)), b(std::move(turned));
+    const DowelSet da = placeRhineDowels(a);
+    RhinePlacementOptions options;
+    options.rotation = R.transpose();
+    options.translation = -R.transpose() * t;
+    const DowelSet db = placeRhineDowels(b, options);
+    REQUIRE(da.dowels.size() == db.dowels.size());
+    for (std::size_t i = 0; i < da.dowels.size(); ++i) {
+        INFO(da.dowels[i].name);
+        CHECK(db.dowels[i].name == da.dowels[i].name);
+        CHECK((R * da.dowels[i].position + t - db.dowels[i].position).norm() < 0.5);
+    }
+}
+
+TEST_CASE("Rhine placement on the CGAL sample skull (segmented from skull_2.9.inr)", "[rhine][data]") {
+    const char* path = std::getenv("LIKENESS_CGAL_SKULL_MESH");
+    if (!path || !std::filesystem::exists(path)) {
+        WARN("LIKENESS_CGAL_SKULL_MESH not set; skipped");
+        SUCCEED("skipped");  // a skip, not a test without assertions
+        return;
+    }
+    const SkullModel skull(mesh::readMesh(path));
+    RhinePlacementOptions options;  // the segmented CT lies face towards −Y, crown towards +Z: frame "x,z,-y"
+    options.rotation << 1, 0, 0, 0, 0, 1, 0, -1, 0;
+    RhinePlacementReport report;
+    const Measured m = placeAndMeasure(skull, options, &report);
+    checkMidlineOrder(m);
+    // Measured on this 4 mm-voxel scan with the mouth wide open: nasion-menton 100.8 (jaw open), bizygomatic
+    // 142.4. Known gap: the automatic orbit runs on into the temporal fossa behind the unresolved lateral rim,
+    // so the orbit points differ between the sides (mirror max 8.6 mm, left orbit height 51.5 mm); the
+    // sample case corrects them by hand (next section).
+    CHECK(m.maxMirrorMm < 10.0);
+    CHECK(m.nasionMenton > 90.0);
+    CHECK(m.nasionMenton < 140.0);
+    CHECK(m.bizygomatic > 110.0);
+    CHECK(m.bizygomatic < 150.0);
+
+    SECTION("the sample case's hand-corrected dowels lie on this mesh and pass the checks") {
+        const DowelSet sample = readDowelFile(std::string(LIKENESS_ASSETS_DIR) + "/cases/cgal-skull/dowels.json");
+        for (const Dowel& d : sample.dowels) CHECK(!d.hasDirection);  // positions only
+        const Measured c = measure(skull, sample, report, options, 0.01);
+        checkMidlineOrder(c);
+        std::printf("sample case: mirror max %.2f mm, nasion-menton %.1f, orbit heights %.1f %.1f\n", c.maxMirrorMm,
+                    c.nasionMenton, c.orbitHeightL, c.orbitHeightR);
+        // Measured: mirror max 4.7 mm (lateral-orbit, automatic), nasion-menton 117.5, orbit heights 42.0 / 42.0 mm.
+        CHECK(c.maxMirrorMm < 5.0);
+        CHECK(c.nasionMenton > 100.0);
+        CHECK(c.nasionMenton < 135.0);
+        CHECK(c.orbitHeightL > 30.0);
+        CHECK(c.orbitHeightL < 50.0);
+        CHECK(c.orbitHeightR > 30.0);
+        CHECK(c.orbitHeightR < 50.0);
+    }
+}
+
+TEST_CASE("Rhine placement names the landmark when a rule finds no bone", "[rhine]") {
+    const SkullModel sphere(mesh::test::icosphere(4, 80.0));
+    CHECK_THROWS_WITH(placeRhineDowels(sphere), Catch::Contains("Rhine placement: "));
+}
