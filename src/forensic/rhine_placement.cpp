@@ -4,9 +4,9 @@
 // that x = 0 is the mid-sagittal plane fitted by reflective symmetry (below). Distances are mm.
 //
 // Mid-sagittal plane: skull vertices p are reflected through the current plane, the closest skull point
-// q of each reflection is found, pairs beyond 2.5 × the median distance are dropped, and the plane is
-// refitted from the pairs: its normal the dominant direction of Σ (p − q)(p − q)ᵀ, its offset the mean of
-// n · (p + q) / 2 (a reflection ICP; a few iterations from the bounding-box centre).
+// q of each reflection is found, pairs beyond 2.5 × the median distance (at least 1 mm) are dropped, and
+// the plane is refitted from the pairs: its normal the dominant direction of Σ (p − q)(p − q)ᵀ, its offset
+// the mean of n · (p + q) / 2 (a reflection ICP; a few iterations from the bounding-box centre).
 //
 // The midline profile P(y) is the z of the first hit of a ray along −Z in the plane x = 0 at height y
 // (0.5 mm steps, top to bottom): the most anterior bone of the mid-sagittal section.
@@ -124,7 +124,8 @@ class Placer {
             }
             std::vector<double> sorted = d;
             std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-            const double limit = 2.5 * std::max(sorted[sorted.size() / 2], 1e-3);
+            const double limit =
+                std::max(2.5 * sorted[sorted.size() / 2], 1.0);  // mm; voxel meshes have many exact pairs
             Mat3 S = Mat3::Zero();
             double sum2 = 0.0;
             int kept = 0;
