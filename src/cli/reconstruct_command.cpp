@@ -88,10 +88,6 @@ int runReconstruct(ReconstructArgs a) {
     if (a.templatePath.empty()) a.templatePath = sample + "/template.json";
     if (a.out.empty()) a.out = sample + "/reconstruction.glb";
     if (a.variants.empty() && a.tables.empty()) a.variants = {"emaciated", "normal", "obese"};
-    for (const std::string& path : {a.skull, a.templatePath})
-        if (!fs::exists(path))
-            throw Error(path +
-                        ": not found (the sample case is prepared by tools/setup.sh; or pass --skull/--template)");
 
     // Depth tables first: an unknown id fails before any heavy work.
     forensic::TissueDepthLibrary library = forensic::TissueDepthLibrary::loadDirectory(assets + "/tissue-depth");
@@ -170,8 +166,8 @@ int runReconstruct(ReconstructArgs a) {
         "reconstruct: %zu dowels (%d named in the template) + %zu extra dowels (%d candidates, %d over no bone, "
         "%d turned away); %d tangent planes dropped; alignment rms %.2f mm named, %.2f mm all; set-up %.1f ms\n",
         dowels.dowels.size(), al.namedPairs, recon.extraDowels().size(), recon.extraReport().candidates,
-        recon.extraReport().droppedNoBone, recon.extraReport().droppedTurned, recon.droppedTangents(), al.rmsNamedMm, al.rmsAllMm,
-        recon.setupMs());
+        recon.extraReport().droppedNoBone, recon.extraReport().droppedTurned, recon.droppedTangents(), al.rmsNamedMm,
+        al.rmsAllMm, recon.setupMs());
 
     std::vector<forensic::Variant> variants;
     for (const DepthSet& set : sets) {

@@ -12,6 +12,7 @@ TEST_CASE("the default template fits the CGAL head and carries every landmark", 
     const std::string head = likeness::testing::cgalHead();
     if (head.empty()) {
         WARN("LIKENESS_CGAL_HEAD not set: skipped");
+        SUCCEED("skipped");
         return;
     }
     const mesh::TriangleMesh m = mesh::readMesh(head);
