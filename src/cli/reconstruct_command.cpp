@@ -123,7 +123,7 @@ int runReconstruct(ReconstructArgs a) {
     for (const std::string& id : ids) {
         DepthSet set;
         set.tableId = library.resolve(id).id();
-        set.name = a.tables.empty() ? labelOf(id) : labelOf(id);
+        set.name = labelOf(id);
         for (const DepthSet& other : sets)
             if (other.name == set.name) set.name = id;  // two tables with the same group: use the id
         std::vector<std::string> names;

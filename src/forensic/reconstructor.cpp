@@ -72,12 +72,7 @@ Reconstructor::Reconstructor(const spline::HierarchicalSurface& head, std::map<s
             toAssociate.push_back(i);
     }
     for (std::size_t k = 0; k < extras_.size(); ++k) toAssociate.push_back(standard_.size() + k);
-    const std::vector<Vec3> tipsAll = [&] {
-        std::vector<Vec3> t = tips0;
-        for (const ExtraDowel& x : extras_)
-            t.push_back(x.dowel.position + blendedDepth(x, firstDepths) * x.dowel.direction);
-        return t;
-    }();
+    const std::vector<Vec3> tipsAll = tipsFor(firstDepths);  // standard, then extra
     if (!toAssociate.empty()) {
         spline::TessellationOptions tess;
         tess.samplesU = tess.samplesV = 128;

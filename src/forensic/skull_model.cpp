@@ -51,7 +51,7 @@ Vec3 SkullModel::stableNormal(const Vec3& point, double radiusMm) const {
         const Eigen::Vector3i& t = mesh_.faces[f];
         return Vec3((mesh_.positions[t[0]] + mesh_.positions[t[1]] + mesh_.positions[t[2]]) / 3.0);
     };
-    // Breadth of the region is small (a few hundred faces at 5 mm), so a linear visited list is cheap.
+    // The region is small (a few hundred faces at 5 mm), so a hash set of visited faces is cheap.
     std::unordered_map<int, bool> seen{{c.face, true}};
     while (!stack.empty()) {
         const int f = stack.back();

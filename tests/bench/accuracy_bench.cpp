@@ -11,7 +11,7 @@
 // Targets: oracle on mean-skull-skin — symmetric mean <= 1.5 mm and >= 85 % of the face within 2.5 mm in
 // both directions; the H-spline better than the baseline in both cases.
 //
-// Usage: likeness_bench_accuracy [--data DIR] [--template T.json] [--heatmaps OUTDIR]
+// Usage: likeness_bench_accuracy [--data DIR] [--template T.json] [--meshes OUTDIR]  (--meshes: also write each reconstruction as PLY)
 #include <cstdio>
 #include <cstring>
 #include <functional>
@@ -77,11 +77,11 @@ void printRow(const Row& r) {
 int main(int argc, char** argv) {
     std::string data = std::string(LIKENESS_BENCH_SOURCE_DIR) + "/../shared/data";
     std::string templatePath = LIKENESS_BENCH_SAMPLE_DIR "/template.json";
-    std::string heatmaps;
+    std::string meshDir;
     for (int i = 1; i + 1 < argc; i += 2) {
         if (!std::strcmp(argv[i], "--data")) data = argv[i + 1];
         else if (!std::strcmp(argv[i], "--template")) templatePath = argv[i + 1];
-        else if (!std::strcmp(argv[i], "--heatmaps")) heatmaps = argv[i + 1];
+        else if (!std::strcmp(argv[i], "--meshes")) meshDir = argv[i + 1];
     }
     try {
         const TemplateHead head = readTemplate(templatePath);
@@ -144,8 +144,8 @@ int main(int argc, char** argv) {
                     Row row{c.name, sourceName, extras ? "H-spline + extras" : "H-spline", {}, clock.elapsedMs()};
                     row.eval = evaluateReconstruction(v.mesh, c.skin, &region);
                     printRow(row);
-                    if (!heatmaps.empty())
-                        mesh::writeMesh(heatmaps + "/" + c.name + "-" + (sourceName == "oracle" ? "oracle" : "rhine") +
+                    if (!meshDir.empty())
+                        mesh::writeMesh(meshDir + "/" + c.name + "-" + (sourceName == "oracle" ? "oracle" : "rhine") +
                                             (extras ? "-extras" : "") + ".ply",
                                         v.mesh);
                 }
@@ -201,8 +201,8 @@ int main(int argc, char** argv) {
                         "rhine male normal", "H-spline + extras", {}, clock.elapsedMs()};
                 row.eval = evaluateReconstruction(v.mesh, c.skin, &region);
                 printRow(row);
-                if (!heatmaps.empty())
-                    mesh::writeMesh(heatmaps + "/" + c.name + "-" + (damageName[0] == 'n' ? "no-mandible" : "frontal-hole") +
+                if (!meshDir.empty())
+                    mesh::writeMesh(meshDir + "/" + c.name + "-" + (damageName[0] == 'n' ? "no-mandible" : "frontal-hole") +
                                         ".ply",
                                     v.mesh);
             }
