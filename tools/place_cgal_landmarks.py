@@ -89,8 +89,8 @@ BILATERAL = [('frontal-eminence', lambda g: front(g * 29.4, 41.4)), ('supraorbit
              ('suborbital', lambda g: front(g * 34.0, -12.9)), ('inferior-malar', lambda g: az(g, -34.9, 38)),
              ('lateral-orbit', lambda g: az(g, 1.8, 64)), ('zygomatic-arch', lambda g: side(g, -7.4, 41.4)),
              ('supraglenoid', lambda g: side(g, 7.4, 11.0)), ('gonion', lambda g: side(g, -87.3, 9.2)),
-             ('supra-m2', lambda g: az(g, -57.0, 45)), ('occlusal-line', lambda g: az(g, -70.8, 52)),
-             ('sub-m2', lambda g: az(g, -87.3, 48))]
+             ('supra-m2', lambda g: side(g, -57.0, 55.0)), ('occlusal-line', lambda g: side(g, -70.8, 28.0)),
+             ('sub-m2', lambda g: side(g, -87.3, 50.0))]
 
 if __name__ == '__main__':
     V, F = load(sys.argv[1])

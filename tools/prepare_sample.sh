@@ -9,5 +9,6 @@ sample=build/sample
 tools/fetch_sample.sh "$sample"
 bin=build/bin/likeness
 [ -f "$sample/skull.ply" ] || "$bin" segment --ct "$sample/data/images/skull_2.9.inr" --bone 2.9 --skull "$sample/skull.ply"
-[ -f "$sample/template.json" ] || "$bin" template build --mesh "$sample/data/meshes/head.off" \
+# Rebuilt when the landmark file changes (the template stores the landmarks' (u,v)).
+[ "$sample/template.json" -nt assets/templates/cgal-head-landmarks.json ] || "$bin" template build --mesh "$sample/data/meshes/head.off" \
   --landmarks assets/templates/cgal-head-landmarks.json --out "$sample/template.json"

@@ -50,6 +50,7 @@ struct ReconstructArgs {
     std::string out;
     std::string report;
     bool noExtra = false;
+    bool noVault = false;
     bool anisotropic = false;
 };
 
@@ -159,15 +160,23 @@ int runReconstruct(ReconstructArgs a) {
 
     forensic::ReconstructionOptions options;
     options.extraDowels = !a.noExtra;
+    options.vaultDowels = !a.noVault;
     options.alignment.anisotropic = a.anisotropic;
     forensic::Reconstructor recon(head.surface, landmarkUv, skull, dowels.dowels, sets[0].depths, options);
     const forensic::AlignmentResult& al = recon.alignment();
     std::printf(
         "reconstruct: %zu dowels (%d named in the template) + %zu extra dowels (%d candidates, %d over no bone, "
-        "%d turned away); %d tangent planes dropped; alignment rms %.2f mm named, %.2f mm all; set-up %.1f ms\n",
+        "%d turned away) + %zu vault dowels; %d tangent planes dropped; alignment rms %.2f mm named, %.2f mm all; "
+        "set-up %.1f ms\n",
         dowels.dowels.size(), al.namedPairs, recon.extraDowels().size(), recon.extraReport().candidates,
-        recon.extraReport().droppedNoBone, recon.extraReport().droppedTurned, recon.droppedTangents(), al.rmsNamedMm,
-        al.rmsAllMm, recon.setupMs());
+        recon.extraReport().droppedNoBone, recon.extraReport().droppedTurned, recon.vaultDowels().size(),
+        recon.droppedTangents(), al.rmsNamedMm, al.rmsAllMm, recon.setupMs());
+    if (!recon.reassociated().empty()) {
+        std::string names;
+        for (const std::string& n : recon.reassociated()) names += (names.empty() ? "" : ", ") + n;
+        std::printf("  landmark more than %.0f mm from its tip, associated along the dowel: %s\n",
+                    options.maxLandmarkDistanceMm, names.c_str());
+    }
 
     std::vector<forensic::Variant> variants;
     for (const DepthSet& set : sets) {
@@ -226,7 +235,12 @@ int runReconstruct(ReconstructArgs a) {
                               {"candidates", recon.extraReport().candidates},
                               {"dropped_no_bone", recon.extraReport().droppedNoBone},
                               {"dropped_turned", recon.extraReport().droppedTurned}};
+    report["vault_dowels"] = {{"count", recon.vaultDowels().size()},
+                              {"candidates", recon.vaultReport().candidates},
+                              {"dropped_no_bone", recon.vaultReport().droppedNoBone},
+                              {"dropped_turned", recon.vaultReport().droppedTurned}};
     report["tangent_planes_dropped"] = recon.droppedTangents();
+    report["associated_along_line"] = recon.reassociated();
     Json rotation = Json::array();
     for (int r = 0; r < 3; ++r)
         rotation.push_back({al.transform.rotation(r, 0), al.transform.rotation(r, 1), al.transform.rotation(r, 2)});
@@ -304,6 +318,7 @@ void addReconstructCommand(CLI::App& app, Runner& run) {
     cmd->add_option("--out", a->out, "Output: .glb/.gltf scene, or .ply/.obj/.stl face(s)");
     cmd->add_option("--report", a->report, "Report JSON (default: <out>-report.json)");
     cmd->add_flag("--no-extra", a->noExtra, "No extra dowels between the standard ones");
+    cmd->add_flag("--no-vault", a->noVault, "No scalp dowels over the vault");
     cmd->add_flag("--anisotropic", a->anisotropic, "Per-axis scale when aligning the template");
     cmd->callback([&run, a] { run = [a] { return runReconstruct(*a); }; });
 }

@@ -9,6 +9,7 @@ add_library(likeness_forensic
   rhine_placement.cpp
   evaluation.cpp
   extra_dowels.cpp
+  vault_dowels.cpp
   face_region.cpp
   head_alignment.cpp
   head_mesh_fit.cpp

@@ -29,6 +29,11 @@ fitting::FitPlan defaultPlan(int levels) {
     for (int level = 1; level < std::max(levels - 1, 2); ++level) middle.push_back(level);
     plan.dataSetLevels[1] = middle;
     plan.softDataSets.insert(1);
+    // Vault dowels hold the braincase at the coarse levels; the fine levels shape the face.
+    std::vector<int> coarse;
+    for (int level = 0; level < std::min(2, std::max(levels - 1, 1)); ++level) coarse.push_back(level);
+    plan.dataSetLevels[2] = coarse;
+    plan.softDataSets.insert(2);
     return plan;
 }
 
@@ -44,10 +49,13 @@ Reconstructor::Reconstructor(const spline::HierarchicalSurface& head, std::map<s
     std::vector<std::string> names;
     for (const Dowel& d : standard_) names.push_back(d.name);
     alignment_ = alignTemplate(head, landmarkUv, tips0, names, options_.alignment);
-    aligned_ = head;
-    const Vec3& s = alignment_.transform.scale;
-    aligned_.transform(alignment_.transform.linear(), alignment_.transform.translation,
-                       std::cbrt(s.x() * s.y() * s.z()));
+    const auto place = [&] {
+        aligned_ = head;
+        const Vec3& s = alignment_.transform.scale;
+        aligned_.transform(alignment_.transform.linear(), alignment_.transform.translation,
+                           std::cbrt(s.x() * s.y() * s.z()));
+    };
+    place();
 
     if (options_.extraDowels) {
         std::vector<Vec3> local;
@@ -56,23 +64,57 @@ Reconstructor::Reconstructor(const spline::HierarchicalSurface& head, std::map<s
         extras_ = generateExtraDowels(skull, standard_, network, options_.extra, &extraReport_);
     }
 
+    if (options_.vaultDowels) {
+        std::vector<Vec2> knownUv;
+        for (const Dowel& d : standard_) {
+            const auto it = d.name.empty() ? landmarkUv.end() : landmarkUv.find(d.name);
+            if (d.uv)
+                knownUv.push_back(*d.uv);
+            else if (it != landmarkUv.end())
+                knownUv.push_back(it->second);
+        }
+        if (!knownUv.empty()) {
+            const double fromV = vaultStartV(knownUv);
+            const std::vector<Vec3> avoid = tipsFor(firstDepths);  // standard and extra (vault_ still empty)
+            vault_ = generateVaultDowels(skull, aligned_, fromV, avoid, options_.vault, &vaultReport_);
+            if (!vault_.empty()) {
+                // Align again with the vault at scalp depth as closest-point pairs, then cast the vault
+                // dowels afresh from the head in its new place.
+                std::vector<Vec3> tips = tips0;
+                std::vector<std::string> allNames = names;
+                for (const Dowel& d : vault_) {
+                    tips.push_back(d.position + options_.vault.scalpMm * d.direction);
+                    allNames.emplace_back();
+                }
+                alignment_ = alignTemplate(head, landmarkUv, tips, allNames, options_.alignment);
+                place();
+                vault_ = generateVaultDowels(skull, aligned_, fromV, avoid, options_.vault, &vaultReport_);
+            }
+        }
+    }
+
     // Parameters: a named dowel the template knows uses its landmark's (u,v); a dowel with its own (u,v)
     // keeps it; every other one is associated along its line.
-    const std::size_t total = standard_.size() + extras_.size();
+    const std::size_t total = standard_.size() + extras_.size() + vault_.size();
     uvs_.assign(total, Vec2::Zero());
     std::vector<std::size_t> toAssociate;
     for (std::size_t i = 0; i < standard_.size(); ++i) {
         const Dowel& d = standard_[i];
         const auto it = d.name.empty() ? landmarkUv.end() : landmarkUv.find(d.name);
-        if (d.uv)
+        if (d.uv) {
             uvs_[i] = *d.uv;
-        else if (it != landmarkUv.end())
+        } else if (it != landmarkUv.end() &&
+                   (aligned_.evaluate(it->second.x(), it->second.y()).position - tips0[i]).norm() <=
+                       options_.maxLandmarkDistanceMm) {
             uvs_[i] = it->second;
-        else
+        } else {
+            if (it != landmarkUv.end()) reassociated_.push_back(d.name);
             toAssociate.push_back(i);
+        }
     }
     for (std::size_t k = 0; k < extras_.size(); ++k) toAssociate.push_back(standard_.size() + k);
-    const std::vector<Vec3> tipsAll = tipsFor(firstDepths);  // standard, then extra
+    for (std::size_t k = 0; k < vault_.size(); ++k) uvs_[standard_.size() + extras_.size() + k] = *vault_[k].uv;
+    const std::vector<Vec3> tipsAll = tipsFor(firstDepths);  // standard, extra, vault
     if (!toAssociate.empty()) {
         spline::TessellationOptions tess;
         tess.samplesU = tess.samplesV = 128;
@@ -93,13 +135,17 @@ Reconstructor::Reconstructor(const spline::HierarchicalSurface& head, std::map<s
                         std::to_string(uvs_[i].y()) + ") is outside the head");
 
     std::vector<fitting::Constraint> constraints(total);
+    const std::size_t firstVault = standard_.size() + extras_.size();
     for (std::size_t i = 0; i < total; ++i) {
-        const bool extra = i >= standard_.size();
+        const bool extra = i >= standard_.size() && i < firstVault;
+        const bool vault = i >= firstVault;
         fitting::Constraint& c = constraints[i];
         c.uv = uvs_[i];
         c.uv.x() -= std::floor(c.uv.x());
         c.target = tipsAll[i];
-        c.normal = extra ? extras_[i - standard_.size()].dowel.direction : standard_[i].direction;
+        c.normal = vault   ? vault_[i - firstVault].direction
+                   : extra ? extras_[i - standard_.size()].dowel.direction
+                           : standard_[i].direction;
         // The tangent plane asks the skin to stand normal to the dowel. A dowel turned far from the head's
         // own normal there (a rim normal pointing into an orbit, bone too coarse to orient) would fold the
         // face; it keeps its tip and drops its tangent plane.
@@ -108,8 +154,8 @@ Reconstructor::Reconstructor(const spline::HierarchicalSurface& head, std::map<s
             c.normal.reset();
             ++droppedTangents_;
         }
-        c.weight = extra ? options_.extraWeight : 1.0;
-        c.dataSet = extra ? 1 : 0;
+        c.weight = vault ? options_.vaultWeight : extra ? options_.extraWeight : 1.0;
+        c.dataSet = vault ? 2 : extra ? 1 : 0;
     }
     fitting::FitPlan plan = options_.plan.steps.empty() ? defaultPlan(aligned_.levelCount()) : options_.plan;
     plan.validate(aligned_.levelCount());
@@ -124,6 +170,7 @@ std::vector<Vec3> Reconstructor::tipsFor(const std::vector<double>& depths) cons
     for (std::size_t i = 0; i < standard_.size(); ++i)
         tips.push_back(standard_[i].position + depths[i] * standard_[i].direction);
     for (const ExtraDowel& x : extras_) tips.push_back(x.dowel.position + blendedDepth(x, depths) * x.dowel.direction);
+    for (const Dowel& d : vault_) tips.push_back(d.tip());
     return tips;
 }
 

@@ -18,6 +18,7 @@
 #include "forensic/head_alignment.h"
 #include "forensic/landmark_network.h"
 #include "forensic/skull_model.h"
+#include "forensic/vault_dowels.h"
 #include "mesh/triangle_mesh.h"
 #include "spline/tessellate.h"
 
@@ -36,19 +37,29 @@ struct ReconstructionOptions {
     fitting::FitOptions fit = defaultFitOptions();
     spline::TessellationOptions tessellation;
     double extraWeight = 0.5;  // an extra dowel's weight against a standard one's (1)
+    // Scalp dowels over the vault (data set 2, coarse levels), which also join the alignment's
+    // closest-point stage so the template's braincase is placed on the skull's.
+    bool vaultDowels = true;
+    VaultDowelOptions vault;
+    double vaultWeight = 0.5;
     // A dowel whose direction turns more than this from the aligned head's normal at its (u,v) is fitted
     // by its tip only (no tangent plane): the plane would fold the face.
     double maxTangentTurnDeg = 60.0;
+    // A named dowel whose template landmark lies farther than this from its tip once the head is aligned
+    // (an open mouth, an unusual skull) pulls the head point its line meets instead: pulling the
+    // landmark's own point that far folds the skin over itself.
+    double maxLandmarkDistanceMm = 25.0;
 };
 
 // The default plan for a head of `levels` levels: every level in turn, the coarse ones taking part of
 // the displacement; standard dowels at every level, extra dowels (data set 1) at the levels between
-// the coarsest and the finest (level 1 alone on a two-level head).
+// the coarsest and the finest (level 1 alone on a two-level head); vault dowels (data set 2) at the
+// two coarsest levels short of the finest. Extra and vault dowels are soft: not iterated to tolerance.
 fitting::FitPlan defaultPlan(int levels);
 
 struct Variant {
     std::vector<double> depths;  // per standard dowel, mm
-    std::vector<Vec3> tips;      // standard then extra, skull coordinates
+    std::vector<Vec3> tips;      // standard, extra, then vault, skull coordinates
     spline::HierarchicalSurface surface;
     mesh::TriangleMesh mesh;  // tessellated face, (u,v) per vertex
     fitting::FitResult fit;
@@ -72,7 +83,9 @@ class Reconstructor {
     const std::vector<Dowel>& standardDowels() const { return standard_; }
     const std::vector<ExtraDowel>& extraDowels() const { return extras_; }
     const ExtraDowelReport& extraReport() const { return extraReport_; }
-    // (u,v) per constraint: standard dowels, then extras.
+    const std::vector<Dowel>& vaultDowels() const { return vault_; }
+    const VaultDowelReport& vaultReport() const { return vaultReport_; }
+    // (u,v) per constraint: standard dowels, then extras, then vault dowels.
     const std::vector<Vec2>& parameters() const { return uvs_; }
     const fitting::FitPlan& plan() const { return fitter_->plan(); }
     // The aligned template before fitting.
@@ -80,6 +93,9 @@ class Reconstructor {
     double setupMs() const { return setupMs_; }
     // Dowels fitted without their tangent plane (see maxTangentTurnDeg).
     int droppedTangents() const { return droppedTangents_; }
+    // Names of the dowels associated along their line because their landmark was too far (see
+    // maxLandmarkDistanceMm).
+    const std::vector<std::string>& reassociated() const { return reassociated_; }
 
   private:
     std::vector<Vec3> tipsFor(const std::vector<double>& depths) const;
@@ -88,12 +104,15 @@ class Reconstructor {
     std::vector<Dowel> standard_;
     std::vector<ExtraDowel> extras_;
     ExtraDowelReport extraReport_;
+    std::vector<Dowel> vault_;
+    VaultDowelReport vaultReport_;
     AlignmentResult alignment_;
     spline::HierarchicalSurface aligned_;
     std::vector<Vec2> uvs_;
     std::unique_ptr<fitting::SurfaceFitter> fitter_;
     double setupMs_ = 0;
     int droppedTangents_ = 0;
+    std::vector<std::string> reassociated_;
 };
 
 }  // namespace likeness::forensic

@@ -14,6 +14,7 @@ likeness_add_test_suite(likeness_forensic_tests
     landmark_network_test.cpp
     naive_offset_test.cpp
     reconstructor_test.cpp
+    vault_dowels_test.cpp
     rhine_placement_test.cpp
     similarity_fit_test.cpp
     surface_distance_test.cpp

@@ -72,6 +72,7 @@ TEST_CASE("Reconstruction passes through every tip, normal to its dowel, after r
 
     ReconstructionOptions options;
     options.extraDowels = false;
+    options.vaultDowels = false;  // the sphere is no braincase; the vault has its own test
     options.alignment.anisotropic = false;
     Reconstructor recon(c.head, c.landmarkUv, skull, c.dowels, c.depths, options);
     // The tips lie within the relief (1.5 mm) of the moved template, so the alignment is the motion.

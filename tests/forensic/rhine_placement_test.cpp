@@ -180,12 +180,13 @@ TEST_CASE("Rhine placement on the CGAL sample skull (segmented from skull_2.9.in
 
     SECTION("the sample case's hand-corrected dowels lie on this mesh and pass the checks") {
         const DowelSet sample = readDowelFile(std::string(LIKENESS_ASSETS_DIR) + "/cases/cgal-skull/dowels.json");
-        for (const Dowel& d : sample.dowels) CHECK(!d.hasDirection);  // positions only
+        // Positions only, but for the two suborbital dowels, set level and forward by hand.
+        for (const Dowel& d : sample.dowels) CHECK(d.hasDirection == (d.name.rfind("suborbital-", 0) == 0));
         const Measured c = measure(skull, sample, report, options, 0.01);
         checkMidlineOrder(c);
         std::printf("sample case: mirror max %.2f mm, nasion-menton %.1f, orbit heights %.1f %.1f\n", c.maxMirrorMm,
                     c.nasionMenton, c.orbitHeightL, c.orbitHeightR);
-        // Measured: mirror max 4.7 mm (lateral-orbit, automatic), nasion-menton 117.5, orbit heights 42.0 / 42.0 mm.
+        // Measured: mirror max 4.8 mm, nasion-menton 117.5, orbit heights 42.0 / 42.0 mm.
         CHECK(c.maxMirrorMm < 5.0);
         CHECK(c.nasionMenton > 100.0);
         CHECK(c.nasionMenton < 135.0);
