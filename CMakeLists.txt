@@ -2,6 +2,7 @@ cmake_minimum_required(VERSION 3.25)
 project(likeness VERSION 0.1.0 DESCRIPTION "Craniofacial reconstruction and growth modeller" LANGUAGES CXX)
 
 option(LIKENESS_CLI "Build the likeness command-line tool" ON)
+option(LIKENESS_STUDIO "Build the OpenGL renderer (src/render), likeness render and the studio" ON)
 option(LIKENESS_TESTS "Build the Catch2 test suites" ON)
 option(LIKENESS_BENCH "Build the benchmark programs in tests/bench" ON)
 option(LIKENESS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)

@@ -12,6 +12,6 @@ add_executable(likeness
   template_command.cpp
 )
 target_link_libraries(likeness PRIVATE likeness::forensic likeness::fitting likeness::spline likeness::volume likeness::raycast
-                                       likeness::mesh likeness::core CLI11::CLI11 PkgConfig::stb TBB::tbb)
+                                       likeness::mesh likeness::core CLI11::CLI11 TBB::tbb)
 # The sample case tools/setup.sh prepares (overridden at run time by LIKENESS_SAMPLE_DIR).
 target_compile_definitions(likeness PRIVATE LIKENESS_DEFAULT_SAMPLE_DIR="${CMAKE_BINARY_DIR}/sample")

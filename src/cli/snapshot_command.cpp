@@ -98,7 +98,7 @@ int runSnapshot(const SnapshotArgs& a) {
                         std::to_string(meshes.size()));
         options.seeThrough[k - 1] = true;
     }
-    const Image image = renderSnapshot(meshes, markers, options);
+    const RgbImage image = renderSnapshot(meshes, markers, options);
     writePng(a.out, image);
     std::printf("snapshot: %s, %d x %d pixels, %zu meshes, %zu markers\n", a.out.c_str(), image.width, image.height,
                 meshes.size(), markers.size());

@@ -6,10 +6,8 @@
 #include <cmath>
 #include <limits>
 
-#include <stb_image_write.h>
 #include <tbb/parallel_for.h>
 
-#include "core/atomic_file.h"
 #include "core/error.h"
 #include "raycast/ray_scene.h"
 
@@ -82,8 +80,8 @@ double hitCylinder(const Vec3& o, const Vec3& d, const Vec3& a, const Vec3& b, d
 
 }  // namespace
 
-Image renderSnapshot(const std::vector<mesh::TriangleMesh>& meshes, const std::vector<SnapshotMarker>& markers,
-                     const SnapshotOptions& options) {
+RgbImage renderSnapshot(const std::vector<mesh::TriangleMesh>& meshes, const std::vector<SnapshotMarker>& markers,
+                        const SnapshotOptions& options) {
     std::vector<View> views;
     for (const std::string& name : options.views) views.push_back(viewNamed(name));
     if (views.empty()) throw Error("no view to render");
@@ -122,7 +120,7 @@ Image renderSnapshot(const std::vector<mesh::TriangleMesh>& meshes, const std::v
     const double radius = std::max(0.5 * (hi - lo).norm(), 1e-3) * 1.02;
 
     const int tile = std::max(16, options.tileSize);
-    Image image;
+    RgbImage image;
     image.width = tile * static_cast<int>(views.size());
     image.height = tile;
     image.rgb.assign(static_cast<std::size_t>(image.width) * image.height * 3, 0);
@@ -209,16 +207,6 @@ Image renderSnapshot(const std::vector<mesh::TriangleMesh>& meshes, const std::v
         }
     });
     return image;
-}
-
-void writePng(const std::string& path, const Image& image) {
-    std::string bytes;
-    auto append = [](void* context, void* data, int size) {
-        static_cast<std::string*>(context)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
-    };
-    if (!stbi_write_png_to_func(append, &bytes, image.width, image.height, 3, image.rgb.data(), image.width * 3))
-        throw Error(path + ": could not encode the PNG image");
-    writeFileAtomic(path, bytes);
 }
 
 }  // namespace likeness::cli

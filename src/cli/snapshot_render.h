@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/png_file.h"
 #include "core/types.h"
 #include "mesh/triangle_mesh.h"
 
@@ -43,17 +44,9 @@ struct SnapshotOptions {
     std::vector<bool> seeThrough;  // per mesh: drawn at 40 % opacity over what lies behind it
 };
 
-struct Image {
-    int width = 0, height = 0;
-    std::vector<std::uint8_t> rgb;  // width*height*3, row-major from the top
-};
-
 // Renders `meshes` (at least one face in total) and `markers`. Throws Error for an unknown view name.
 // Cost: one ray per pixel per mesh, in parallel over rows.
-Image renderSnapshot(const std::vector<mesh::TriangleMesh>& meshes, const std::vector<SnapshotMarker>& markers,
-                     const SnapshotOptions& options);
-
-// Writes `image` as PNG, atomically. Throws Error naming `path` on failure.
-void writePng(const std::string& path, const Image& image);
+RgbImage renderSnapshot(const std::vector<mesh::TriangleMesh>& meshes, const std::vector<SnapshotMarker>& markers,
+                        const SnapshotOptions& options);
 
 }  // namespace likeness::cli

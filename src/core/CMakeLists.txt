@@ -3,10 +3,11 @@ add_library(likeness_core
   atomic_file.cpp
   json_file.cpp
   log.cpp
+  png_file.cpp
   sha256.cpp
   stopwatch.cpp
 )
 add_library(likeness::core ALIAS likeness_core)
 target_include_directories(likeness_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(likeness_core PUBLIC likeness::options Eigen3::Eigen nlohmann_json::nlohmann_json)
-target_link_libraries(likeness_core PRIVATE OpenSSL::Crypto)
+target_link_libraries(likeness_core PRIVATE OpenSSL::Crypto PkgConfig::stb)

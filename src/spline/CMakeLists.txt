@@ -7,6 +7,7 @@ add_library(likeness_spline
   surface_json.cpp
   generic_head.cpp
   closest_parameter.cpp
+  control_net.cpp
 )
 add_library(likeness::spline ALIAS likeness_spline)
 target_link_libraries(likeness_spline PUBLIC likeness::core likeness::mesh)

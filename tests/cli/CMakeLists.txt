@@ -3,7 +3,7 @@ if(LIKENESS_CLI)
   # The snapshot renderer, compiled into the test from the CLI's sources.
   likeness_add_test_suite(likeness_cli_tests
     SOURCES snapshot_render_test.cpp ${PROJECT_SOURCE_DIR}/src/cli/snapshot_render.cpp
-    LIBS likeness::raycast PkgConfig::stb TBB::tbb
+    LIBS likeness::raycast TBB::tbb
     LABELS cli)
   add_test(NAME likeness_cli_snapshot_bad_clip
            COMMAND likeness snapshot --mesh ${PROJECT_SOURCE_DIR}/tests/data/mesh/broken/empty.stl --clip q<3 --out x.png)

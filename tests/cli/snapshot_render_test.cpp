@@ -10,7 +10,7 @@ using namespace likeness::cli;
 
 namespace {
 
-std::array<int, 3> pixel(const Image& image, int x, int y) {
+std::array<int, 3> pixel(const RgbImage& image, int x, int y) {
     const std::uint8_t* p = &image.rgb[(static_cast<std::size_t>(y) * image.width + x) * 3];
     return {p[0], p[1], p[2]};
 }
@@ -22,7 +22,7 @@ TEST_CASE("A sphere fills the centre of its tile, lit head-on, and not the corne
     SnapshotOptions options;
     options.tileSize = 64;
     options.views = {"front", "top"};
-    const Image image = renderSnapshot(meshes, {}, options);
+    const RgbImage image = renderSnapshot(meshes, {}, options);
     REQUIRE(image.width == 128);
     REQUIRE(image.height == 64);
     for (int tile = 0; tile < 2; ++tile) {
@@ -45,14 +45,14 @@ TEST_CASE("Markers, clipping and see-through change exactly the pixels they shou
         dowel.base = Vec3(0, 0, 50);
         dowel.tip = Vec3(0, 0, 60);
         options.markerRadius = 4.0;  // tip sphere 2.8 mm, over a few pixels
-        const Image image = renderSnapshot(meshes, {dowel}, options);
+        const RgbImage image = renderSnapshot(meshes, {dowel}, options);
         const auto centre = pixel(image, 32, 32);
         CHECK(centre[1] > centre[0]);
         CHECK(centre[1] > centre[2]);
     }
     SECTION("clipping away the front half shows the inside of the back half, darker at the rim") {
         options.clip = ClipPlane{2, 0.0, true};
-        const Image clipped = renderSnapshot(meshes, {}, options);
+        const RgbImage clipped = renderSnapshot(meshes, {}, options);
         const auto centre = pixel(clipped, 32, 32);
         CHECK(centre[0] > 150);  // the far wall, seen head-on from inside
     }
@@ -60,9 +60,9 @@ TEST_CASE("Markers, clipping and see-through change exactly the pixels they shou
         SnapshotMarker inside;
         inside.base = Vec3::Zero();
         options.markerRadius = 20.0;
-        const Image opaque = renderSnapshot(meshes, {inside}, options);
+        const RgbImage opaque = renderSnapshot(meshes, {inside}, options);
         options.seeThrough = {true};
-        const Image through = renderSnapshot(meshes, {inside}, options);
+        const RgbImage through = renderSnapshot(meshes, {inside}, options);
         const auto a = pixel(opaque, 32, 32), b = pixel(through, 32, 32);
         CHECK(b[0] - b[1] > a[0] - a[1] + 40);  // redder
     }

@@ -1,0 +1,9 @@
+#version 330 core
+// Triangle edges drawn over a surface (glPolygonMode GL_LINE).
+layout(location = 0) in vec3 aPosition;
+
+uniform mat4 uViewProjection;
+
+void main() {
+    gl_Position = uViewProjection * vec4(aPosition, 1.0);
+}
