@@ -1,0 +1,127 @@
+// Step 2, Dowels: the catalogue with each landmark's description (unplaced ones marked); a click on the
+// skull places the selected landmark, a drag moves the selected dowel along the surface; its direction by
+// two angles or back to the skull normal; its depth typed or from the table; extra dowels; data sets.
+// Picking goes through the camera's ray and the skull's raycast scene, never through GL read-back.
+#include <cmath>
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include "raycast/ray_scene.h"
+#include "studio/dowel_commands.h"
+#include "studio/step_panels.h"
+
+namespace likeness::studio {
+namespace {
+
+std::optional<std::size_t> dowelNamed(const Project& p, const std::string& name) {
+    for (std::size_t i = 0; i < p.dowels.size(); ++i)
+        if (p.dowels[i].name == name) return i;
+    return std::nullopt;
+}
+
+}  // namespace
+
+void StepPanels::drawDowels(StudioApp& app) {
+    StudioApp::PanelState& s = state(app);
+    Document& document = app.document();
+    const Project& p = document.project();
+    const forensic::LandmarkCatalogue& catalogue = document.catalogue();
+    int unplaced = 0;
+    for (const forensic::Landmark& l : catalogue.landmarks()) unplaced += dowelNamed(p, l.name) ? 0 : 1;
+    ImGui::TextWrapped("%s: %zu landmarks, %d unplaced. Select one, then click on the skull; drag a dowel to move it.",
+                       catalogue.title().c_str(), catalogue.landmarks().size(), unplaced);
+    if (ImGui::BeginChild("catalogue", ImVec2(0, ImGui::GetTextLineHeightWithSpacing() * 12), true)) {
+        for (const forensic::Landmark& l : catalogue.landmarks()) {
+            const std::optional<std::size_t> index = dowelNamed(p, l.name);
+            const std::string label = std::to_string(l.number) + " " + l.name + (index ? "" : "   (unplaced)");
+            if (!index) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.7f, 0.3f, 1));
+            if (ImGui::Selectable(label.c_str(), s.landmark == l.name)) {
+                s.landmark = l.name;
+                s.dowel = index;
+                s.addExtra = false;
+            }
+            if (!index) ImGui::PopStyleColor();
+            if (ImGui::IsItemHovered() && !l.description.empty()) ImGui::SetTooltip("%s", l.description.c_str());
+        }
+        for (std::size_t i = 0; i < p.dowels.size(); ++i)
+            if (p.dowels[i].name.empty()) {
+                const std::string label = "extra dowel " + std::to_string(i) + "##extra" + std::to_string(i);
+                if (ImGui::Selectable(label.c_str(), s.dowel == i)) {
+                    s.dowel = i;
+                    s.landmark.clear();
+                }
+            }
+    }
+    ImGui::EndChild();
+    app.viewOptions().selectedDowel = s.dowel;
+    if (const forensic::Landmark* l = s.landmark.empty() ? nullptr : catalogue.find(s.landmark))
+        ImGui::TextWrapped("%s", l->description.c_str());
+
+    if (s.dowel && *s.dowel < p.dowels.size()) {
+        const std::size_t i = *s.dowel;
+        StepPanels::section("Selected dowel");
+        const std::array<double, 2> angles = dowelAngles(document, i);
+        if (!ImGui::IsAnyItemActive()) {
+            s.tilt = static_cast<float>(angles[0]);
+            s.azimuth = static_cast<float>(angles[1]);
+        }
+        bool turned = ImGui::SliderFloat("Tilt", &s.tilt, 0.0f, 80.0f, "%.1f deg");
+        turned |= ImGui::SliderFloat("Azimuth", &s.azimuth, -180.0f, 180.0f, "%.1f deg");
+        if (ImGui::IsItemActivated()) nextDrag(app);
+        if (turned)
+            app.execute(setDowelDirection(i, dowelDirectionFromAngles(document, i, s.tilt, s.azimuth), drag(app)));
+        if (ImGui::Button("Reset to skull normal")) app.execute(resetDowelDirection(i));
+        const std::vector<double> depths =
+            p.variants.active.empty() ? std::vector<double>() : document.depths(p.variants.active);
+        if (i < depths.size())
+            ImGui::Text("Depth %.2f mm (%s)", depths[i], p.dowels[i].depthMm ? "typed" : "from the table");
+        ImGui::InputFloat("Depth (mm)", &s.depth, 0.5f, 1.0f, "%.2f");
+        ImGui::SameLine();
+        if (ImGui::Button("Set")) app.execute(setDowelDepth(i, static_cast<double>(s.depth)));
+        if (!p.dowels[i].name.empty() && ImGui::Button("Depth from the table"))
+            app.execute(setDowelDepth(i, std::nullopt));
+        ImGui::InputText("Data set", &s.dataSet);
+        ImGui::SameLine();
+        if (ImGui::Button("Assign")) app.execute(assignDataSet({i}, s.dataSet));
+        ImGui::Text("In data set \"%s\"", p.dowels[i].set.c_str());
+        if (ImGui::Button("Remove dowel")) {
+            if (app.execute(removeDowel(i))) s.dowel.reset();
+        }
+    }
+    StepPanels::section("Extra dowels");
+    ImGui::Checkbox("Click adds an extra dowel", &s.addExtra);
+    ImGui::InputFloat("Extra depth (mm)", &s.extraDepth, 0.5f, 1.0f, "%.2f");
+    doneButton(app, 2, unplaced ? std::to_string(unplaced) + " landmarks are not placed yet" : "");
+}
+
+void StepPanels::dowelsMouse(StudioApp& app, const Vec2& pixel) {
+    StudioApp::PanelState& s = state(app);
+    Document& document = app.document();
+    const Project& p = document.project();
+    if (!p.skull) return;
+    const raycast::Hit hit = document.skull().scene().intersect(app.camera().rayThrough(pixel));
+    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+        // A dowel base under the cursor (within 10 px) is picked for dragging; else the click places.
+        std::optional<std::size_t> near;
+        double best = 10.0 * ImGui::GetIO().DisplayFramebufferScale.x;
+        for (std::size_t i = 0; i < p.dowels.size(); ++i) {
+            const double d = (app.camera().project(p.dowels[i].position) - pixel).norm();
+            if (d < best) best = d, near = i;
+        }
+        nextDrag(app);
+        if (near) {
+            s.dowel = near;
+            s.landmark = p.dowels[*near].name;
+        } else if (hit.hit && s.addExtra) {
+            if (app.execute(addExtraDowel(hit.point, s.extraDepth))) s.dowel = document.project().dowels.size() - 1;
+        } else if (hit.hit && !s.landmark.empty()) {
+            if (app.execute(placeDowel(s.landmark, hit.point))) s.dowel = dowelNamed(document.project(), s.landmark);
+        }
+        return;
+    }
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left) && s.dowel && hit.hit && *s.dowel < p.dowels.size())
+        app.execute(moveDowel(*s.dowel, hit.point, drag(app)));
+}
+
+}  // namespace likeness::studio

@@ -1,0 +1,105 @@
+// Step 3, Fit: the fit plan (levels in order with the share of the displacement each takes, data sets bound
+// to levels, tangent fitting, extra dowels), refitted on every change; the per-dowel residuals listed and
+// coloured as the dowels are in the view.
+#include <set>
+
+#include <imgui.h>
+
+#include "forensic/reconstructor.h"
+#include "studio/case_commands.h"
+#include "studio/step_panels.h"
+
+namespace likeness::studio {
+
+void StepPanels::drawFit(StudioApp& app) {
+    Document& document = app.document();
+    const Project& p = document.project();
+    const int levels = document.templateHead().surface.levelCount();
+    PlanSpec plan = p.plan;
+    if (plan.steps.empty()) plan.steps = forensic::defaultPlan(levels).steps;
+    bool changed = false;
+    section("Plan: levels in order, share of the displacement (DF)");
+    for (std::size_t k = 0; k < plan.steps.size(); ++k) {
+        fitting::FitStep& step = plan.steps[k];
+        ImGui::PushID(static_cast<int>(k));
+        ImGui::SetNextItemWidth(90);
+        changed |= ImGui::InputInt("level", &step.level) && step.level >= 0 && step.level < levels;
+        ImGui::SameLine();
+        float df = static_cast<float>(step.displacementFraction);
+        ImGui::SetNextItemWidth(120);
+        ImGui::SliderFloat("DF", &df, 0.05f, 1.0f, "%.2f");
+        step.displacementFraction = df;
+        changed |= ImGui::IsItemDeactivatedAfterEdit();
+        ImGui::SameLine();
+        if (ImGui::SmallButton("x") && plan.steps.size() > 1) {
+            plan.steps.erase(plan.steps.begin() + static_cast<std::ptrdiff_t>(k));
+            changed = true;
+            ImGui::PopID();
+            break;
+        }
+        ImGui::PopID();
+    }
+    if (ImGui::SmallButton("Add a step at the finest level")) {
+        plan.steps.push_back({levels - 1, 1.0});
+        changed = true;
+    }
+    section("Data sets at levels (none ticked: every level)");
+    std::set<std::string> sets = {"extra"};
+    for (const forensic::Dowel& d : p.dowels) sets.insert(d.set);
+    for (const auto& [name, bound] : plan.dataSetLevels) sets.insert(name);
+    for (const std::string& name : sets) {
+        ImGui::Text("%-10s", name.c_str());
+        for (int level = 0; level < levels; ++level) {
+            ImGui::SameLine();
+            std::vector<int>& bound = plan.dataSetLevels[name];
+            bool on = std::find(bound.begin(), bound.end(), level) != bound.end();
+            const std::string label = std::to_string(level) + "##" + name;
+            if (ImGui::Checkbox(label.c_str(), &on)) {
+                if (on)
+                    bound.push_back(level);
+                else
+                    std::erase(bound, level);
+                std::sort(bound.begin(), bound.end());
+                changed = true;
+            }
+        }
+    }
+    std::erase_if(plan.dataSetLevels, [](const auto& entry) { return entry.second.empty(); });
+    changed |= ImGui::Checkbox("Fit the tangent planes (face perpendicular to the dowels)", &plan.tangents);
+    changed |= ImGui::Checkbox("Extra dowels between the standard ones", &plan.extraDowels);
+    if (changed) app.execute(setPlan(plan));
+
+    section("Residuals per dowel (mm at the tip, degrees of the normal)");
+    if (!faceShown(app)) {
+        ImGui::TextDisabled("Fitting...");
+    } else {
+        const Face& face = document.activeFace();
+        const render::ResidualRamp ramp;
+        ImGui::Text("max %.3f mm, mean %.3f mm, %d iterations%s", face.fitted.fit.maxResidual,
+                    face.fitted.fit.meanResidual, face.fitted.fit.iterations,
+                    face.fitted.fit.converged ? "" : " (not converged)");
+        if (ImGui::BeginTable("residuals", 3,
+                              ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV,
+                              ImVec2(0, ImGui::GetTextLineHeightWithSpacing() * 12))) {
+            ImGui::TableSetupColumn("dowel");
+            ImGui::TableSetupColumn("tip mm");
+            ImGui::TableSetupColumn("normal deg");
+            ImGui::TableHeadersRow();
+            for (std::size_t i = 0; i < p.dowels.size() && i < face.fitted.fit.residuals.size(); ++i) {
+                const fitting::ConstraintResidual& r = face.fitted.fit.residuals[i];
+                const Eigen::Vector3f c = ramp.colourAt(r.distance);
+                ImGui::TableNextRow();
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(p.dowels[i].name.empty() ? "extra" : p.dowels[i].name.c_str());
+                ImGui::TableNextColumn();
+                ImGui::TextColored(ImVec4(c.x(), c.y(), c.z(), 1), "%.3f", r.distance);
+                ImGui::TableNextColumn();
+                if (r.normalAngleDeg >= 0) ImGui::Text("%.2f", r.normalAngleDeg);
+            }
+            ImGui::EndTable();
+        }
+    }
+    doneButton(app, 3, faceShown(app) ? "" : "Wait for the fit");
+}
+
+}  // namespace likeness::studio

@@ -1,0 +1,115 @@
+#include "studio/headless_render.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <vector>
+
+#include <epoxy/gl.h>
+#include <imgui.h>
+
+#include "core/error.h"
+#include "core/stopwatch.h"
+#include "render/offscreen_target.h"
+#include "spline/control_net.h"
+#include "studio/dowel_commands.h"
+#include "studio/sculpt_commands.h"
+
+namespace likeness::studio {
+namespace {
+
+// Draws one frame into `target` at its size, the UI unscaled so renders are the same on every machine.
+void drawFrame(StudioWindow& window, StudioApp& app, const render::OffscreenTarget& target) {
+    window.beginFrame();
+    ImGuiIO& io = ImGui::GetIO();
+    io.DisplaySize = ImVec2(static_cast<float>(target.width()), static_cast<float>(target.height()));
+    io.DisplayFramebufferScale = ImVec2(1, 1);
+    io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);  // no pointer over a window nobody sees
+    app.finishBackgroundWork();
+    target.bind();
+    app.frame(target.width(), target.height(), 1.0f);
+    target.bind();
+    window.renderImGui(target.width(), target.height());
+}
+
+double median(std::vector<double> values) {
+    std::sort(values.begin(), values.end());
+    return values.empty() ? 0 : values[values.size() / 2];
+}
+
+// One edit, timed to the end of the frame that shows it, then undone (and the view brought back).
+double timeEdit(StudioWindow& window, StudioApp& app, const render::OffscreenTarget& target,
+                std::unique_ptr<Command> command) {
+    Stopwatch clock;
+    if (!app.execute(std::move(command))) throw Error("bench: " + app.message());
+    app.refreshView();
+    drawFrame(window, app, target);
+    glFinish();
+    const double ms = clock.elapsedMs();
+    app.undo();
+    app.refreshView();
+    drawFrame(window, app, target);
+    return ms;
+}
+
+}  // namespace
+
+RgbImage renderStudioFrame(StudioWindow& window, StudioApp& app, const HeadlessFrameOptions& options) {
+    render::OffscreenTarget target(options.width, options.height);
+    for (int k = 0; k < std::max(1, options.frames); ++k) {
+        app.refreshView();
+        drawFrame(window, app, target);
+    }
+    RgbImage image = target.read();
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    return image;
+}
+
+BenchFigures benchStudio(StudioWindow& window, StudioApp& app, int frames, const HeadlessFrameOptions& options) {
+    BenchFigures figures;
+    figures.renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    render::OffscreenTarget target(options.width, options.height);
+    for (int k = 0; k < 3; ++k) {  // warm-up: fit, upload, ImGui layout
+        app.refreshView();
+        drawFrame(window, app, target);
+    }
+    std::vector<double> times;
+    for (int k = 0; k < std::max(1, frames); ++k) {
+        Stopwatch clock;
+        drawFrame(window, app, target);
+        glFinish();
+        times.push_back(clock.elapsedMs());
+    }
+    figures.frameMedianMs = median(times);
+
+    Document& document = app.document();
+    if (document.project().dowels.empty()) return figures;
+    // The dowel nearest the middle of the list, moved 1 mm along the skull's surface.
+    const std::size_t index = document.project().dowels.size() / 2;
+    const forensic::Dowel& dowel = document.placedDowels()[index];
+    const Vec3 along = dowel.direction.unitOrthogonal();
+    figures.dowelDragMs = timeEdit(window, app, target, moveDowel(index, dowel.position + along, 1));
+    const double depth = document.depths(document.project().variants.active)[index];
+    figures.depthChangeMs = timeEdit(window, app, target, setDowelDepth(index, depth + 1.0));
+    const Face& face = document.activeFace();
+    const int level = face.surface.levelCount() - 1;
+    const spline::ControlNet net = spline::controlNet(face.surface, level);
+    if (!net.points.empty())
+        figures.sculptDragMs = timeEdit(
+            window, app, target, moveControlPoints(level, net.logical[net.points.size() / 2], Vec3(0, 0, 1), 0, 1));
+    return figures;
+}
+
+std::string formatBench(const BenchFigures& f, int width, int height) {
+    char text[1024];
+    std::snprintf(text, sizeof text,
+                  "| measure (%dx%d, %s) | ms | target |\n"
+                  "|---|---:|---:|\n"
+                  "| frame (median) | %.1f | 33 |\n"
+                  "| dowel drag -> refit -> re-tessellate -> re-upload | %.1f | 16 |\n"
+                  "| dowel depth -> refit -> re-tessellate -> re-upload | %.1f | 16 |\n"
+                  "| control point drag -> re-tessellate -> re-upload | %.1f | 16 |\n",
+                  width, height, f.renderer.c_str(), f.frameMedianMs, f.dowelDragMs, f.depthChangeMs, f.sculptDragMs);
+    return text;
+}
+
+}  // namespace likeness::studio

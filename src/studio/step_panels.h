@@ -1,0 +1,87 @@
+#pragma once
+// The panels of the seven steps (one file each, <step>_panel.cpp) and what they need of the application:
+// each reads the document and emits commands through StudioApp::execute; the 3D view's left mouse button
+// belongs to the active step (placing and dragging dowels, selecting and dragging control points).
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "forensic/evaluation.h"
+#include "studio/studio_app.h"
+
+namespace likeness::studio {
+
+// What the panels remember between frames (text being typed, the selection, cached figures).
+struct StudioApp::PanelState {
+    // Skull
+    std::string meshPath, ctPath;
+    int unitIndex = 0;  // mm, cm, m, inch
+    float boneThreshold = 300, previewThreshold = 300;
+    std::shared_ptr<const mesh::TriangleMesh> ctPreview;
+    std::string segmentedMesh;  // written by the segmentation job, loaded when it ends
+    float front[3] = {0, 0, 1}, up[3] = {0, 1, 0};
+    // Dowels
+    std::string landmark;              // the catalogue entry the next click places
+    std::optional<std::size_t> dowel;  // the selected dowel
+    bool addExtra = false;             // the next click adds an extra dowel
+    float extraDepth = 5, depth = 5, tilt = 0, azimuth = 0;
+    std::string dataSet = "standard";
+    // Sculpt
+    int level = 1;
+    float radius = 0;
+    std::optional<int> point;  // index into the level's control net
+    Vec2 lastPixel = Vec2::Zero();
+    // Variants
+    bool sideBySide = false;
+    std::string other, newName, newTable;
+    // Compare
+    std::string truthPath;
+    float truthScale = 1;
+    std::optional<forensic::Evaluation> evaluation;
+    std::uint64_t evaluationRevision = 0;
+    // Export
+    std::string exportPath, reportPath, turntableFolder, sheetPath;
+};
+
+class StepPanels {
+  public:
+    static std::unique_ptr<StudioApp::PanelState> makeState();
+    // The panel of `step` (1..7).
+    static void draw(StudioApp& app, int step);
+    // The left mouse button over the 3D view at `pixel` (framebuffer pixels), for the active step.
+    static void viewMouse(StudioApp& app, const Vec2& pixel);
+    // The active face as the view shows it (with Compare: the truth painted with the heat map, and
+    // `heatMap` set). Precondition: the face is fitted.
+    static std::shared_ptr<const mesh::TriangleMesh> faceMesh(StudioApp& app, bool& heatMap);
+    // The other variant's face beside the active one (side by side), or nullptr.
+    static std::shared_ptr<const mesh::TriangleMesh> secondFace(StudioApp& app);
+    // The Render button: the 3D view at the export size into the export folder.
+    static void renderCurrentView(StudioApp& app);
+    // A "Done" button that completes the step and goes to the next one; disabled with `why` when not ready.
+    static void doneButton(StudioApp& app, int step, const std::string& why);
+
+    // A separator with a title over a group of controls.
+    static void section(const char* title);
+
+    static void drawSkull(StudioApp& app);
+    static void drawDowels(StudioApp& app);
+    static void drawFit(StudioApp& app);
+    static void drawSculpt(StudioApp& app);
+    static void drawVariants(StudioApp& app);
+    static void drawCompare(StudioApp& app);
+    static void drawExport(StudioApp& app);
+    static void dowelsMouse(StudioApp& app, const Vec2& pixel);
+    static void sculptMouse(StudioApp& app, const Vec2& pixel);
+
+    static StudioApp::PanelState& state(StudioApp& app) { return *app.panel_; }
+    static BackgroundJob& job(StudioApp& app) { return app.job_; }
+    static std::uint64_t nextDrag(StudioApp& app) { return ++app.dragId_; }
+    static std::uint64_t drag(StudioApp& app) { return app.dragId_; }
+    static void message(StudioApp& app, const std::string& text, bool error) { app.showMessage(text, error); }
+    static const ViewMeshes& meshes(StudioApp& app) { return app.meshes_; }
+    static bool faceShown(StudioApp& app) { return app.faceShown_; }
+};
+
+}  // namespace likeness::studio

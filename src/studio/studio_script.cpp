@@ -1,0 +1,157 @@
+#include "studio/studio_script.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+
+#include "core/error.h"
+#include "forensic/dowel_file.h"
+#include "spline/control_net.h"
+#include "studio/case_commands.h"
+#include "studio/dowel_commands.h"
+#include "studio/sculpt_commands.h"
+#include "studio/studio_export.h"
+
+namespace likeness::studio {
+namespace {
+
+namespace fs = std::filesystem;
+
+Vec3 vec3Of(const Json& v, const std::string& context) {
+    if (!v.is_array() || v.size() != 3) throw Error(context + ": expected [x, y, z]");
+    return Vec3(v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
+}
+
+SkullOrientation orientationOf(const Document& document) {
+    return document.project().orientation.value_or(SkullOrientation{});
+}
+
+}  // namespace
+
+Vec3 noseTip(const Document& document) {
+    const SkullOrientation o = orientationOf(document);
+    const Vec3 up = o.up.normalized(), front = o.front.normalized(), left = up.cross(front);
+    const std::string& active = document.project().variants.active;
+    const std::vector<double> depths = document.depths(active);
+    const auto tipOf = [&](const std::string& name) {
+        const std::vector<forensic::Dowel>& dowels = document.placedDowels();
+        for (std::size_t i = 0; i < dowels.size(); ++i)
+            if (dowels[i].name == name) return Vec3(dowels[i].position + depths[i] * dowels[i].direction);
+        throw Error("the nose tip needs the dowel '" + name + "'");
+    };
+    const Vec3 top = tipOf("end-of-nasals"), bottom = tipOf("mid-philtrum");
+    const double high = top.dot(up), low = bottom.dot(up), mid = 0.5 * (top + bottom).dot(left);
+    const mesh::TriangleMesh& face = document.activeFace().mesh;
+    Vec3 best = top;
+    double bestFront = -std::numeric_limits<double>::infinity();
+    for (const Vec3& p : face.positions) {
+        const double h = p.dot(up);
+        if (h < low || h > high || std::abs(p.dot(left) - mid) > 12.0) continue;
+        if (p.dot(front) > bestFront) bestFront = p.dot(front), best = p;
+    }
+    return best;
+}
+
+void runScript(StudioWindow& window, StudioApp& app, const std::string& path, const ScriptOptions& options) {
+    const Json script = readJsonFile(path);
+    requireFormat(script, "likeness-studio-script/1", path);
+    const Json& commands = requireField(script, "commands", path);
+    const fs::path folder = fs::absolute(path).parent_path();
+    const auto resolve = [&](const std::string& p) { return fs::path(p).is_absolute() ? p : (folder / p).string(); };
+    Document& document = app.document();
+    for (std::size_t k = 0; k < commands.size(); ++k) {
+        const Json& c = commands[k];
+        const std::string op = c.value("op", "");
+        const std::string context = path + ": commands[" + std::to_string(k) + "] (" + op + ")";
+        const auto run = [&](std::unique_ptr<Command> command) {
+            if (!app.execute(std::move(command))) throw Error(context + ": " + app.message());
+        };
+        try {
+            if (op == "clear_dowels") {
+                while (!document.project().dowels.empty()) run(removeDowel(document.project().dowels.size() - 1));
+            } else if (op == "place_from_case") {
+                const forensic::DowelSet set = forensic::readDowelFile(resolve(c.at("file").get<std::string>()));
+                for (const forensic::Dowel& d : set.dowels) {
+                    if (d.name.empty())
+                        run(addExtraDowel(d.position, d.depthMm.value_or(0.0)));
+                    else
+                        run(placeDowel(d.name, d.position));
+                }
+            } else if (op == "place") {
+                run(placeDowel(c.at("name").get<std::string>(), vec3Of(c.at("point"), context)));
+            } else if (op == "step") {
+                run(setStep(c.at("to").get<int>(), c.value("complete", true)));
+            } else if (op == "fit") {
+                app.ensureFace(true);
+                app.refreshView();
+                const Face& face = document.activeFace();
+                if (options.verbose)
+                    std::printf("  fit %s: tips max %.3f mm, mean %.3f mm\n", face.variant.c_str(),
+                                face.fitted.fit.maxResidual, face.fitted.fit.meanResidual);
+            } else if (op == "sculpt") {
+                app.ensureFace(true);
+                const Face& face = document.activeFace();
+                int level = c.value("level", -1);
+                if (level < 0) level += face.surface.levelCount();
+                const Json& at = c.at("at");
+                const Vec3 where =
+                    at.is_string() && at == "nose-tip" ? noseTip(document) : vec3Of(at, context + ": at");
+                const spline::ControlNet net = spline::controlNet(face.surface, level);
+                if (net.points.empty())
+                    throw Error(context + ": level " + std::to_string(level) + " has no control points");
+                std::size_t nearest = 0;
+                for (std::size_t i = 1; i < net.points.size(); ++i)
+                    if ((net.points[i] - where).squaredNorm() < (net.points[nearest] - where).squaredNorm())
+                        nearest = i;
+                const Vec3 delta = c.contains("delta")
+                                       ? vec3Of(c["delta"], context + ": delta")
+                                       : c.value("offset_mm", 2.0) * orientationOf(document).front.normalized();
+                run(moveControlPoints(level, net.logical[nearest], delta, c.value("radius", 0.0)));
+            } else if (op == "variant") {
+                run(setActiveVariant(c.at("name").get<std::string>()));
+            } else if (op == "undo") {
+                app.undo();
+            } else if (op == "redo") {
+                app.redo();
+            } else if (op == "export") {
+                const ExportSettings& e = document.project().exports;
+                if (c.contains("mesh")) exportMesh(document, resolve(c["mesh"]));
+                if (c.contains("report")) writeJsonFile(resolve(c["report"]), studioReport(document));
+                if (c.contains("turntable"))
+                    writeTurntable(app, resolve(c["turntable"]), c.value("angles", e.turntableAngles), e.imageWidth,
+                                   e.imageHeight);
+                if (c.contains("sheet"))
+                    writePng(resolve(c["sheet"]), variantSheet(app, e.imageWidth / 2, e.imageHeight / 2));
+            } else if (op == "render") {
+                const int step = c.value("step", 0);
+                const int current = document.project().steps.current;
+                if (step) document.edit().steps.current = step;  // shown only: not recorded, restored below
+                if (c.contains("view")) app.lookFrom(render::standardViewNamed(c["view"].get<std::string>()));
+                app.invalidateView();
+                HeadlessFrameOptions frame;
+                frame.width = options.width;
+                frame.height = options.height;
+                writePng(resolve(c.at("path").get<std::string>()), renderStudioFrame(window, app, frame));
+                if (step) {
+                    document.edit().steps.current = current;
+                    app.invalidateView();
+                }
+            } else if (op == "save") {
+                app.save(resolve(c.at("path").get<std::string>()));
+                if (app.history().dirty()) throw Error(context + ": " + app.message());
+            } else {
+                throw Error(context +
+                            ": unknown op (clear_dowels, place_from_case, place, step, fit, sculpt, variant, "
+                            "undo, redo, export, render, save)");
+            }
+        } catch (const Json::exception& e) {
+            throw Error(context + ": " + e.what());
+        } catch (const Error& e) {
+            const std::string what = e.what();
+            throw Error(what.rfind(path, 0) == 0 ? what : context + ": " + what);
+        }
+        if (options.verbose) std::printf("%s: ok\n", context.c_str());
+    }
+}
+
+}  // namespace likeness::studio

@@ -1,0 +1,34 @@
+#pragma once
+// Scripted studio sessions, for tests and CI: a JSON list of the edits an artist makes, applied through
+// the same commands as the panels, with renders and saves in between. The file:
+//   {"format": "likeness-studio-script/1", "commands": [
+//     {"op": "clear_dowels"}, {"op": "place_from_case", "file": "dowels.json"},
+//     {"op": "place", "name": "nasion", "point": [x,y,z]}, {"op": "step", "to": 3}, {"op": "fit"},
+//     {"op": "sculpt", "level": -1, "at": "nose-tip" | [x,y,z], "delta": [x,y,z] | "offset_mm": 3, "radius": 0},
+//     {"op": "variant", "name": "obese"}, {"op": "undo"}, {"op": "redo"},
+//     {"op": "export", "mesh"?, "report"?, "turntable"?, "sheet"?},
+//     {"op": "render", "path": "out.png", "view"?: "front", "step"?: N}, {"op": "save", "path": "p.likeness.json"}]}
+// Relative paths are taken from the script's folder. Level -1 is the finest; "offset_mm" moves along the
+// skull's front direction.
+
+#include <string>
+
+#include "core/json_file.h"
+#include "studio/headless_render.h"
+
+namespace likeness::studio {
+
+struct ScriptOptions {
+    int width = 1280, height = 800;  // renders
+    bool verbose = true;             // one line per command on stdout
+};
+
+// Runs the script at `path` on the app. Throws Error naming the file and the command ("<file>: commands[3]
+// (sculpt): ...") when a command fails; what ran before stays applied.
+void runScript(StudioWindow& window, StudioApp& app, const std::string& path, const ScriptOptions& options = {});
+
+// The nose tip on the active face: its most anterior vertex between the tips of the end-of-nasals and
+// mid-philtrum dowels, near the midline. Throws Error when those dowels are missing.
+Vec3 noseTip(const Document& document);
+
+}  // namespace likeness::studio
