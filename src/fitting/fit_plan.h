@@ -13,6 +13,7 @@ namespace likeness::fitting {
 struct FitStep {
     int level = 0;
     double displacementFraction = 1.0;  // share of the remaining residual removed at this step, (0, 1]
+    bool operator==(const FitStep&) const = default;
 };
 
 enum class FitRoute {

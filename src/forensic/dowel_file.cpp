@@ -33,6 +33,52 @@ Vec3 finiteVec3(const Json& value, const std::string& context) {
 
 }  // namespace
 
+Dowel dowelFromJson(const Json& e, const std::string& context) {
+    std::string where = context;
+    if (!e.is_object()) throw Error(where + ": expected an object");
+    Dowel d;
+    if (e.contains("name")) {
+        if (!e["name"].is_string()) throw Error(where + ": 'name' must be a string");
+        d.name = e["name"].get<std::string>();
+        if (!d.name.empty()) where += " ('" + d.name + "')";
+    }
+    d.position = finiteVec3(requireField(e, "position", where), where + " position");
+    if (e.contains("direction") && !e["direction"].is_null()) {
+        const Vec3 dir = finiteVec3(e["direction"], where + " direction");
+        if (dir.norm() < 1e-9) throw Error(where + ": direction has zero length");
+        // A direction that is unit already is kept bit for bit, so files written from dowels read back equal.
+        d.direction = std::abs(dir.norm() - 1.0) > 1e-12 ? dir.normalized() : dir;
+        d.hasDirection = true;
+    }
+    if (e.contains("depth_mm") && !e["depth_mm"].is_null()) {
+        const double depth = finiteNumber(e["depth_mm"], where + " depth_mm");
+        if (depth < 0) throw Error(where + ": depth_mm is negative");
+        d.depthMm = depth;
+    }
+    if (e.contains("uv") && !e["uv"].is_null()) {
+        const Json& uv = e["uv"];
+        if (!uv.is_array() || uv.size() != 2) throw Error(where + ": 'uv' must be [u, v]");
+        d.uv = Vec2(finiteNumber(uv[0], where + " uv"), finiteNumber(uv[1], where + " uv"));
+    }
+    if (e.contains("set")) {
+        if (!e["set"].is_string() || e["set"].get<std::string>().empty())
+            throw Error(where + ": 'set' must be a non-empty string");
+        d.set = e["set"].get<std::string>();
+    }
+    return d;
+}
+
+Json dowelToJson(const Dowel& d) {
+    Json e = Json::object();
+    if (!d.name.empty()) e["name"] = d.name;
+    e["position"] = vec3ToJson(d.position);
+    if (d.hasDirection) e["direction"] = vec3ToJson(d.direction);
+    if (d.depthMm) e["depth_mm"] = *d.depthMm;
+    if (d.uv) e["uv"] = {d.uv->x(), d.uv->y()};
+    if (d.set != "standard") e["set"] = d.set;
+    return e;
+}
+
 DowelSet readDowelFile(const std::string& path) {
     const Json doc = readJsonFile(path);
     if (!doc.is_object()) throw Error(path + ": expected a JSON object");
@@ -48,38 +94,10 @@ DowelSet readDowelFile(const std::string& path) {
     if (!list.is_array() || list.empty()) throw Error(path + ": 'dowels' must be a non-empty array");
     std::set<std::string> names;
     for (std::size_t i = 0; i < list.size(); ++i) {
-        const Json& e = list[i];
-        std::string where = path + ": dowel " + std::to_string(i);
-        if (!e.is_object()) throw Error(where + ": expected an object");
-        Dowel d;
-        if (e.contains("name")) {
-            if (!e["name"].is_string()) throw Error(where + ": 'name' must be a string");
-            d.name = e["name"].get<std::string>();
-            where += " ('" + d.name + "')";
-            if (!d.name.empty() && !names.insert(d.name).second) throw Error(where + ": duplicate name");
-        }
-        d.position = finiteVec3(requireField(e, "position", where), where + " position");
-        if (e.contains("direction") && !e["direction"].is_null()) {
-            const Vec3 dir = finiteVec3(e["direction"], where + " direction");
-            if (dir.norm() < 1e-9) throw Error(where + ": direction has zero length");
-            d.direction = dir.normalized();
-            d.hasDirection = true;
-        }
-        if (e.contains("depth_mm") && !e["depth_mm"].is_null()) {
-            const double depth = finiteNumber(e["depth_mm"], where + " depth_mm");
-            if (depth < 0) throw Error(where + ": depth_mm is negative");
-            d.depthMm = depth;
-        }
-        if (e.contains("uv") && !e["uv"].is_null()) {
-            const Json& uv = e["uv"];
-            if (!uv.is_array() || uv.size() != 2) throw Error(where + ": 'uv' must be [u, v]");
-            d.uv = Vec2(finiteNumber(uv[0], where + " uv"), finiteNumber(uv[1], where + " uv"));
-        }
-        if (e.contains("set")) {
-            if (!e["set"].is_string() || e["set"].get<std::string>().empty())
-                throw Error(where + ": 'set' must be a non-empty string");
-            d.set = e["set"].get<std::string>();
-        }
+        const std::string where = path + ": dowel " + std::to_string(i);
+        Dowel d = dowelFromJson(list[i], where);
+        if (!d.name.empty() && !names.insert(d.name).second)
+            throw Error(where + " ('" + d.name + "'): duplicate name");
         set.dowels.push_back(std::move(d));
     }
     return set;
@@ -87,16 +105,7 @@ DowelSet readDowelFile(const std::string& path) {
 
 void writeDowelFile(const std::string& path, const DowelSet& set) {
     Json list = Json::array();
-    for (const Dowel& d : set.dowels) {
-        Json e;
-        if (!d.name.empty()) e["name"] = d.name;
-        e["position"] = vec3ToJson(d.position);
-        if (d.hasDirection) e["direction"] = vec3ToJson(d.direction);
-        if (d.depthMm) e["depth_mm"] = *d.depthMm;
-        if (d.uv) e["uv"] = {d.uv->x(), d.uv->y()};
-        if (d.set != "standard") e["set"] = d.set;
-        list.push_back(std::move(e));
-    }
+    for (const Dowel& d : set.dowels) list.push_back(dowelToJson(d));
     Json doc{{"format", kFormat}, {"units", "mm"}};
     if (!set.landmarkSet.empty()) doc["landmark_set"] = set.landmarkSet;
     doc["dowels"] = std::move(list);

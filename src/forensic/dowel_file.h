@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "core/json_file.h"
 #include "forensic/dowel.h"
 
 namespace likeness::forensic {
@@ -13,6 +14,12 @@ namespace likeness::forensic {
 // for a wrong format, units other than mm, non-finite or zero-length vectors, negative depths, duplicate
 // names, or an empty list.
 DowelSet readDowelFile(const std::string& path);
+
+// One entry of the "dowels" list (also used by the studio's project file). Errors name `context` (and the
+// dowel's name when it has one) and the field.
+Dowel dowelFromJson(const Json& entry, const std::string& context);
+// The entry for `dowel`: direction, depth and (u,v) only where known, "set" only when not "standard".
+Json dowelToJson(const Dowel& dowel);
 
 // Writes a dowel file atomically (directions and depths only where known).
 void writeDowelFile(const std::string& path, const DowelSet& dowels);

@@ -109,7 +109,12 @@ Reconstructor::Reconstructor(const spline::HierarchicalSurface& head, std::map<s
             ++droppedTangents_;
         }
         c.weight = extra ? options_.extraWeight : 1.0;
-        c.dataSet = extra ? 1 : 0;
+        if (extra) {
+            c.dataSet = 1;
+        } else {
+            const auto id = options_.dataSetIds.find(standard_[i].set);
+            c.dataSet = id == options_.dataSetIds.end() ? 0 : id->second;
+        }
     }
     fitting::FitPlan plan = options_.plan.steps.empty() ? defaultPlan(aligned_.levelCount()) : options_.plan;
     plan.validate(aligned_.levelCount());

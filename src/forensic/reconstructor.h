@@ -36,6 +36,9 @@ struct ReconstructionOptions {
     fitting::FitOptions fit = defaultFitOptions();
     spline::TessellationOptions tessellation;
     double extraWeight = 0.5;  // an extra dowel's weight against a standard one's (1)
+    // Dowel::set -> the data set a standard dowel's constraint belongs to (the plan binds data sets to
+    // levels); a set not listed is data set 0. The generated extra dowels are data set 1.
+    std::map<std::string, int> dataSetIds;
     // A dowel whose direction turns more than this from the aligned head's normal at its (u,v) is fitted
     // by its tip only (no tangent plane): the plane would fold the face.
     double maxTangentTurnDeg = 60.0;

@@ -1,6 +1,7 @@
 #include "forensic/tissue_depth_library.h"
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 
 #include "core/error.h"
@@ -73,6 +74,19 @@ const TissueDepthTable& TissueDepthLibrary::resolve(std::string_view id) const {
     throw Error("unknown table id '" + std::string(id) + "'; closest: " + closest + " (" +
                 std::to_string(tables_.size()) +
                 " tables; ids are set:population:sex:build-or-age-group, `likeness tables` lists them)");
+}
+
+std::string tableIdWithGroup(const std::string& id, const std::string& group) {
+    const auto colon = id.rfind(':');
+    if (colon == std::string::npos) throw Error("table id '" + id + "' has no group to replace with '" + group + "'");
+    return id.substr(0, colon + 1) + group;
+}
+
+std::string tableLabel(const std::string& id) {
+    std::string s = id.substr(id.rfind(':') + 1);
+    for (char& c : s)
+        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-') c = '-';
+    return s;
 }
 
 }  // namespace likeness::forensic

@@ -33,4 +33,12 @@ class TissueDepthLibrary {
     std::vector<TissueDepthTable> tables_;
 };
 
+// The id with its last part (the build or age group) replaced: ("rhine:american-caucasian:male:normal",
+// "obese") -> "rhine:american-caucasian:male:obese". Throws Error for an id without a group.
+std::string tableIdWithGroup(const std::string& id, const std::string& group);
+
+// A short label for a table id, for node and file names: its group, with every character other than a
+// letter, a digit or '-' replaced by '-' ("...:male:19-34" -> "19-34").
+std::string tableLabel(const std::string& id);
+
 }  // namespace likeness::forensic

@@ -228,31 +228,45 @@ Vec3 HierarchicalSurface::controlPoint(int level, int i, int j) const {
 }
 
 void HierarchicalSurface::moveControlPoint(int level, int i, int j, const Vec3& delta) {
-    if (!isActive(level, i, j))
-        throw Error("control point (" + std::to_string(i) + ", " + std::to_string(j) + ") of level " +
-                    std::to_string(level) + " is not editable (outside the refined region or locked at the crown)");
-    if (level > 0) {
-        const int s = slot(level, i, j);
-        addDisplacements(level, {s}, {delta});
-        return;
-    }
+    moveControlPoints(level, {{i, j}}, {delta});
+}
+
+void HierarchicalSurface::moveControlPoints(int level, const std::vector<std::array<int, 2>>& points,
+                                            const std::vector<Vec3>& deltas) {
+    assert(points.size() == deltas.size());
+    std::vector<int> dofs;
+    std::vector<Vec3> moves;
     const SurfaceDomain& d = domain(0);
-    const int cols = d.columns();
-    const int st = d.storageIndex(i, j);
-    const int row = st / cols, col = st % cols;
-    if (!d.closedCrown || row < d.cellsV) {
-        addDisplacements(0, {st}, {delta});
-        return;
+    for (std::size_t k = 0; k < points.size(); ++k) {
+        const auto [i, j] = points[k];
+        const Vec3& delta = deltas[k];
+        if (!isActive(level, i, j))
+            throw Error("control point (" + std::to_string(i) + ", " + std::to_string(j) + ") of level " +
+                        std::to_string(level) +
+                        " is not editable (outside the refined region or locked at the crown)");
+        if (level > 0) {
+            dofs.push_back(slot(level, i, j));
+            moves.push_back(delta);
+            continue;
+        }
+        const int cols = d.columns();
+        const int st = d.storageIndex(i, j);
+        const int row = st / cols, col = st % cols;
+        const int base = d.cellsV * cols;
+        if (!d.closedCrown || row < d.cellsV) {
+            dofs.push_back(st);
+            moves.push_back(delta);
+        } else if (row == d.cellsV + 1) {
+            dofs.push_back(base);  // the pole
+            moves.push_back(delta);
+        } else {
+            // Ring point: P = M + cos A + sin B; the least-norm change of (M, A, B) moving it by delta.
+            const double th = ringAngle(col, d.cellsU);
+            dofs.insert(dofs.end(), {base + 1, base + 2, base + 3});
+            moves.insert(moves.end(), {delta / 2.0, std::cos(th) * delta / 2.0, std::sin(th) * delta / 2.0});
+        }
     }
-    const int base = d.cellsV * cols;
-    if (row == d.cellsV + 1) {
-        addDisplacements(0, {base}, {delta});  // the pole
-        return;
-    }
-    // Ring point: P = M + cos A + sin B; the least-norm change of (M, A, B) moving it by delta.
-    const double th = ringAngle(col, d.cellsU);
-    addDisplacements(0, {base + 1, base + 2, base + 3},
-                     {delta / 2.0, std::cos(th) * delta / 2.0, std::sin(th) * delta / 2.0});
+    if (!dofs.empty()) addDisplacements(level, dofs, moves);
 }
 
 Vec3 HierarchicalSurface::offset(int level, int i, int j) const {

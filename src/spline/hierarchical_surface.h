@@ -73,6 +73,9 @@ class HierarchicalSurface {
     // crown unknowns by the smallest change that moves that point by `delta`). Throws Error when the
     // point is not active.
     void moveControlPoint(int level, int i, int j, const Vec3& delta);
+    // Moves many control points of `level` at once (one update of the finer levels); a point listed twice
+    // moves by the sum. Throws Error, before moving any, when a point is not active.
+    void moveControlPoints(int level, const std::vector<std::array<int, 2>>& points, const std::vector<Vec3>& deltas);
     // Offset of an active point of level >= 1 in its local frame (x: du, y: dv, z: normal), mm.
     Vec3 offset(int level, int i, int j) const;
     void setOffset(int level, int i, int j, const Vec3& localOffset);

@@ -109,6 +109,30 @@ TEST_CASE("the crown stays closed under editing and fitting unknowns", "[spline]
     CHECK_THROWS_WITH(h.moveControlPoint(2, 5, h.domain(2).cellsV, Vec3(1, 0, 0)), Catch::Contains("not editable"));
 }
 
+TEST_CASE("moving many control points at once equals moving them one by one", "[spline][hierarchy]") {
+    const HierarchicalSurface h = likeness::testing::detailedHead();
+    const int top = h.domain(0).cellsV;
+    const std::vector<std::array<int, 2>> level0 = {{8, 7}, {3, top - 1}, {0, top}, {8, 7}};
+    const std::vector<Vec3> d0 = {Vec3(0, 0, 4), Vec3(1, 2, -3), Vec3(0, 3, 1), Vec3(1, 0, 0)};
+    const std::vector<std::array<int, 2>> level2 = {{32, 28}, {33, 28}};
+    const std::vector<Vec3> d2 = {Vec3(0.5, 0, 1), Vec3(0, -0.5, 2)};
+    HierarchicalSurface batch = h, single = h;
+    batch.moveControlPoints(0, level0, d0);
+    batch.moveControlPoints(2, level2, d2);
+    for (std::size_t k = 0; k < level0.size(); ++k) single.moveControlPoint(0, level0[k][0], level0[k][1], d0[k]);
+    for (std::size_t k = 0; k < level2.size(); ++k) single.moveControlPoint(2, level2[k][0], level2[k][1], d2[k]);
+    double worst = 0;
+    for (double u = 0.0; u < 1.0; u += 0.05)
+        for (double v = 0.0; v <= 1.0; v += 0.05)
+            worst = std::max(worst, (batch.evaluate(u, v).position - single.evaluate(u, v).position).norm());
+    CHECK(worst <= 1e-9);
+    // A point that cannot move stops the whole batch before anything moves.
+    HierarchicalSurface refused = h;
+    CHECK_THROWS_WITH(refused.moveControlPoints(2, {{32, 28}, {5, h.domain(2).cellsV}}, {Vec3(1, 0, 0), Vec3(1, 0, 0)}),
+                      Catch::Contains("not editable"));
+    CHECK(refused.controlPoint(2, 32, 28) == h.controlPoint(2, 32, 28));
+}
+
 TEST_CASE("the crown normal is continuous", "[spline][hierarchy][crown]") {
     const HierarchicalSurface h = likeness::testing::detailedHead();
     const SurfacePoint pole = h.evaluate(0.3, 1.0);
