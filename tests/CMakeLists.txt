@@ -3,6 +3,9 @@ add_library(likeness_test_main STATIC test_main.cpp)
 target_link_libraries(likeness_test_main PUBLIC Catch2::Catch2 likeness::options)
 target_include_directories(likeness_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
+# The sample case tools/setup.sh prepares (skull.ply, template.json), for the tests that use it.
+set(LIKENESS_SAMPLE_DIR "${CMAKE_BINARY_DIR}/sample" CACHE PATH "The sample case tools/setup.sh prepares")
+
 function(likeness_add_test_suite name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
@@ -19,6 +22,7 @@ add_subdirectory(volume)
 add_subdirectory(spline)
 add_subdirectory(fitting)
 add_subdirectory(forensic)
+add_subdirectory(studio)
 add_subdirectory(cli)
 if(LIKENESS_BENCH)
   add_subdirectory(bench)

@@ -1,0 +1,194 @@
+#include "studio/case_commands.h"
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include "core/error.h"
+#include "forensic/assets_directory.h"
+#include "forensic/depth_lookup.h"
+#include "forensic/face_region.h"
+#include "studio/project_file.h"
+
+namespace likeness::studio {
+namespace {
+
+namespace fs = std::filesystem;
+
+void requireScale(double scale, const std::string& what) {
+    if (!(std::isfinite(scale) && scale > 0)) throw Error(what + ": the unit scale must be a positive number");
+}
+
+MeshSource absoluteMesh(MeshSource m, const std::string& what) {
+    if (m.path.empty()) throw Error(what + ": no mesh file given");
+    requireScale(m.scale, what + " " + m.path);
+    m.path = absolutePath(m.path);
+    return m;
+}
+
+// Checks a plan against a head of `levels` levels (0: no template yet, the levels are not checked).
+void checkPlan(const PlanSpec& plan, int levels) {
+    for (const fitting::FitStep& s : plan.steps) {
+        if (!(s.displacementFraction > 0 && s.displacementFraction <= 1))
+            throw Error("fit plan: level " + std::to_string(s.level) +
+                        ": the displacement fraction must lie in (0, 1]");
+        if (s.level < 0 || (levels > 0 && s.level >= levels))
+            throw Error("fit plan: the template has no level " + std::to_string(s.level) + " (it has " +
+                        std::to_string(levels) + ")");
+    }
+    for (const auto& [name, list] : plan.dataSetLevels) {
+        if (name.empty()) throw Error("fit plan: a data set needs a name");
+        for (int level : list)
+            if (level < 0 || (levels > 0 && level >= levels))
+                throw Error("fit plan: data set '" + name + "' is bound to level " + std::to_string(level) +
+                            ", which the template lacks");
+    }
+}
+
+int templateLevels(const Document& doc) {
+    return doc.project().templateHead.empty() ? 0 : doc.templateHead().surface.levelCount();
+}
+
+}  // namespace
+
+std::unique_ptr<Command> loadSkull(const SkullSource& source) {
+    return replacePart("Load skull " + fs::path(source.mesh.path).filename().string(), &Project::skull,
+                       [=](const Document& doc) {
+                           SkullSource s = source;
+                           s.mesh = absoluteMesh(s.mesh, "skull");
+                           if (s.ct) {
+                               if (s.ct->volume.empty()) throw Error("skull: the CT source names no volume");
+                               s.ct->volume = absolutePath(s.ct->volume);
+                           }
+                           doc.loadSkull(s);
+                           return std::optional<SkullSource>(s);
+                       });
+}
+
+std::unique_ptr<Command> orientSkull(const Vec3& front, const Vec3& up) {
+    return replacePart("Orient skull", &Project::orientation, [=](const Document&) {
+        if (!front.allFinite() || !up.allFinite() || front.norm() < 1e-9)
+            throw Error("skull orientation: front must be a finite, non-zero vector");
+        SkullOrientation o;
+        o.front = front.normalized();
+        const Vec3 u = up - up.dot(o.front) * o.front;
+        if (u.norm() < 1e-6 * std::max(1.0, up.norm()))
+            throw Error("skull orientation: up must be non-zero and not parallel to front");
+        o.up = u.normalized();
+        o.up -= o.up.dot(o.front) * o.front;  // orthogonal to rounding
+        return std::optional<SkullOrientation>(o);
+    });
+}
+
+std::optional<SkullOrientation> orientationFromLandmarks(const Document& document) {
+    std::vector<forensic::FaceLandmark> landmarks;
+    for (const forensic::Dowel& d : document.project().dowels)
+        if (!d.name.empty()) landmarks.push_back({d.name, d.position});
+    try {
+        const forensic::FaceRegion region(landmarks);
+        return SkullOrientation{region.anterior(), region.up()};
+    } catch (const Error&) {
+        return std::nullopt;
+    }
+}
+
+std::unique_ptr<Command> setTemplate(const std::string& path) {
+    return replacePart("Choose template " + fs::path(path).filename().string(), &Project::templateHead,
+                       [=](const Document& doc) {
+                           if (path.empty()) throw Error("template: no file given");
+                           const std::string p = absolutePath(path);
+                           doc.loadTemplate(p);
+                           return p;
+                       });
+}
+
+std::unique_ptr<Command> setLandmarkSet(const std::string& name) {
+    return replacePart("Choose catalogue " + name, &Project::landmarkSet, [=](const Document&) {
+        forensic::loadLandmarkCatalogue(forensic::assetsDirectory(), name);  // throws for an unknown catalogue
+        return name;
+    });
+}
+
+std::unique_ptr<Command> setPlan(const PlanSpec& plan) {
+    return replacePart("Change the fit plan", &Project::plan, [=](const Document& doc) {
+        checkPlan(plan, templateLevels(doc));
+        return plan;
+    });
+}
+
+std::unique_ptr<Command> setTangentFitting(bool on) {
+    return replacePart(on ? "Fit tangent planes" : "Fit tips only", &Project::plan, [=](const Document& doc) {
+        PlanSpec plan = doc.project().plan;
+        plan.tangents = on;
+        return plan;
+    });
+}
+
+std::unique_ptr<Command> setVariants(const VariantSet& variants) {
+    return replacePart("Choose depth tables", &Project::variants, [=](const Document& doc) {
+        std::set<std::string> names;
+        for (const VariantChoice& v : variants.variants) {
+            if (v.name.empty()) throw Error("variants: every variant needs a name (table " + v.table + ")");
+            if (!names.insert(v.name).second) throw Error("variants: the name '" + v.name + "' is given twice");
+            doc.depthLibrary().resolve(v.table);  // throws for an unknown id, listing the closest
+        }
+        if (variants.active.empty() ? !names.empty() : !names.count(variants.active))
+            throw Error("variants: the active variant '" + variants.active + "' is not one of them");
+        forensic::parseFillPolicy(variants.fill);
+        return variants;
+    });
+}
+
+std::unique_ptr<Command> setActiveVariant(const std::string& name) {
+    return replacePart("Show variant " + name, &Project::variants, [=](const Document& doc) {
+        VariantSet v = doc.project().variants;
+        bool found = false;
+        for (const VariantChoice& c : v.variants) found = found || c.name == name;
+        if (!found) throw Error("no variant '" + name + "'");
+        v.active = name;
+        return v;
+    });
+}
+
+std::unique_ptr<Command> setGroundTruth(const std::optional<MeshSource>& truth) {
+    return replacePart(truth ? "Load ground truth " + fs::path(truth->path).filename().string() : "Remove ground truth",
+                       &Project::truth, [=](const Document& doc) {
+                           if (!truth) return std::optional<MeshSource>();
+                           const MeshSource m = absoluteMesh(*truth, "ground truth");
+                           doc.loadTruth(m);
+                           return std::optional<MeshSource>(m);
+                       });
+}
+
+std::unique_ptr<Command> setExportSettings(const ExportSettings& settings) {
+    return replacePart("Change export settings", &Project::exports, [=](const Document&) {
+        ExportSettings s = settings;
+        if (s.turntableAngles < 1) throw Error("export: a turntable needs at least one angle");
+        if (s.imageWidth < 1 || s.imageHeight < 1) throw Error("export: the image size must be positive");
+        if (!s.mesh.empty()) {
+            const std::string ext = fs::path(s.mesh).extension().string();
+            if (ext != ".glb" && ext != ".gltf" && ext != ".obj" && ext != ".ply" && ext != ".stl")
+                throw Error("export: " + s.mesh + ": expected .glb, .gltf, .obj, .ply or .stl");
+            s.mesh = absolutePath(s.mesh);
+        }
+        return s;
+    });
+}
+
+std::unique_ptr<Command> setStep(int step, bool completeCurrent) {
+    return replacePart(
+        "Go to step " + std::to_string(step) + ", " + stepName(step), &Project::steps, [=](const Document& doc) {
+            if (step < 1 || step > kStepCount)
+                throw Error("there is no step " + std::to_string(step) + " (steps are 1..7)");
+            StepState s = doc.project().steps;
+            if (completeCurrent) s.complete.insert(s.current);
+            for (int k = 1; k < step; ++k)
+                if (!s.complete.count(k))
+                    throw Error("step " + std::to_string(step) + " (" + stepName(step) + ") is locked: finish step " +
+                                std::to_string(k) + " (" + stepName(k) + ") first");
+            s.current = step;
+            return s;
+        });
+}
+
+}  // namespace likeness::studio

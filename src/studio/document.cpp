@@ -1,0 +1,309 @@
+#include "studio/document.h"
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <set>
+
+#include "core/error.h"
+#include "core/json_file.h"
+#include "core/stopwatch.h"
+#include "forensic/assets_directory.h"
+#include "forensic/depth_lookup.h"
+#include "forensic/dowel_file.h"
+#include "forensic/dowel_placement.h"
+#include "mesh/mesh_reader.h"
+#include "spline/tessellate.h"
+#include "studio/project_file.h"
+#include "studio/sculpt.h"
+
+namespace likeness::studio {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The last derived value built, with the inputs (as text) it was built from, and the last build that failed.
+template <typename T>
+struct Keyed {
+    std::string key;
+    std::unique_ptr<T> value;
+    std::optional<std::string> failedKey;
+    std::string error;
+
+    // The value for `k`: the cached one, or build() -> unique_ptr<T>. A failed build (Error) keeps the previous
+    // value; with `rememberFailure` its error is thrown again for the same inputs without building again (an
+    // expensive set-up that fails, asked for every frame), otherwise the next call tries again (a file the user
+    // may fix).
+    template <typename Build>
+    T& get(const std::string& k, Build build, bool rememberFailure = false) {
+        if (value && key == k) return *value;
+        if (failedKey == k) throw Error(error);
+        try {
+            std::unique_ptr<T> built = build();
+            value = std::move(built);
+            key = k;
+            failedKey.reset();
+            return *value;
+        } catch (const Error& e) {
+            if (rememberFailure) {
+                failedKey = k;
+                error = e.what();
+            }
+            throw;
+        }
+    }
+};
+
+std::string meshKey(const MeshSource& m) {
+    return Json{m.path, m.scale}.dump();
+}
+
+// A dowel's geometry as key text: everything but its depth (depths only move the targets of a fit).
+Json geometryKey(forensic::Dowel d) {
+    d.depthMm.reset();
+    return forensic::dowelToJson(d);
+}
+
+}  // namespace
+
+struct Document::Cache {
+    std::string assets;
+    Keyed<forensic::SkullModel> skull;
+    Keyed<forensic::TemplateHead> head;
+    Keyed<forensic::LandmarkCatalogue> catalogue;
+    Keyed<forensic::TissueDepthLibrary> library;
+    Keyed<mesh::TriangleMesh> truth;
+    Keyed<std::vector<forensic::Dowel>> placed;
+    std::map<std::string, std::vector<double>> lookups;  // table depths by (table, fill, names)
+    Keyed<forensic::Reconstructor> reconstructor;
+    int builds = 0, fits = 0, generation = 0;
+    spline::TessellationOptions tessellation;
+
+    struct FaceEntry {
+        int generation = -1;
+        std::vector<double> depths;
+        bool sculpted = false;
+        SculptEdits sculpt;
+        Face face;
+    };
+    std::map<std::string, FaceEntry> faces;
+};
+
+Document::Document() : Document(Project{}) {}
+
+Document::Document(Project project, std::string path)
+    : project_(std::move(project)), path_(std::move(path)), cache_(std::make_unique<Cache>()) {
+    if (!path_.empty()) path_ = fs::absolute(path_).lexically_normal().string();
+}
+
+Document::~Document() = default;
+Document::Document(Document&&) noexcept = default;
+Document& Document::operator=(Document&&) noexcept = default;
+
+Document Document::open(const std::string& path) {
+    return Document(readProject(path), path);
+}
+
+void Document::save(const std::string& path) {
+    writeProject(path, project_);
+    path_ = fs::absolute(path).lexically_normal().string();
+}
+
+std::string Document::savedForm() const {
+    return projectText(project_, path_.empty() ? fs::current_path().string() : projectFolder(path_));
+}
+
+void Document::loadSkull(const SkullSource& source) const {
+    cache_->skull.get(meshKey(source.mesh), [&] {
+        mesh::ReadOptions options;
+        options.scale = source.mesh.scale;
+        options.expectSkull = true;
+        return std::make_unique<forensic::SkullModel>(mesh::readMesh(source.mesh.path, options));
+    });
+}
+
+const forensic::SkullModel& Document::skull() const {
+    if (!project_.skull) throw Error("no skull loaded (step 1, Skull)");
+    loadSkull(*project_.skull);
+    return *cache_->skull.value;
+}
+
+void Document::loadTemplate(const std::string& path) const {
+    cache_->head.get(path, [&] { return std::make_unique<forensic::TemplateHead>(forensic::readTemplate(path)); });
+}
+
+const forensic::TemplateHead& Document::templateHead() const {
+    if (project_.templateHead.empty()) throw Error("no template head chosen");
+    loadTemplate(project_.templateHead);
+    return *cache_->head.value;
+}
+
+const forensic::LandmarkCatalogue& Document::catalogue() const {
+    return cache_->catalogue.get(project_.landmarkSet, [&] {
+        if (cache_->assets.empty()) cache_->assets = forensic::assetsDirectory();
+        return std::make_unique<forensic::LandmarkCatalogue>(
+            forensic::loadLandmarkCatalogue(cache_->assets, project_.landmarkSet));
+    });
+}
+
+const forensic::TissueDepthLibrary& Document::depthLibrary() const {
+    return cache_->library.get("", [&] {
+        if (cache_->assets.empty()) cache_->assets = forensic::assetsDirectory();
+        return std::make_unique<forensic::TissueDepthLibrary>(
+            forensic::TissueDepthLibrary::loadDirectory(cache_->assets + "/tissue-depth"));
+    });
+}
+
+void Document::loadTruth(const MeshSource& source) const {
+    cache_->truth.get(meshKey(source), [&] {
+        mesh::ReadOptions options;
+        options.scale = source.scale;
+        return std::make_unique<mesh::TriangleMesh>(mesh::readMesh(source.path, options));
+    });
+}
+
+const mesh::TriangleMesh& Document::truthMesh() const {
+    if (!project_.truth) throw Error("no ground-truth skin loaded (step 6, Compare)");
+    loadTruth(*project_.truth);
+    return *cache_->truth.value;
+}
+
+const std::vector<forensic::Dowel>& Document::placedDowels() const {
+    const forensic::SkullModel& model = skull();
+    Json key = Json::array({meshKey(project_.skull->mesh)});
+    for (const forensic::Dowel& d : project_.dowels) key.push_back(geometryKey(d));
+    std::vector<forensic::Dowel>& placed = cache_->placed.get(
+        key.dump(),
+        [&] {
+            forensic::DowelSet set{project_.landmarkSet, project_.dowels};
+            forensic::PlacementOptions options;
+            options.context = "project";
+            forensic::placeDowels(model, set, options);
+            return std::make_unique<std::vector<forensic::Dowel>>(std::move(set.dowels));
+        },
+        true);
+    for (std::size_t i = 0; i < placed.size(); ++i) placed[i].depthMm = project_.dowels[i].depthMm;  // not in the key
+    return placed;
+}
+
+std::vector<double> Document::depths(const std::string& variant) const {
+    const VariantChoice* choice = nullptr;
+    for (const VariantChoice& v : project_.variants.variants)
+        if (v.name == variant) choice = &v;
+    if (!choice) throw Error("no variant '" + variant + "' (choose depth tables in step 5, Variants)");
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < project_.dowels.size(); ++i) {
+        const forensic::Dowel& d = project_.dowels[i];
+        if (d.depthMm) continue;
+        if (d.name.empty())
+            throw Error("dowel " + std::to_string(i) + " has no name to look its depth up by: give it a depth");
+        names.push_back(d.name);
+    }
+    Json key = Json::array({choice->table, project_.variants.fill, project_.landmarkSet, names});
+    auto it = cache_->lookups.find(key.dump());
+    if (it == cache_->lookups.end()) {
+        forensic::DepthLookupOptions options;
+        options.fill = forensic::parseFillPolicy(project_.variants.fill);
+        options.catalogue = &catalogue();
+        const forensic::DepthLookup lookup = forensic::lookupDepths(depthLibrary(), choice->table, names, options);
+        std::vector<double> found;
+        for (const forensic::LandmarkDepth& l : lookup.depths) found.push_back(l.depthMm);
+        it = cache_->lookups.emplace(key.dump(), std::move(found)).first;
+    }
+    std::vector<double> out;
+    std::size_t next = 0;
+    for (const forensic::Dowel& d : project_.dowels) out.push_back(d.depthMm ? *d.depthMm : it->second[next++]);
+    return out;
+}
+
+forensic::Reconstructor& Document::reconstructor() const {
+    const std::vector<forensic::Dowel>& placed = placedDowels();
+    const forensic::TemplateHead& head = templateHead();
+    Json key = Json::array({meshKey(project_.skull->mesh), project_.templateHead});
+    for (const forensic::Dowel& d : placed) key.push_back(geometryKey(d));
+    key.push_back(planToJson(project_.plan));
+    return cache_->reconstructor.get(
+        key.dump(),
+        [&] {
+            if (project_.variants.variants.empty()) throw Error("no depth tables chosen (step 5, Variants)");
+            if (placed.empty()) throw Error("no dowels placed (step 2, Dowels)");
+            const std::vector<double> first = depths(project_.variants.variants.front().name);
+
+            // Data sets by name: the standard dowels 0, the generated extra dowels 1, every other set in order.
+            std::map<std::string, int> ids{{"standard", 0}, {"extra", 1}};
+            auto idOf = [&](const std::string& name) {
+                const auto found = ids.find(name);
+                if (found != ids.end()) return found->second;
+                const int id = static_cast<int>(ids.size());
+                ids[name] = id;
+                return id;
+            };
+            std::set<std::string> names;
+            for (const forensic::Dowel& d : placed) names.insert(d.set);
+            for (const auto& [name, levels] : project_.plan.dataSetLevels) names.insert(name);
+            for (const std::string& name : names) idOf(name);
+
+            forensic::ReconstructionOptions options;
+            options.extraDowels = project_.plan.extraDowels;
+            options.fit.fitTangents = project_.plan.tangents;
+            options.dataSetIds = ids;
+            options.plan = forensic::defaultPlan(head.surface.levelCount());
+            if (!project_.plan.steps.empty()) options.plan.steps = project_.plan.steps;
+            for (const auto& [name, levels] : project_.plan.dataSetLevels)
+                options.plan.dataSetLevels[idOf(name)] = levels;
+            cache_->tessellation = options.tessellation;
+
+            std::map<std::string, Vec2> landmarkUv;
+            for (const forensic::TemplateLandmark& l : head.landmarks) landmarkUv[l.name] = l.uv;
+            auto r =
+                std::make_unique<forensic::Reconstructor>(head.surface, landmarkUv, skull(), placed, first, options);
+            ++cache_->builds;
+            ++cache_->generation;
+            return r;
+        },
+        true);
+}
+
+const Face& Document::face(const std::string& variant) const {
+    forensic::Reconstructor& recon = reconstructor();
+    const std::vector<double> d = depths(variant);
+    Cache::FaceEntry& entry = cache_->faces[variant];
+    if (entry.generation != cache_->generation || entry.depths != d) {
+        entry.generation = -1;
+        entry.face.variant = variant;
+        entry.face.fitted = recon.reconstruct(d);
+        entry.generation = cache_->generation;
+        entry.depths = d;
+        entry.sculpted = false;
+        ++cache_->fits;
+    }
+    if (!entry.sculpted || entry.sculpt != project_.sculpt) {
+        Stopwatch clock;
+        entry.sculpted = false;
+        entry.face.surface = entry.face.fitted.surface;
+        applySculpt(entry.face.surface, project_.sculpt);
+        if (project_.sculpt.empty())
+            entry.face.mesh = entry.face.fitted.mesh;
+        else
+            spline::tessellate(entry.face.surface.flattened(), cache_->tessellation, entry.face.mesh);
+        entry.face.sculptMs = clock.elapsedMs();
+        entry.sculpt = project_.sculpt;
+        entry.sculpted = true;
+    }
+    return entry.face;
+}
+
+const Face& Document::activeFace() const {
+    if (project_.variants.active.empty()) throw Error("no variant chosen (step 5, Variants)");
+    return face(project_.variants.active);
+}
+
+int Document::reconstructorBuilds() const {
+    return cache_->builds;
+}
+
+int Document::fits() const {
+    return cache_->fits;
+}
+
+}  // namespace likeness::studio

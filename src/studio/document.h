@@ -1,0 +1,95 @@
+#pragma once
+// The studio's document: the case being reconstructed (a Project, plain data that commands change and the
+// project file saves) and everything derived from it — the loaded skull and template, the placed dowels,
+// the Reconstructor and a face per variant — cached and rebuilt lazily when its inputs change. Holds no GL
+// and no ImGui: panels read it and emit commands.
+//
+// Reuse: the derived state is keyed by the inputs it was built from, so a depth change (a hand depth, a
+// new table, a variant switch) refits with the cached Reconstructor, while a moved or turned dowel, a new
+// plan or a new skull or template rebuilds it; sculpt edits only re-apply and re-tessellate. An undo
+// restores the inputs and therefore reaches the same state.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "forensic/dowel.h"
+#include "forensic/landmark_catalogue.h"
+#include "forensic/reconstructor.h"
+#include "forensic/skull_model.h"
+#include "forensic/template_head.h"
+#include "forensic/tissue_depth_library.h"
+#include "mesh/triangle_mesh.h"
+#include "spline/hierarchical_surface.h"
+#include "studio/project.h"
+
+namespace likeness::studio {
+
+// One variant's face: the fit for its depths, then the sculpt edits applied.
+struct Face {
+    std::string variant;
+    forensic::Variant fitted;             // depths, tips (standard then extra), fitted surface and mesh, fit result
+    spline::HierarchicalSurface surface;  // the fitted surface with the sculpt edits
+    mesh::TriangleMesh mesh;              // `surface` tessellated, (u,v) per vertex
+    double sculptMs = 0;                  // applying the edits and tessellating
+};
+
+class Document {
+  public:
+    // An empty project. Assets (catalogues, depth tables) come from forensic::assetsDirectory().
+    Document();
+    explicit Document(Project project, std::string path = {});
+    ~Document();
+    Document(Document&&) noexcept;
+    Document& operator=(Document&&) noexcept;
+
+    // Reads a project file (readProject); the document's path becomes `path`.
+    static Document open(const std::string& path);
+    // Saves atomically to `path`, which becomes the document's path. Throws Error; the old file is then intact.
+    void save(const std::string& path);
+    // The text save() writes to path() (relative to the current folder when there is no path yet): the
+    // form undo, redo and round trips are compared in.
+    std::string savedForm() const;
+    const std::string& path() const { return path_; }
+
+    const Project& project() const { return project_; }
+    // The project for commands to change (panels change it only through commands).
+    Project& edit() { return project_; }
+
+    // ===== Derived state (each throws Error naming what is missing or broken) =====
+    const forensic::SkullModel& skull() const;
+    const forensic::TemplateHead& templateHead() const;
+    const forensic::LandmarkCatalogue& catalogue() const;
+    const forensic::TissueDepthLibrary& depthLibrary() const;
+    // The ground-truth skin (Compare), in mm.
+    const mesh::TriangleMesh& truthMesh() const;
+    // The project's dowels snapped to the skull, every direction resolved (the stable skull normal where
+    // the dowel has none of its own).
+    const std::vector<forensic::Dowel>& placedDowels() const;
+    // One depth per dowel for `variant` (its table, or the dowel's own depth), mm.
+    std::vector<double> depths(const std::string& variant) const;
+    // The reconstruction set-up for the current dowels, plan, skull and template; aligned with the first
+    // variant's depths when it is built.
+    forensic::Reconstructor& reconstructor() const;
+    // The face of `variant` (one of project().variants): fitted on demand, then kept until its inputs change.
+    const Face& face(const std::string& variant) const;
+    const Face& activeFace() const;
+
+    // Reads and caches a skull, template or truth before a command records it, so a bad file fails the
+    // command (Error) with the project unchanged.
+    void loadSkull(const SkullSource& source) const;
+    void loadTemplate(const std::string& path) const;
+    void loadTruth(const MeshSource& source) const;
+
+    // How often the Reconstructor was built and faces were fitted (to check reuse).
+    int reconstructorBuilds() const;
+    int fits() const;
+
+  private:
+    struct Cache;
+    Project project_;
+    std::string path_;
+    std::unique_ptr<Cache> cache_;
+};
+
+}  // namespace likeness::studio

@@ -1,0 +1,121 @@
+#pragma once
+// The case a studio project holds, as plain data: everything the artist chose, nothing derived. The
+// Document keeps one of these, commands change it, and the project file (project_file.h) saves it. Units
+// mm; paths are absolute in memory (the project file stores them relative to its own folder).
+
+#include <array>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "core/types.h"
+#include "fitting/fit_plan.h"
+#include "forensic/dowel.h"
+
+namespace likeness::studio {
+
+// The guided steps of the studio (seed 001, 15.8): each unlocks when the previous one is complete.
+inline constexpr int kStepCount = 7;
+// "Skull", "Dowels", "Fit", "Sculpt", "Variants", "Compare", "Export" for steps 1..7.
+const char* stepName(int step);
+
+// A CT volume the skull was segmented from (the mesh is the segmentation's output).
+struct CtSource {
+    std::string volume;                   // DICOM folder or volume file
+    double boneThreshold = 0.0;           // iso level of bone, in the volume's units (HU when calibrated)
+    std::optional<double> skinThreshold;  // iso level of skin, when a skin was segmented too
+    bool operator==(const CtSource&) const = default;
+};
+
+// A mesh file and the factor that brings its units to mm (10 for cm, 25.4 for inches).
+struct MeshSource {
+    std::string path;
+    double scale = 1.0;
+    bool operator==(const MeshSource&) const = default;
+};
+
+struct SkullSource {
+    MeshSource mesh;
+    std::optional<CtSource> ct;
+    bool operator==(const SkullSource&) const = default;
+};
+
+// The skull's anatomical directions in skull coordinates (unit, orthogonal): where the face looks and
+// where the crown is. Used for the standard views and the dowel angles; the fit does not depend on it.
+struct SkullOrientation {
+    Vec3 front = -Vec3::UnitY();
+    Vec3 up = Vec3::UnitZ();
+    bool operator==(const SkullOrientation&) const = default;
+};
+
+// One face per depth table: a label ("obese") and a table id ("rhine:american-caucasian:male:obese").
+struct VariantChoice {
+    std::string name;
+    std::string table;
+    bool operator==(const VariantChoice&) const = default;
+};
+
+struct VariantSet {
+    std::vector<VariantChoice> variants;
+    std::string active;         // the name of the variant shown and sculpted; empty when there are none
+    std::string fill = "none";  // forensic::FillPolicy name for depths a table lacks
+    bool operator==(const VariantSet&) const = default;
+};
+
+// The fit plan by data-set name. Data set names are Dowel::set; "extra" names the generated extra dowels
+// (and any dowel put in that set), which fit softly at the levels listed for it.
+struct PlanSpec {
+    std::vector<fitting::FitStep> steps;  // empty: the template's default plan (forensic::defaultPlan)
+    std::map<std::string, std::vector<int>> dataSetLevels;  // set -> levels; a set not listed fits at every level
+    bool tangents = true;     // fit the tangent plane at each tip, perpendicular to its dowel
+    bool extraDowels = true;  // generate extra dowels between the standard ones (seed 000)
+    bool operator==(const PlanSpec&) const = default;
+};
+
+// A control point of a level, by logical index (i, j).
+using ControlIndex = std::array<int, 2>;
+// A knot cell (cu, cv) of a level.
+using CellIndex = std::array<int, 2>;
+
+// Hand edits of the face, applied after every fit so they survive refits and variant switches (seed 002,
+// Fig. 8). Refinement: level-L cells refined into level L+1. Offsets: level 0 as world-space displacements
+// of its control points; level L >= 1 in the control point's local frame (du, dv, normal of level L-1),
+// added to the fitted offset, so the detail rides along when coarser levels move.
+struct SculptEdits {
+    std::map<int, std::set<CellIndex>> refined;           // parent level -> cells
+    std::map<int, std::map<ControlIndex, Vec3>> offsets;  // level -> point -> added offset, mm
+    bool empty() const { return refined.empty() && offsets.empty(); }
+    bool operator==(const SculptEdits&) const = default;
+};
+
+struct StepState {
+    int current = 1;         // 1..kStepCount
+    std::set<int> complete;  // steps the artist has finished
+    bool operator==(const StepState&) const = default;
+};
+
+struct ExportSettings {
+    std::string mesh;         // output path; its extension picks glTF/GLB, OBJ, PLY or STL; empty: not chosen
+    int turntableAngles = 8;  // images in a turntable
+    int imageWidth = 1280;    // pixels of renders and sheets
+    int imageHeight = 800;
+    bool operator==(const ExportSettings&) const = default;
+};
+
+struct Project {
+    std::optional<SkullSource> skull;
+    std::optional<SkullOrientation> orientation;  // empty: not oriented yet
+    std::string landmarkSet = "rhine";            // catalogue id (assets/landmarks/<id>.json)
+    std::vector<forensic::Dowel> dowels;          // positions on the skull; standard dowels are named
+    std::string templateHead;                     // likeness-template/1 file
+    VariantSet variants;
+    PlanSpec plan;
+    SculptEdits sculpt;
+    StepState steps;
+    std::optional<MeshSource> truth;  // ground-truth skin for Compare
+    ExportSettings exports;
+};
+
+}  // namespace likeness::studio

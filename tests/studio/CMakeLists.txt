@@ -1,0 +1,11 @@
+likeness_add_test_suite(likeness_studio_tests
+  SOURCES
+    command_property_test.cpp
+    command_test.cpp
+    project_file_test.cpp
+    sample_document_test.cpp
+    sculpt_test.cpp
+  LIBS likeness::studio_document
+  LABELS studio)
+# The sample-document tests are skipped when the sample case is missing.
+set_property(TEST likeness_studio_tests APPEND PROPERTY ENVIRONMENT "LIKENESS_SAMPLE_DIR=${LIKENESS_SAMPLE_DIR}")

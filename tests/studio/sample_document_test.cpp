@@ -1,0 +1,150 @@
+// The sample case as a document (when tools/setup.sh has prepared it; skipped otherwise): it refits
+// through all 32 tips, obese changes the face, and a nose-tip edit at the finest level survives variant
+// switches and refits. Also times a dowel drag: move one dowel -> refit -> tessellate.
+#include <cstdio>
+
+#include <catch2/catch.hpp>
+
+#include "core/stopwatch.h"
+#include "studio/case_commands.h"
+#include "studio/command_stack.h"
+#include "studio/dowel_commands.h"
+#include "studio/sculpt_commands.h"
+#include "studio_fixtures.h"
+
+using namespace likeness;
+using namespace likeness::studio;
+using namespace likeness::studio::test;
+
+namespace {
+
+std::size_t dowelNamed(const Document& doc, const std::string& name) {
+    for (std::size_t i = 0; i < doc.project().dowels.size(); ++i)
+        if (doc.project().dowels[i].name == name) return i;
+    FAIL("no dowel " << name);
+    return 0;
+}
+
+// The nose tip's control point on the finest level: the most anterior editable point within 25 mm of the
+// midpoint of the end-of-nasals and mid-philtrum tips.
+ControlIndex noseTip(const Document& doc) {
+    const Face& face = doc.activeFace();
+    const Vec3 mid =
+        0.5 * (face.fitted.tips[dowelNamed(doc, "end-of-nasals")] + face.fitted.tips[dowelNamed(doc, "mid-philtrum")]);
+    const Vec3 front = doc.project().orientation->front;
+    const int level = face.surface.levelCount() - 1;
+    ControlIndex best{0, 0};
+    double most = -1e9;
+    for (const ControlIndex& ij : face.surface.activeControlPoints(level)) {
+        const Vec3 p = face.surface.controlPoint(level, ij[0], ij[1]);
+        if ((p - mid).norm() < 25.0 && p.dot(front) > most) {
+            most = p.dot(front);
+            best = ij;
+        }
+    }
+    REQUIRE(most > -1e9);
+    return best;
+}
+
+// The sculpted offset of `face` at a control point: the sculpted surface's local offset minus the fitted.
+Vec3 sculptedOffset(const Face& face, int level, const ControlIndex& ij) {
+    return face.surface.offset(level, ij[0], ij[1]) - face.fitted.surface.offset(level, ij[0], ij[1]);
+}
+
+double maxTip(const Face& face, std::size_t standard) {
+    double worst = 0;
+    for (std::size_t i = 0; i < standard; ++i) worst = std::max(worst, face.fitted.fit.residuals[i].distance);
+    return worst;
+}
+
+}  // namespace
+
+TEST_CASE("The sample document", "[studio][sample]") {
+    const std::string sample = sampleDirectory();
+    if (sample.empty()) {
+        SUCCEED("the sample case is not prepared (tools/setup.sh; LIKENESS_SAMPLE_DIR)");
+        return;
+    }
+    Document doc = documentFromCase(sampleCase(sample));
+    CommandStack stack(doc);
+
+    SECTION("refits through its tips, switches variants and keeps a sculpted nose tip") {
+        REQUIRE(doc.project().dowels.size() == 32);
+        REQUIRE(doc.project().orientation);
+        for (const VariantChoice& v : doc.project().variants.variants) {
+            INFO(v.name);
+            CHECK(maxTip(doc.face(v.name), 32) < 0.05);
+        }
+        CHECK(doc.project().variants.active == "normal");
+
+        // A raised nose tip on the finest level, 3 mm along the face's front, with a 6 mm soft selection.
+        const int finest = doc.activeFace().surface.levelCount() - 1;
+        const ControlIndex tip = noseTip(doc);
+        const mesh::TriangleMesh plain = doc.activeFace().mesh;
+        stack.execute(moveControlPoints(finest, tip, 3.0 * doc.project().orientation->front, 6.0));
+        const Vec3 edit = doc.project().sculpt.offsets.at(finest).at(tip);
+        CHECK(edit.norm() == Approx(3.0).epsilon(1e-9));
+        CHECK((sculptedOffset(doc.activeFace(), finest, tip) - edit).norm() < 1e-9);
+        const Vec3 raisedOnNormal = doc.activeFace().surface.controlPoint(finest, tip[0], tip[1]);
+
+        // Obese: a different face, the same sculpted offset.
+        stack.execute(setActiveVariant("obese"));
+        const Face& obese = doc.activeFace();
+        CHECK(maxTip(obese, 32) < 0.05);
+        double change = 0;
+        for (std::size_t k = 0; k < plain.vertexCount(); ++k)
+            change = std::max(change, (obese.mesh.positions[k] - plain.positions[k]).norm());
+        CHECK(change > 2.0);
+        CHECK((sculptedOffset(obese, finest, tip) - edit).norm() < 1e-9);
+        const Vec3 raisedObese = obese.surface.controlPoint(finest, tip[0], tip[1]);
+        CHECK((raisedObese - obese.fitted.surface.controlPoint(finest, tip[0], tip[1])).norm() > 2.0);
+        CHECK((raisedObese - raisedOnNormal).norm() > 0.5);
+
+        // A refit after a moved dowel (a new Reconstructor) keeps it too.
+        const int builds = doc.reconstructorBuilds();
+        const std::size_t chin = dowelNamed(doc, "mental-eminence");
+        stack.execute(moveDowel(chin, doc.project().dowels[chin].position + Vec3(1.5, 0, -1.0)));
+        const Face& refit = doc.activeFace();
+        CHECK(doc.reconstructorBuilds() == builds + 1);
+        CHECK(maxTip(refit, 32) < 0.05);
+        CHECK((sculptedOffset(refit, finest, tip) - edit).norm() < 1e-9);
+
+        // And a saved project reloads identically.
+        TempFolder tmp("sample");
+        stack.save(tmp.file("sample.likeness.json"));
+        CHECK(Document::open(tmp.file("sample.likeness.json")).savedForm() == doc.savedForm());
+    }
+
+    SECTION("times a dowel drag: move -> refit -> tessellate") {
+        doc.activeFace();
+        const std::size_t i = dowelNamed(doc, "zygomatic-arch-l");
+        const Vec3 start = doc.project().dowels[i].position;
+        const int events = 4;
+        double drag = 0, setup = 0, fit = 0, tessellate = 0;
+        int iterations = 0, converged = 0;
+        for (int k = 1; k <= events; ++k) {
+            Stopwatch clock;
+            stack.execute(moveDowel(i, start + Vec3(0.25 * k, 0, 0.15 * k), 42));
+            const Face& face = doc.activeFace();
+            drag += clock.elapsedMs();
+            setup += doc.reconstructor().setupMs();
+            fit += face.fitted.fitMs;
+            tessellate += face.fitted.tessellateMs;
+            CHECK(face.fitted.fit.residuals[i].distance < 0.05);
+            iterations += face.fitted.fit.iterations;
+            converged += face.fitted.fit.converged ? 1 : 0;
+        }
+        CHECK(stack.size() == 1);  // one drag, one undo step
+        // A depth typed by hand: the same Reconstructor, a refit only.
+        Stopwatch clock;
+        stack.execute(setDowelDepth(i, 9.5));
+        doc.activeFace();
+        const double depthMs = clock.elapsedMs();
+        std::printf(
+            "studio dowel drag on the sample (mean of %d events, %d fits converged): %.1f ms (set-up %.1f, fit %.1f "
+            "in %d iterations, tessellate %.1f); a typed depth: %.1f ms\n",
+            events, converged, drag / events, setup / events, fit / events, iterations / events, tessellate / events,
+            depthMs);
+        CHECK(drag / events < 2000.0);  // a sanity bound for loaded machines; the figure is reported above
+    }
+}
