@@ -3,6 +3,7 @@
 // sets `run`, which main calls after all options (global ones included) are known.
 
 #include <functional>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -18,5 +19,9 @@ void addTablesCommand(CLI::App& app, Runner& run);
 void addTemplateCommand(CLI::App& app, Runner& run);
 void addEvalCommand(CLI::App& app, Runner& run);
 void addPlaceCommand(CLI::App& app, Runner& run);
+void addProjectCommand(CLI::App& app, Runner& run);
+
+// The sample case tools/setup.sh prepares: $LIKENESS_SAMPLE_DIR, else the build tree's sample folder.
+std::string sampleDirectory();
 
 }  // namespace likeness::cli

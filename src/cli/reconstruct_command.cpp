@@ -31,13 +31,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The sample case prepared by tools/setup.sh (tools/prepare_sample.sh): LIKENESS_SAMPLE_DIR, else the
-// build tree's sample folder.
-std::string sampleDirectory() {
-    if (const char* env = std::getenv("LIKENESS_SAMPLE_DIR"); env && *env) return env;
-    return LIKENESS_DEFAULT_SAMPLE_DIR;
-}
-
 struct ReconstructArgs {
     std::string skull;
     std::string dowels;
@@ -62,19 +55,6 @@ struct DepthSet {
     std::vector<std::optional<int>> n;  // per dowel, the table cell's N
 };
 
-std::string replaceGroup(const std::string& id, const std::string& group) {
-    const auto colon = id.rfind(':');
-    if (colon == std::string::npos) throw Error("--table '" + id + "' has no group to replace with --variants");
-    return id.substr(0, colon + 1) + group;
-}
-
-std::string labelOf(const std::string& id) {
-    std::string s = id.substr(id.rfind(':') + 1);
-    for (char& c : s)
-        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-') c = '-';
-    return s;
-}
-
 Json vec(const Vec3& v) {
     return vec3ToJson(v);
 }
@@ -94,7 +74,7 @@ int runReconstruct(ReconstructArgs a) {
     for (const std::string& path : a.csv) library.addFile(path);
     std::vector<std::string> ids = a.tables;
     if (ids.empty())
-        for (const std::string& v : a.variants) ids.push_back(replaceGroup(a.table, v));
+        for (const std::string& v : a.variants) ids.push_back(forensic::tableIdWithGroup(a.table, v));
     for (const std::string& id : ids) library.resolve(id);
     const forensic::FillPolicy fill = forensic::parseFillPolicy(a.fill);
     for (const std::string& path : {a.skull, a.templatePath})
@@ -123,7 +103,7 @@ int runReconstruct(ReconstructArgs a) {
     for (const std::string& id : ids) {
         DepthSet set;
         set.tableId = library.resolve(id).id();
-        set.name = labelOf(id);
+        set.name = forensic::tableLabel(id);
         for (const DepthSet& other : sets)
             if (other.name == set.name) set.name = id;  // two tables with the same group: use the id
         std::vector<std::string> names;
@@ -286,6 +266,11 @@ int runReconstruct(ReconstructArgs a) {
 }
 
 }  // namespace
+
+std::string sampleDirectory() {
+    if (const char* env = std::getenv("LIKENESS_SAMPLE_DIR"); env && *env) return env;
+    return LIKENESS_DEFAULT_SAMPLE_DIR;
+}
 
 void addReconstructCommand(CLI::App& app, Runner& run) {
     auto a = std::make_shared<ReconstructArgs>();

@@ -78,3 +78,14 @@ if(LIKENESS_CLI)
                        PASS_REGULAR_EXPRESSION "error: helmer:white-european:male:20-29: no depth for 1 of 1 landmarks: supraglabella"
                        SKIP_REGULAR_EXPRESSION "sample case is prepared by")
 endif()
+if(LIKENESS_CLI)
+  # A studio project for the sample case, written and refitted from the command line.
+  add_test(NAME likeness_cli_project COMMAND ${CMAKE_COMMAND} -DLIKENESS=$<TARGET_FILE:likeness>
+           -DSAMPLE=${LIKENESS_SAMPLE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/project -P ${CMAKE_CURRENT_SOURCE_DIR}/run_project.cmake)
+  set_tests_properties(likeness_cli_project PROPERTIES LABELS cli SKIP_REGULAR_EXPRESSION "sample case not found")
+  add_test(NAME likeness_cli_project_missing_dowels
+           COMMAND likeness project new --skull ${PROJECT_SOURCE_DIR}/tests/data/mesh/broken/empty.stl
+                   --dowels /nonexistent/dowels.json --template /nonexistent/template.json --out x.likeness.json)
+  set_tests_properties(likeness_cli_project_missing_dowels PROPERTIES LABELS cli
+                       PASS_REGULAR_EXPRESSION "error: /nonexistent/dowels.json")
+endif()
