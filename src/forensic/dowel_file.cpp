@@ -96,8 +96,7 @@ DowelSet readDowelFile(const std::string& path) {
     for (std::size_t i = 0; i < list.size(); ++i) {
         const std::string where = path + ": dowel " + std::to_string(i);
         Dowel d = dowelFromJson(list[i], where);
-        if (!d.name.empty() && !names.insert(d.name).second)
-            throw Error(where + " ('" + d.name + "'): duplicate name");
+        if (!d.name.empty() && !names.insert(d.name).second) throw Error(where + " ('" + d.name + "'): duplicate name");
         set.dowels.push_back(std::move(d));
     }
     return set;

@@ -242,8 +242,7 @@ void HierarchicalSurface::moveControlPoints(int level, const std::vector<std::ar
         const Vec3& delta = deltas[k];
         if (!isActive(level, i, j))
             throw Error("control point (" + std::to_string(i) + ", " + std::to_string(j) + ") of level " +
-                        std::to_string(level) +
-                        " is not editable (outside the refined region or locked at the crown)");
+                        std::to_string(level) + " is not editable (outside the refined region or locked at the crown)");
         if (level > 0) {
             dofs.push_back(slot(level, i, j));
             moves.push_back(delta);
