@@ -155,7 +155,14 @@ Reconstructor::Reconstructor(const spline::HierarchicalSurface& head, std::map<s
             ++droppedTangents_;
         }
         c.weight = vault ? options_.vaultWeight : extra ? options_.extraWeight : 1.0;
-        c.dataSet = vault ? 2 : extra ? 1 : 0;
+        if (vault) {
+            c.dataSet = 2;
+        } else if (extra) {
+            c.dataSet = 1;
+        } else {
+            const auto id = options_.dataSetIds.find(standard_[i].set);
+            c.dataSet = id == options_.dataSetIds.end() ? 0 : id->second;
+        }
     }
     fitting::FitPlan plan = options_.plan.steps.empty() ? defaultPlan(aligned_.levelCount()) : options_.plan;
     plan.validate(aligned_.levelCount());

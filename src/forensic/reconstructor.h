@@ -42,6 +42,9 @@ struct ReconstructionOptions {
     bool vaultDowels = true;
     VaultDowelOptions vault;
     double vaultWeight = 0.5;
+    // Dowel::set -> the data set a standard dowel's constraint belongs to (the plan binds data sets to
+    // levels); a set not listed is data set 0. The generated extra dowels are data set 1.
+    std::map<std::string, int> dataSetIds;
     // A dowel whose direction turns more than this from the aligned head's normal at its (u,v) is fitted
     // by its tip only (no tangent plane): the plane would fold the face.
     double maxTangentTurnDeg = 60.0;

@@ -1,3 +1,15 @@
+likeness_add_test_suite(likeness_studio_tests
+  SOURCES
+    command_property_test.cpp
+    command_test.cpp
+    project_file_test.cpp
+    sample_document_test.cpp
+    sculpt_test.cpp
+  LIBS likeness::studio_document
+  LABELS studio)
+# The sample-document tests are skipped when the sample case is missing.
+set_property(TEST likeness_studio_tests APPEND PROPERTY ENVIRONMENT "LIKENESS_SAMPLE_DIR=${LIKENESS_SAMPLE_DIR}")
+
 # The studio application under xvfb-run (a hidden GLFW window needs an X server; Mesa's llvmpipe draws).
 if(LIKENESS_STUDIO AND LIKENESS_XVFB_RUN AND TARGET likeness::studio_app)
   add_executable(likeness_studio_app_tests headless_render_test.cpp studio_script_test.cpp)
