@@ -370,10 +370,10 @@ float StudioApp::drawToolBar(float width, float scale) {
                                       std::to_string(step);
             ImGui::BeginDisabled(!unlocked || busy);
             const ImGuiTabItemFlags flags = step == p.steps.current ? ImGuiTabItemFlags_SetSelected : 0;
-            if (ImGui::BeginTabItem(label.c_str(), nullptr, flags)) {
-                if (step != p.steps.current && unlocked) goToStep(step, false);
-                ImGui::EndTabItem();
-            }
+            const bool open = ImGui::BeginTabItem(label.c_str(), nullptr, flags);
+            // Only a click changes the step: ImGui's selected tab follows SetSelected a frame late.
+            if (ImGui::IsItemClicked() && step != p.steps.current && unlocked) goToStep(step, false);
+            if (open) ImGui::EndTabItem();
             ImGui::EndDisabled();
         }
         ImGui::EndTabBar();
@@ -472,7 +472,7 @@ void StudioApp::handleViewInput(int width, int height) {
     else if (ImGui::IsMouseDragging(ImGuiMouseButton_Right))
         camera_.orbit(-0.4 * delta.x, 0.4 * delta.y);
     if (io.MouseWheel != 0) camera_.zoom(std::pow(1.1, io.MouseWheel));
-    if (job_.running()) return;  // the job owns the document until it ends
+    if (job_.running() || !ImGui::IsMousePosValid()) return;  // the job owns the document until it ends
     const Vec2 pixel(io.MousePos.x * sx, io.MousePos.y * sy);
     StepPanels::viewMouse(*this, pixel);
 }
