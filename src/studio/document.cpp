@@ -230,7 +230,7 @@ forensic::Reconstructor& Document::reconstructor() const {
             const std::vector<double> first = depths(project_.variants.variants.front().name);
 
             // Data sets by name: the standard dowels 0, the generated extra dowels 1, every other set in order.
-            std::map<std::string, int> ids{{"standard", 0}, {"extra", 1}};
+            std::map<std::string, int> ids{{"standard", 0}, {"extra", 1}, {"vault", 2}};
             auto idOf = [&](const std::string& name) {
                 const auto found = ids.find(name);
                 if (found != ids.end()) return found->second;
