@@ -3,8 +3,10 @@ add_executable(likeness
   demo_command.cpp
   eval_command.cpp
   eval_landmarks.cpp
+  frame_option.cpp
   place_command.cpp
   reconstruct_command.cpp
+  sample_directory.cpp
   segment_command.cpp
   snapshot_command.cpp
   snapshot_render.cpp
@@ -15,3 +17,9 @@ target_link_libraries(likeness PRIVATE likeness::forensic likeness::fitting like
                                        likeness::mesh likeness::core CLI11::CLI11 TBB::tbb)
 # The sample case tools/setup.sh prepares (overridden at run time by LIKENESS_SAMPLE_DIR).
 target_compile_definitions(likeness PRIVATE LIKENESS_DEFAULT_SAMPLE_DIR="${CMAKE_BINARY_DIR}/sample")
+# `likeness render` exists when the OpenGL renderer is built (LIKENESS_STUDIO).
+if(TARGET likeness::render)
+  target_sources(likeness PRIVATE render_command.cpp)
+  target_link_libraries(likeness PRIVATE likeness::render)
+  target_compile_definitions(likeness PRIVATE LIKENESS_WITH_RENDER)
+endif()

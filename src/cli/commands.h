@@ -18,5 +18,8 @@ void addTablesCommand(CLI::App& app, Runner& run);
 void addTemplateCommand(CLI::App& app, Runner& run);
 void addEvalCommand(CLI::App& app, Runner& run);
 void addPlaceCommand(CLI::App& app, Runner& run);
+#ifdef LIKENESS_WITH_RENDER
+void addRenderCommand(CLI::App& app, Runner& run);
+#endif
 
 }  // namespace likeness::cli

@@ -1,4 +1,4 @@
-// likeness — the command line: batch reconstruction, variants, growth, CT import, evaluation.
+// likeness — the command line: batch reconstruction, variants, growth, CT import, evaluation, rendering.
 #include <cstdio>
 
 #include <CLI/CLI.hpp>
@@ -23,6 +23,9 @@ int main(int argc, char** argv) {
     likeness::cli::addTemplateCommand(app, run);
     likeness::cli::addEvalCommand(app, run);
     likeness::cli::addPlaceCommand(app, run);
+#ifdef LIKENESS_WITH_RENDER
+    likeness::cli::addRenderCommand(app, run);
+#endif
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

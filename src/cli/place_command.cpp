@@ -1,10 +1,10 @@
 // `likeness place`: Rhine's 32 dowels placed automatically on a skull mesh (forensic/rhine_placement.h),
 // written as a dowel file in the skull's own coordinates, with the rule that found each point.
-#include <cmath>
 #include <cstdio>
 #include <memory>
 
 #include "cli/commands.h"
+#include "cli/frame_option.h"
 #include "core/error.h"
 #include "forensic/dowel_file.h"
 #include "forensic/rhine_placement.h"
@@ -20,30 +20,10 @@ struct PlaceOptions {
     std::string frame = "x,y,z";
 };
 
-// "a,b,c": the skull axes (signed) that become the anatomical X (subject's left), Y (up), Z (anterior).
-Mat3 parseFrame(const std::string& text) {
-    Mat3 R = Mat3::Zero();
-    int row = 0;
-    std::size_t i = 0;
-    while (i < text.size() && row < 3) {
-        double sign = 1.0;
-        if (text[i] == '-' || text[i] == '+') sign = text[i++] == '-' ? -1.0 : 1.0;
-        if (i >= text.size() || text[i] < 'x' || text[i] > 'z')
-            throw Error("--frame: expected three signed axes like \"x,-z,y\", got \"" + text + "\"");
-        R(row++, text[i++] - 'x') = sign;
-        if (i < text.size() && text[i] == ',') ++i;
-    }
-    if (row != 3 || i != text.size() || std::abs(std::abs(R.determinant()) - 1.0) > 1e-9)
-        throw Error("--frame: expected three distinct signed axes like \"x,-z,y\", got \"" + text + "\"");
-    if (R.determinant() < 0)
-        throw Error("--frame \"" + text + "\" mirrors the skull; a rigid frame keeps the handedness");
-    return R;
-}
-
 int runPlace(const PlaceOptions& o) {
     if (o.catalogue != "rhine") throw Error("--catalogue: only \"rhine\" is placed automatically");
     forensic::RhinePlacementOptions options;
-    options.rotation = parseFrame(o.frame);
+    options.rotation = parseFrameOption(o.frame);
     const forensic::SkullModel skull(mesh::readMesh(o.skull));
     forensic::RhinePlacementReport report;
     const forensic::DowelSet set = forensic::placeRhineDowels(skull, options, &report);

@@ -2,12 +2,12 @@
 // Reconstruction"). With no arguments it reconstructs the sample case: the CGAL sample skull with
 // Rhine's 32 dowels, the three Rhine American Caucasian male builds, one glTF scene and a report.
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <sstream>
 
 #include "cli/commands.h"
+#include "cli/sample_directory.h"
 #include "core/error.h"
 #include "core/json_file.h"
 #include "core/log.h"
@@ -30,13 +30,6 @@ namespace likeness::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-// The sample case prepared by tools/setup.sh (tools/prepare_sample.sh): LIKENESS_SAMPLE_DIR, else the
-// build tree's sample folder.
-std::string sampleDirectory() {
-    if (const char* env = std::getenv("LIKENESS_SAMPLE_DIR"); env && *env) return env;
-    return LIKENESS_DEFAULT_SAMPLE_DIR;
-}
 
 struct ReconstructArgs {
     std::string skull;

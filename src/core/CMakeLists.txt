@@ -4,6 +4,7 @@ add_library(likeness_core
   json_file.cpp
   log.cpp
   png_file.cpp
+  resource_directory.cpp
   sha256.cpp
   stopwatch.cpp
 )

@@ -1,4 +1,5 @@
 add_library(likeness_forensic
+  anatomical_frame.cpp
   assets_directory.cpp
   depth_lookup.cpp
   distance_statistics.cpp

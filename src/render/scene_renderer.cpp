@@ -1,7 +1,8 @@
-// Draw order: background; opaque surfaces and dowels (depth write on); each translucent surface, far to
-// near, in two passes — depth only, then colour with depth test LEQUAL and blending — so that only its
-// nearest layer is blended over what lies behind (a closed head would otherwise stack front and back
-// layers and hide the skull); then wireframes, control nets and dowel-to-face lines, depth-tested.
+// Draw order: opaque surfaces and dowels (depth write on); the background where they left the cleared depth
+// (so no pixel is shaded twice for it); each translucent surface, far to near, in two passes — depth only, then colour
+// with depth test LEQUAL and blending — so that only its nearest layer is blended over what lies behind (a closed head
+// would otherwise stack front and back layers and hide the skull); then wireframes, control nets and dowel-to-face
+// lines, depth-tested.
 #include "render/scene_renderer.h"
 
 #include <algorithm>
@@ -18,6 +19,11 @@ namespace {
 
 glm::vec3 toGlm(const Colour& c) {
     return {c[0], c[1], c[2]};
+}
+
+// The surface shader works in linear light with gamma 2 (see shaders/surface.frag).
+glm::vec3 toLinear(const Colour& c) {
+    return {c[0] * c[0], c[1] * c[1], c[2] * c[2]};
 }
 
 struct MaterialParameters {
@@ -73,16 +79,6 @@ void SceneRenderer::render(const Scene& scene, const Camera& camera) {
     glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
-    // Background.
-    glDisable(GL_DEPTH_TEST);
-    glDepthMask(GL_FALSE);
-    background_.use();
-    background_.set("uTop", toGlm(scene.backgroundTop));
-    background_.set("uBottom", toGlm(scene.backgroundBottom));
-    glBindVertexArray(emptyVao_);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    glBindVertexArray(0);
-
     // Uploads, and the cache trimmed to this scene.
     std::set<const mesh::TriangleMesh*> present;
     std::vector<std::pair<const SceneMesh*, const GpuMesh*>> opaque, translucent;
@@ -104,9 +100,10 @@ void SceneRenderer::render(const Scene& scene, const Camera& camera) {
     surface_.set("uOrthographic", camera.orthographic());
     const auto drawSurface = [&](const SceneMesh& item, const GpuMesh& gpu) {
         const MaterialParameters p = parametersOf(item.material);
-        surface_.set("uAlbedo", toGlm(item.colour.value_or(defaultColour(item.material))));
+        surface_.set("uAlbedo", toLinear(item.colour.value_or(defaultColour(item.material))));
         surface_.set("uVertexColours", item.vertexColours && gpu.hasColours());
         surface_.set("uOpacity", std::clamp(item.opacity, 0.0f, 1.0f));
+        surface_.set("uEdgeOpacity", item.opacity < 1.0f ? 0.8f : 0.0f);
         surface_.set("uSpecular", p.specular);
         surface_.set("uShininess", p.shininess);
         surface_.set("uWrap", p.wrap);
@@ -130,11 +127,25 @@ void SceneRenderer::render(const Scene& scene, const Camera& camera) {
         const MaterialParameters p = parametersOf(Material::Plain);
         surface_.set("uVertexColours", true);
         surface_.set("uOpacity", 1.0f);
+        surface_.set("uEdgeOpacity", 0.0f);
         surface_.set("uSpecular", 0.25f);
         surface_.set("uShininess", p.shininess);
         surface_.set("uWrap", p.wrap);
         dowels_.draw();
     }
+
+    // The background where nothing opaque was drawn (depth 1, the cleared value): no shading under surfaces.
+    glDepthFunc(GL_LEQUAL);
+    glDepthMask(GL_FALSE);
+    background_.use();
+    background_.set("uTop", toGlm(scene.backgroundTop));
+    background_.set("uBottom", toGlm(scene.backgroundBottom));
+    glBindVertexArray(emptyVao_);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    surface_.use();
 
     // Translucent surfaces, far to near by their centres.
     const Vec3 eye = camera.eye();
@@ -205,6 +216,10 @@ void SceneRenderer::render(const Scene& scene, const Camera& camera) {
     }
     glDisable(GL_BLEND);
     checkGlError("drawing the scene");
+}
+
+void SceneRenderer::finish() {
+    glFinish();
 }
 
 }  // namespace likeness::render

@@ -29,6 +29,9 @@ class SceneRenderer {
     // no longer in the scene are freed. Throws Error on a GL error, naming the step.
     void render(const Scene& scene, const Camera& camera);
 
+    // Blocks until every GL command issued so far has completed (glFinish), for timing frames.
+    static void finish();
+
     // Meshes currently held on the GPU (for tests and statistics).
     std::size_t cachedMeshCount() const { return cache_.size(); }
 

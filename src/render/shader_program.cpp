@@ -15,19 +15,13 @@
 namespace likeness::render {
 namespace {
 
-std::string shaderLog(GLuint shader) {
+// The info log of a shader or program object, read with the matching pair of GL functions.
+template <typename GetParameter, typename GetLog>
+std::string infoLog(GLuint object, GetParameter getParameter, GetLog getLog) {
     GLint length = 0;
-    glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+    getParameter(object, GL_INFO_LOG_LENGTH, &length);
     std::vector<char> text(static_cast<std::size_t>(std::max(length, 1)), '\0');
-    glGetShaderInfoLog(shader, length, nullptr, text.data());
-    return text.data();
-}
-
-std::string programLog(GLuint program) {
-    GLint length = 0;
-    glGetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
-    std::vector<char> text(static_cast<std::size_t>(std::max(length, 1)), '\0');
-    glGetProgramInfoLog(program, length, nullptr, text.data());
+    getLog(object, length, nullptr, text.data());
     return text.data();
 }
 
@@ -42,7 +36,7 @@ GLuint compile(GLenum stage, const std::string& path) {
     GLint ok = GL_FALSE;
     glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
     if (ok != GL_TRUE) {
-        const std::string log = shaderLog(shader);
+        const std::string log = infoLog(shader, glGetShaderiv, glGetShaderInfoLog);
         glDeleteShader(shader);
         throw Error(path + ": does not compile: " + log);
     }
@@ -71,7 +65,9 @@ ShaderProgram ShaderProgram::load(const std::string& directory, const std::strin
     glDeleteShader(fragment);
     GLint ok = GL_FALSE;
     glGetProgramiv(program.id_, GL_LINK_STATUS, &ok);
-    if (ok != GL_TRUE) throw Error(base + ".vert, " + base + ".frag: do not link: " + programLog(program.id_));
+    if (ok != GL_TRUE)
+        throw Error(base + ".vert, " + base +
+                    ".frag: do not link: " + infoLog(program.id_, glGetProgramiv, glGetProgramInfoLog));
     checkGlError("building the shader program " + base);
     return program;
 }

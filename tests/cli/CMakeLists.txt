@@ -78,3 +78,18 @@ if(LIKENESS_CLI)
                        PASS_REGULAR_EXPRESSION "error: helmer:white-european:male:20-29: no depth for 1 of 1 landmarks: supraglabella"
                        SKIP_REGULAR_EXPRESSION "sample case is prepared by")
 endif()
+if(LIKENESS_CLI AND LIKENESS_STUDIO)
+  # likeness render, off screen through EGL (no display needed): the sample case, and one-line errors.
+  add_test(NAME likeness_cli_render COMMAND ${CMAKE_COMMAND} -DLIKENESS=$<TARGET_FILE:likeness>
+           -DSAMPLE=${CMAKE_BINARY_DIR}/sample -DDOWELS=${PROJECT_SOURCE_DIR}/assets/cases/cgal-skull/dowels.json
+           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/render -P ${CMAKE_CURRENT_SOURCE_DIR}/run_render.cmake)
+  set_tests_properties(likeness_cli_render PROPERTIES LABELS "cli;render" SKIP_REGULAR_EXPRESSION "sample case not found")
+  add_test(NAME likeness_cli_render_missing_scene
+           COMMAND likeness render --reconstruction /nonexistent/scene.glb --out x.png)
+  set_tests_properties(likeness_cli_render_missing_scene PROPERTIES LABELS "cli;render"
+                       PASS_REGULAR_EXPRESSION "error: /nonexistent/scene.glb: cannot open")
+  add_test(NAME likeness_cli_render_bad_size
+           COMMAND likeness render --skull ${PROJECT_SOURCE_DIR}/tests/data/mesh/broken/empty.stl --size 640 --out x.png)
+  set_tests_properties(likeness_cli_render_bad_size PROPERTIES LABELS "cli;render"
+                       PASS_REGULAR_EXPRESSION "error: --size: expected WIDTHxHEIGHT in pixels, like 1280x800, got '640'")
+endif()

@@ -1,5 +1,6 @@
 likeness_add_test_suite(likeness_forensic_tests
   SOURCES
+    anatomical_frame_test.cpp
     cgal_template_test.cpp
     depth_lookup_test.cpp
     distance_statistics_test.cpp
