@@ -20,8 +20,8 @@ void addTemplateCommand(CLI::App& app, Runner& run);
 void addEvalCommand(CLI::App& app, Runner& run);
 void addPlaceCommand(CLI::App& app, Runner& run);
 void addProjectCommand(CLI::App& app, Runner& run);
-
-// The sample case tools/setup.sh prepares: $LIKENESS_SAMPLE_DIR, else the build tree's sample folder.
-std::string sampleDirectory();
+#ifdef LIKENESS_WITH_RENDER
+void addRenderCommand(CLI::App& app, Runner& run);
+#endif
 
 }  // namespace likeness::cli

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "cli/sample_directory.h"
 #include "core/stopwatch.h"
 #include "studio/case_document.h"
 #include "studio/document.h"

@@ -2,12 +2,12 @@
 // Reconstruction"). With no arguments it reconstructs the sample case: the CGAL sample skull with
 // Rhine's 32 dowels, the three Rhine American Caucasian male builds, one glTF scene and a report.
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <sstream>
 
 #include "cli/commands.h"
+#include "cli/sample_directory.h"
 #include "core/error.h"
 #include "core/json_file.h"
 #include "core/log.h"
@@ -280,11 +280,6 @@ int runReconstruct(ReconstructArgs a) {
 }
 
 }  // namespace
-
-std::string sampleDirectory() {
-    if (const char* env = std::getenv("LIKENESS_SAMPLE_DIR"); env && *env) return env;
-    return LIKENESS_DEFAULT_SAMPLE_DIR;
-}
 
 void addReconstructCommand(CLI::App& app, Runner& run) {
     auto a = std::make_shared<ReconstructArgs>();
