@@ -19,6 +19,7 @@ TEST_CASE("the whole sample reconstruction runs as a studio script", "[studio][s
     const std::string sample = sampleFolder();
     if (sample.empty()) {
         WARN("the sample case is missing (tools/setup.sh; LIKENESS_SAMPLE_DIR): skipped");
+        SUCCEED("skipped");  // a skip, not a test without assertions
         return;
     }
     window();
