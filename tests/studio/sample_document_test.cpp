@@ -1,11 +1,9 @@
 // The sample case as a document (when tools/setup.sh has prepared it; skipped otherwise): it refits
 // through all 32 tips, obese changes the face, and a nose-tip edit at the finest level survives variant
-// switches and refits. Also times a dowel drag: move one dowel -> refit -> tessellate.
-#include <cstdio>
+// switches and refits; a dowel drag refits through its tip and is one undo step.
 
 #include <catch2/catch.hpp>
 
-#include "core/stopwatch.h"
 #include "studio/case_commands.h"
 #include "studio/command_stack.h"
 #include "studio/dowel_commands.h"
@@ -115,36 +113,24 @@ TEST_CASE("The sample document", "[studio][sample]") {
         CHECK(Document::open(tmp.file("sample.likeness.json")).savedForm() == doc.savedForm());
     }
 
-    SECTION("times a dowel drag: move -> refit -> tessellate") {
+    SECTION("a dowel drag: each move refits through the tip, and the drag is one undo step") {
+        // Its time is measured by the studio's benchmark (likeness-studio --bench-frames), not here.
         doc.activeFace();
         const std::size_t i = dowelNamed(doc, "zygomatic-arch-l");
         const Vec3 start = doc.project().dowels[i].position;
-        const int events = 4;
-        double drag = 0, setup = 0, fit = 0, tessellate = 0;
-        int iterations = 0, converged = 0;
-        for (int k = 1; k <= events; ++k) {
-            Stopwatch clock;
+        for (int k = 1; k <= 4; ++k) {
             stack.execute(moveDowel(i, start + Vec3(0.25 * k, 0, 0.15 * k), 42));
             const Face& face = doc.activeFace();
-            drag += clock.elapsedMs();
-            setup += doc.reconstructor().setupMs();
-            fit += face.fitted.fitMs;
-            tessellate += face.fitted.tessellateMs;
             CHECK(face.fitted.fit.residuals[i].distance < 0.05);
-            iterations += face.fitted.fit.iterations;
-            converged += face.fitted.fit.converged ? 1 : 0;
+            CHECK(face.fitted.fit.converged);
         }
         CHECK(stack.size() == 1);  // one drag, one undo step
         // A depth typed by hand: the same Reconstructor, a refit only.
-        Stopwatch clock;
+        const int builds = doc.reconstructorBuilds();
         stack.execute(setDowelDepth(i, 9.5));
-        doc.activeFace();
-        const double depthMs = clock.elapsedMs();
-        std::printf(
-            "studio dowel drag on the sample (mean of %d events, %d fits converged): %.1f ms (set-up %.1f, fit %.1f "
-            "in %d iterations, tessellate %.1f); a typed depth: %.1f ms\n",
-            events, converged, drag / events, setup / events, fit / events, iterations / events, tessellate / events,
-            depthMs);
-        CHECK(drag / events < 2000.0);  // a sanity bound for loaded machines; the figure is reported above
+        const Face& typed = doc.activeFace();
+        CHECK(doc.reconstructorBuilds() == builds);
+        CHECK(typed.fitted.fit.residuals[i].distance < 0.05);
+        CHECK(stack.size() == 2);
     }
 }
