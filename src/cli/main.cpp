@@ -25,6 +25,15 @@ int main(int argc, char** argv) {
     likeness::cli::addPlaceCommand(app, run);
 #ifdef LIKENESS_WITH_RENDER
     likeness::cli::addRenderCommand(app, run);
+#else
+    app.add_subcommand("render", "Unavailable: this likeness was built without OpenGL (LIKENESS_STUDIO=OFF)")
+        ->allow_extras()
+        ->callback([&run] {
+            run = []() -> int {
+                throw likeness::Error(
+                    "this likeness was built without rendering (configure with -DLIKENESS_STUDIO=ON)");
+            };
+        });
 #endif
     try {
         app.parse(argc, argv);

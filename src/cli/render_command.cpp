@@ -4,6 +4,7 @@
 // `likeness reconstruct`). --bench-frames N times the frames instead of only writing the image.
 #include <algorithm>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -210,20 +211,27 @@ void benchmark(render::SceneRenderer& renderer, render::Scene scene, render::Cam
         if (m.material == render::Material::Skin) face = &m;
     std::printf("frame benchmark: %d x %d, %dx multisampling, %zu triangles, %zu dowels, %d frames each\n", width,
                 height, target.samples(), triangles, scene.dowels.size(), frames);
-    std::printf("| %-28s | %9s | %9s | %9s |\n", "frame", "median ms", "min ms", "max ms");
-    std::printf("|%s|%s|%s|%s|\n", std::string(30, '-').c_str(), std::string(11, '-').c_str(),
-                std::string(11, '-').c_str(), std::string(11, '-').c_str());
+    std::printf("| %-24s | %9s | %9s | %9s | %13s |\n", "frame", "median ms", "min ms", "max ms", "CPU ms/frame");
+    std::printf("|%s|%s|%s|%s|%s|\n", std::string(26, '-').c_str(), std::string(11, '-').c_str(),
+                std::string(11, '-').c_str(), std::string(11, '-').c_str(), std::string(15, '-').c_str());
     for (int pass = 0; pass < (face ? 2 : 1); ++pass) {
         std::vector<double> ms;
+        std::clock_t cpu = 0;
         for (int k = -3; k < frames; ++k) {  // three frames of warm-up
             Stopwatch clock;
+            const std::clock_t cpuStart = std::clock();
             if (pass == 1) ++face->revision;
             renderer.render(scene, camera);
             render::SceneRenderer::finish();
-            if (k >= 0) ms.push_back(clock.elapsedMs());
+            if (k < 0) continue;
+            ms.push_back(clock.elapsedMs());
+            cpu += std::clock() - cpuStart;
         }
-        std::printf("| %-28s | %9.2f | %9.2f | %9.2f |\n", pass == 0 ? "draw" : "draw + face re-upload", median(ms),
-                    *std::min_element(ms.begin(), ms.end()), *std::max_element(ms.begin(), ms.end()));
+        // CPU time of every thread of the process (llvmpipe's included): wall time on a machine shared with
+        // other work overstates what the frame costs.
+        std::printf("| %-24s | %9.2f | %9.2f | %9.2f | %13.2f |\n", pass == 0 ? "draw" : "draw + face re-upload",
+                    median(ms), *std::min_element(ms.begin(), ms.end()), *std::max_element(ms.begin(), ms.end()),
+                    1000.0 * cpu / CLOCKS_PER_SEC / frames);
     }
 }
 

@@ -35,7 +35,8 @@ class Camera {
     // that orbit() turns about.
     void lookFrom(StandardView view, const AnatomicalFrame& frame = {});
     // Centres `box` and moves the eye along the current direction until the whole box fits the viewport
-    // with `margin` (1.05: 5 % to spare); also sets the depth range to cover it. Call after lookFrom().
+    // with `margin` (1.05: 5 % to spare) in the current projection; also sets the depth range to cover it.
+    // Call after lookFrom() and setOrthographic().
     void fit(const mesh::AxisBox& box, double margin = 1.05);
     // Turns the eye about the target: `yawDeg` about the orbit axis, then `pitchDeg` about the image's
     // horizontal (positive raises the eye). Pitch stops 1° short of the poles.

@@ -1,14 +1,12 @@
 // EGL 1.5 off-screen contexts: EGL_MESA_platform_surfaceless needs neither a window system nor a
 // device node; EGL_KHR_surfaceless_context lets the context be current without a surface (else a 1 × 1
 // pbuffer is made). libepoxy aborts the process when it cannot load libEGL, so its presence is checked
-// first with dlopen.
+// first with dlopen. One display serves every context of the process.
 #include "render/offscreen_context.h"
 
 #include <dlfcn.h>
 
 #include <cstdio>
-
-#include <mutex>
 
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
@@ -23,10 +21,6 @@ std::string eglErrorText(const std::string& what) {
     std::snprintf(code, sizeof code, "0x%04x", static_cast<unsigned>(eglGetError()));
     return what + " (EGL error " + code + ")";
 }
-
-// eglTerminate ends a display for every context on it, so it runs when the last context goes.
-std::mutex displayMutex;
-int liveContexts = 0;
 
 struct OpenedDisplay {
     EGLDisplay display = EGL_NO_DISPLAY;
@@ -57,6 +51,13 @@ OpenedDisplay openDisplay() {
     throw Error(eglErrorText("no EGL display could be initialised (surfaceless, device or default)"));
 }
 
+// The process's display, opened once and never terminated: eglTerminate would end it for every context on
+// it, and unloading the driver at exit leaves Mesa's own allocations unreachable (LeakSanitizer reports them).
+const OpenedDisplay& sharedDisplay() {
+    static const OpenedDisplay display = openDisplay();
+    return display;
+}
+
 }  // namespace
 
 struct OffscreenContext::Impl {
@@ -66,15 +67,11 @@ struct OffscreenContext::Impl {
     std::string description;
 
     void release() {
-        const std::lock_guard<std::mutex> lock(displayMutex);
         if (display == EGL_NO_DISPLAY) return;
         eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         if (surface != EGL_NO_SURFACE) eglDestroySurface(display, surface);
         if (context != EGL_NO_CONTEXT) eglDestroyContext(display, context);
-        if (--liveContexts == 0) {
-            eglTerminate(display);
-            eglReleaseThread();
-        }
+        eglReleaseThread();
         display = EGL_NO_DISPLAY;
     }
 };
@@ -82,12 +79,7 @@ struct OffscreenContext::Impl {
 OffscreenContext::OffscreenContext() : impl_(std::make_unique<Impl>()) {
     if (!dlopen("libEGL.so.1", RTLD_LAZY | RTLD_GLOBAL))
         throw Error("libEGL.so.1 not found: off-screen rendering needs the packages libegl1 and libegl-mesa0");
-    OpenedDisplay opened;
-    {
-        const std::lock_guard<std::mutex> lock(displayMutex);
-        opened = openDisplay();
-        ++liveContexts;
-    }
+    const OpenedDisplay& opened = sharedDisplay();
     impl_->display = opened.display;
     try {
         if (eglBindAPI(EGL_OPENGL_API) != EGL_TRUE) throw Error(eglErrorText("EGL offers no desktop OpenGL"));
@@ -98,9 +90,12 @@ OffscreenContext::OffscreenContext() : impl_(std::make_unique<Impl>()) {
         EGLint configs = 0;
         if (eglChooseConfig(impl_->display, configAttributes, &config, 1, &configs) != EGL_TRUE || configs == 0)
             throw Error(eglErrorText("EGL offers no configuration for desktop OpenGL"));
-        const EGLint contextAttributes[] = {
-            EGL_CONTEXT_MAJOR_VERSION,           3,       EGL_CONTEXT_MINOR_VERSION, 3, EGL_CONTEXT_OPENGL_PROFILE_MASK,
-            EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+        // clang-format off
+        const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3,  // attribute, value pairs
+                                            EGL_CONTEXT_MINOR_VERSION, 3,
+                                            EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                            EGL_NONE};
+        // clang-format on
         impl_->context = eglCreateContext(impl_->display, config, EGL_NO_CONTEXT, contextAttributes);
         if (impl_->context == EGL_NO_CONTEXT)
             throw Error(eglErrorText("EGL could not create an OpenGL 3.3 core context"));

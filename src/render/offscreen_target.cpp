@@ -35,38 +35,47 @@ OffscreenTarget::OffscreenTarget(int width, int height, int samples)
                     std::to_string(maxSize) + " pixels a side");
     samples_ = std::min(samples_, std::max(maxSamples, 1));
     if (samples_ == 1) samples_ = 0;  // plain renderbuffers
-
-    glGenFramebuffers(1, &drawFbo_);
-    glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
-    glGenRenderbuffers(1, &colour_);
-    glBindRenderbuffer(GL_RENDERBUFFER, colour_);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_RGBA8, width, height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_);
-    glGenRenderbuffers(1, &depth_);
-    glBindRenderbuffer(GL_RENDERBUFFER, depth_);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH_COMPONENT24, width, height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
-    requireComplete("off-screen");
-    if (samples_ > 0) {
-        glGenFramebuffers(1, &resolveFbo_);
-        glBindFramebuffer(GL_FRAMEBUFFER, resolveFbo_);
-        glGenRenderbuffers(1, &resolveColour_);
-        glBindRenderbuffer(GL_RENDERBUFFER, resolveColour_);
-        glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolveColour_);
-        requireComplete("resolve");
+    try {
+        glGenFramebuffers(1, &drawFbo_);
+        glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
+        glGenRenderbuffers(1, &colour_);
+        glBindRenderbuffer(GL_RENDERBUFFER, colour_);
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_RGBA8, width, height);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_);
+        glGenRenderbuffers(1, &depth_);
+        glBindRenderbuffer(GL_RENDERBUFFER, depth_);
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH_COMPONENT24, width, height);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+        requireComplete("off-screen");
+        if (samples_ > 0) {
+            glGenFramebuffers(1, &resolveFbo_);
+            glBindFramebuffer(GL_FRAMEBUFFER, resolveFbo_);
+            glGenRenderbuffers(1, &resolveColour_);
+            glBindRenderbuffer(GL_RENDERBUFFER, resolveColour_);
+            glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+            glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolveColour_);
+            requireComplete("resolve");
+        }
+        glBindRenderbuffer(GL_RENDERBUFFER, 0);
+        glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
+        checkGlError("creating a " + std::to_string(width) + " x " + std::to_string(height) + " off-screen target");
+    } catch (...) {
+        release();
+        throw;
     }
-    glBindRenderbuffer(GL_RENDERBUFFER, 0);
-    glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
-    checkGlError("creating a " + std::to_string(width) + " x " + std::to_string(height) + " off-screen target");
     samples_ = std::max(samples_, 1);
 }
 
 OffscreenTarget::~OffscreenTarget() {
+    release();
+}
+
+void OffscreenTarget::release() {
     const GLuint renderbuffers[] = {colour_, depth_, resolveColour_};
     glDeleteRenderbuffers(3, renderbuffers);
     const GLuint framebuffers[] = {drawFbo_, resolveFbo_};
     glDeleteFramebuffers(2, framebuffers);
+    colour_ = depth_ = resolveColour_ = drawFbo_ = resolveFbo_ = 0;
 }
 
 void OffscreenTarget::bind() const {

@@ -27,6 +27,8 @@ class OffscreenTarget {
     int samples() const { return samples_; }
 
   private:
+    void release();
+
     int width_, height_, samples_;
     unsigned drawFbo_ = 0, colour_ = 0, depth_ = 0;  // multisampled (or single-sampled) target
     unsigned resolveFbo_ = 0, resolveColour_ = 0;    // single-sampled copy when multisampled

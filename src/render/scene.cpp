@@ -23,12 +23,6 @@ Colour netColour(int level) {
     return palette[static_cast<std::size_t>(level) % std::size(palette)];
 }
 
-SceneMesh* Scene::findMesh(const std::string& name) {
-    for (SceneMesh& m : meshes)
-        if (m.name == name) return &m;
-    return nullptr;
-}
-
 mesh::AxisBox Scene::bounds() const {
     mesh::AxisBox box;
     for (const SceneMesh& m : meshes)

@@ -79,8 +79,6 @@ struct Scene {
     Colour backgroundBottom{0.09f, 0.10f, 0.11f};
     Colour wireColour{0.10f, 0.10f, 0.12f};
 
-    // The first mesh called `name`, or nullptr.
-    SceneMesh* findMesh(const std::string& name);
     // Bounds of everything visible (meshes, dowels, nets), for Camera::fit.
     mesh::AxisBox bounds() const;
 };

@@ -53,6 +53,10 @@ SceneRenderer::SceneRenderer(const std::string& shaderDir)
     checkGlError("creating the renderer");
 }
 
+SceneRenderer::~SceneRenderer() {
+    glDeleteVertexArrays(1, &emptyVao_);
+}
+
 const GpuMesh& SceneRenderer::upload(const SceneMesh& item) {
     CachedMesh& entry = cache_[item.mesh.get()];
     const bool stale = entry.source.expired() || entry.source.lock() != item.mesh || entry.revision != item.revision ||

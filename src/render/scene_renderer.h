@@ -23,6 +23,9 @@ class SceneRenderer {
     // Loads the shader pairs background, surface, wire and lines from `shaderDir`. Throws Error naming the
     // shader file with the compiler's log.
     explicit SceneRenderer(const std::string& shaderDir = shaderDirectory());
+    ~SceneRenderer();
+    SceneRenderer(const SceneRenderer&) = delete;
+    SceneRenderer& operator=(const SceneRenderer&) = delete;
 
     // Draws `scene` over the camera's viewport (glViewport 0, 0, width, height) of the bound framebuffer.
     // A mesh is uploaded when first seen and again when its pointer or revision changes; uploads of meshes

@@ -93,3 +93,8 @@ if(LIKENESS_CLI AND LIKENESS_STUDIO)
   set_tests_properties(likeness_cli_render_bad_size PROPERTIES LABELS "cli;render"
                        PASS_REGULAR_EXPRESSION "error: --size: expected WIDTHxHEIGHT in pixels, like 1280x800, got '640'")
 endif()
+if(LIKENESS_CLI AND NOT LIKENESS_STUDIO)
+  add_test(NAME likeness_cli_render_unavailable COMMAND likeness render --out x.png)
+  set_tests_properties(likeness_cli_render_unavailable PROPERTIES LABELS cli
+                       PASS_REGULAR_EXPRESSION "error: this likeness was built without rendering")
+endif()
