@@ -1,9 +1,11 @@
 add_library(likeness_core
   error.cpp
   atomic_file.cpp
+  base64.cpp
   json_file.cpp
   log.cpp
   sha256.cpp
+  similarity_fit.cpp
   stopwatch.cpp
 )
 add_library(likeness::core ALIAS likeness_core)

@@ -18,7 +18,6 @@ add_library(likeness_forensic
   landmark_network.cpp
   naive_offset.cpp
   reconstructor.cpp
-  similarity_fit.cpp
   skin_landmarks.cpp
   skull_model.cpp
   surface_distance.cpp

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "forensic/similarity_fit.h"
+#include "core/similarity_fit.h"
 #include "spline/hierarchical_surface.h"
 
 namespace likeness::forensic {

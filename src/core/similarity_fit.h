@@ -7,7 +7,7 @@
 
 #include "core/types.h"
 
-namespace likeness::forensic {
+namespace likeness {
 
 // y = R · diag(scale) · x + t, with R a rotation; scale per axis of the source frame.
 struct Similarity {
@@ -31,4 +31,4 @@ struct SimilarityFitOptions {
 Similarity fitSimilarity(std::span<const Vec3> source, std::span<const Vec3> target, std::span<const double> weights,
                          const SimilarityFitOptions& options = {});
 
-}  // namespace likeness::forensic
+}  // namespace likeness

@@ -1,12 +1,13 @@
 // Umeyama, "Least-squares estimation of transformation parameters between two point patterns" (1991):
 // R = U diag(1, 1, det(U Vᵀ)) Vᵀ from the SVD of the weighted cross-covariance, s = tr(D S) / σ²_x.
-#include "forensic/similarity_fit.h"
+#include "core/similarity_fit.h"
 
 #include <cassert>
+#include <vector>
 
 #include <Eigen/SVD>
 
-namespace likeness::forensic {
+namespace likeness {
 namespace {
 
 struct Moments {
@@ -79,4 +80,4 @@ Similarity fitSimilarity(std::span<const Vec3> source, std::span<const Vec3> tar
     return T;
 }
 
-}  // namespace likeness::forensic
+}  // namespace likeness
