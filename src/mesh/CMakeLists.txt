@@ -21,6 +21,7 @@ add_library(likeness_mesh
   remove_unreferenced_vertices.cpp
   connected_components.cpp
   vertex_normals.cpp
+  vertex_adjacency.cpp
   taubin_smooth.cpp
   decimate.cpp
 )

@@ -15,6 +15,7 @@ likeness_add_test_suite(likeness_mesh_tests
     connected_components_test.cpp
     vertex_normals_test.cpp
     taubin_smooth_test.cpp
+    vertex_adjacency_test.cpp
     decimate_test.cpp
   LIBS likeness::mesh
   LABELS mesh)
