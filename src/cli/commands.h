@@ -18,5 +18,7 @@ void addTablesCommand(CLI::App& app, Runner& run);
 void addTemplateCommand(CLI::App& app, Runner& run);
 void addEvalCommand(CLI::App& app, Runner& run);
 void addPlaceCommand(CLI::App& app, Runner& run);
+void addGrowCommand(CLI::App& app, Runner& run);
+void addWeightsCommand(CLI::App& app, Runner& run);
 
 }  // namespace likeness::cli

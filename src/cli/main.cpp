@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
     likeness::cli::addTemplateCommand(app, run);
     likeness::cli::addEvalCommand(app, run);
     likeness::cli::addPlaceCommand(app, run);
+    likeness::cli::addGrowCommand(app, run);
+    likeness::cli::addWeightsCommand(app, run);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

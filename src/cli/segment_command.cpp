@@ -8,9 +8,8 @@
 #include <memory>
 #include <optional>
 
-#include <unistd.h>
-
 #include "cli/commands.h"
+#include "cli/progress.h"
 #include "core/error.h"
 #include "core/stopwatch.h"
 #include "mesh/mesh_writer.h"
@@ -33,21 +32,7 @@ struct SegmentOptions {
     bool noFill = false;
 };
 
-// Progress on stderr: a one-line bar "[#####.....] 2/5 reading" on a terminal, one line per step
-// otherwise (logs).
-void progress(int step, int steps, const char* what) {
-    if (!::isatty(2)) {
-        std::fprintf(stderr, "segment: %d/%d %s\n", step, steps, what);
-        return;
-    }
-    char bar[21];
-    const int filled = 20 * step / steps;
-    for (int k = 0; k < 20; ++k) bar[k] = k < filled ? '#' : '.';
-    bar[20] = '\0';
-    std::fprintf(stderr, "\r[%s] %d/%d %-40s", bar, step, steps, what);
-    if (step == steps) std::fputc('\n', stderr);
-    std::fflush(stderr);
-}
+void progress(int step, int steps, const char* what) { printProgress("segment", step, steps, what); }
 
 volume::TissueSurfaceOptions surfaceOptions(const SegmentOptions& o, double threshold) {
     volume::TissueSurfaceOptions t;

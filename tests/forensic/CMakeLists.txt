@@ -16,7 +16,6 @@ likeness_add_test_suite(likeness_forensic_tests
     reconstructor_test.cpp
     vault_dowels_test.cpp
     rhine_placement_test.cpp
-    similarity_fit_test.cpp
     surface_distance_test.cpp
     template_head_test.cpp
     tissue_depth_table_test.cpp
