@@ -31,8 +31,15 @@ struct AutoWeightOptions {
     double radiusMm = 40.0;  // for landmarks without their own radius_mm
     Falloff falloff = Falloff::Wendland;
     Normalisation normalisation = Normalisation::WhereOverlapping;
+    // Moving least squares with a linear basis instead of dividing by Σ f: the weights of a vertex are
+    // f_l · [1 0 0 0] M⁻¹ [1, (x_l - x) / r], M = Σ f_l [1, (x_l - x) / r][1, (x_l - x) / r]ᵀ (+ a ridge on
+    // the linear part), so that they sum to one AND reproduce any affine motion of the landmarks (uniform
+    // growth, a shear) exactly where four or more landmarks in general position reach the vertex; they
+    // may be negative or above one. `normalisation` is then ignored (a partition of unity where reached).
+    bool linearPrecision = false;
+    double ridge = 1e-3;  // of the linear part of M, relative to Σ f: Shepard-like where M is near singular
     double expansionShare = 0.0;   // the normalised weight w goes E = share · w, S = (1 - share) · w
-    double minimumWeight = 1e-6;   // smaller weights are not stored
+    double minimumWeight = 1e-6;   // weights of smaller magnitude are not stored
 };
 
 // f(t) for t >= 0 (0 beyond 1).

@@ -3,14 +3,13 @@
 // 1998) in its virtual-source form (Novotni & Klein, "Computing geodesic distances on triangular meshes",
 // WSCG 2002): when two corners u, v of a face are settled, the face is unfolded into the plane, a source
 // is placed at distances d_u and d_v from them on the far side of edge uv, and the third corner w gets
-// |w - source| if the straight line from the source to w crosses the edge uv. The visited marks live in
-// a hash map so that a small radius on a large mesh costs only what it reaches.
+// |w - source| if the straight line from the source to w crosses the edge uv.
 #include "growth/geodesic_distance.h"
 
 #include <cmath>
 #include <functional>
 #include <queue>
-#include <unordered_map>
+#include <limits>
 
 namespace likeness::growth {
 namespace {
@@ -45,28 +44,26 @@ GeodesicDistance::GeodesicDistance(const mesh::TriangleMesh& mesh)
 std::vector<std::pair<int, double>> GeodesicDistance::from(int source, double maxDistance, bool edgesOnly) const {
     using Item = std::pair<double, int>;
     std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
-    struct State {
-        double distance;
-        bool settled;
-    };
-    std::unordered_map<int, State> state;
+    // Tentative distances (infinity: not reached) and settled marks, dense: O(V) to clear, but far faster
+    // to read than a hash map once a radius reaches a sizeable part of the mesh.
+    std::vector<double> distance(mesh_.vertexCount(), std::numeric_limits<double>::infinity());
+    std::vector<char> done(mesh_.vertexCount(), 0);
     std::vector<std::pair<int, double>> settled;
     const auto position = [&](int v) -> const Vec3& { return mesh_.positions[static_cast<std::size_t>(v)]; };
     const auto offer = [&](int w, double d) {
-        if (d > maxDistance) return;
-        const auto it = state.find(w);
-        if (it != state.end() && (it->second.settled || it->second.distance <= d)) return;
-        state[w] = {d, false};
+        const auto i = static_cast<std::size_t>(w);
+        if (d > maxDistance || done[i] || distance[i] <= d) return;
+        distance[i] = d;
         heap.emplace(d, w);
     };
-    state[source] = {0.0, false};
+    distance[static_cast<std::size_t>(source)] = 0.0;
     heap.emplace(0.0, source);
     while (!heap.empty()) {
         const auto [d, v] = heap.top();
         heap.pop();
-        State& s = state[v];
-        if (s.settled || d > s.distance) continue;  // a stale entry
-        s.settled = true;
+        const auto i = static_cast<std::size_t>(v);
+        if (done[i] || d > distance[i]) continue;  // a stale entry
+        done[i] = 1;
         settled.emplace_back(v, d);
         for (int w : adjacency_.of(v)) offer(w, d + (position(w) - position(v)).norm());
         if (edgesOnly) continue;
@@ -76,13 +73,11 @@ std::vector<std::pair<int, double>> GeodesicDistance::from(int source, double ma
                 const int u = face[k], w = face[(k + 1) % 3];
                 if (u == v || w == v || u == w) continue;
                 // u settled, w not: update w through (u, v); and the other way round.
-                const auto su = state.find(u), sw = state.find(w);
-                const bool uSettled = su != state.end() && su->second.settled;
-                const bool wSettled = sw != state.end() && sw->second.settled;
-                if (uSettled && !wSettled)
-                    offer(w, unfoldedDistance(position(u), position(v), position(w), su->second.distance, d));
-                else if (wSettled && !uSettled)
-                    offer(u, unfoldedDistance(position(w), position(v), position(u), sw->second.distance, d));
+                const bool uDone = done[static_cast<std::size_t>(u)], wDone = done[static_cast<std::size_t>(w)];
+                if (uDone && !wDone)
+                    offer(w, unfoldedDistance(position(u), position(v), position(w), distance[static_cast<std::size_t>(u)], d));
+                else if (wDone && !uDone)
+                    offer(u, unfoldedDistance(position(w), position(v), position(u), distance[static_cast<std::size_t>(w)], d));
             }
         }
     }

@@ -18,7 +18,8 @@ public:
 
     // (vertex, distance mm) for every vertex within maxDistance of `source`, in the order they are settled
     // (ascending distance). With `edgesOnly` the plain Dijkstra distance along the edges (which
-    // overestimates by up to 2/sqrt(3) on a regular triangulation). O(k log k) for the k vertices reached.
+    // overestimates by up to 2/sqrt(3) on a regular triangulation). O(V) to set up plus O(k log k) for the k
+    // vertices reached.
     std::vector<std::pair<int, double>> from(int source, double maxDistance, bool edgesOnly = false) const;
 
     const mesh::VertexAdjacency& adjacency() const { return adjacency_; }

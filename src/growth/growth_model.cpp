@@ -5,12 +5,36 @@
 #include <tbb/parallel_for.h>
 
 #include <cassert>
+#include <cstring>
+
+#if defined(__x86_64__) && defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "core/error.h"
 #include "mesh/vertex_normals.h"
 
 namespace likeness::growth {
 namespace {
+
+// The grown positions are written once and not read back by the pass: non-temporal stores skip reading
+// each output cache line before overwriting it (a third of the memory traffic of a pass).
+inline void storeStreaming(Vec3& target, const Vec3& value) {
+#if defined(__x86_64__) && defined(__SSE2__)
+    auto* out = reinterpret_cast<long long*>(target.data());
+    long long bits[3];
+    std::memcpy(bits, value.data(), sizeof bits);
+    for (int k = 0; k < 3; ++k) _mm_stream_si64(out + k, bits[k]);
+#else
+    target = value;
+#endif
+}
+
+inline void finishStreaming() {
+#if defined(__x86_64__) && defined(__SSE2__)
+    _mm_sfence();
+#endif
+}
 
 // growth[i] for weights.layers[i] from the landmark of the same name; deltas[k] belongs to landmarks[k].
 std::vector<LandmarkGrowth> layerGrowth(std::span<const GrowthLandmark> landmarks, std::span<const Vec3> deltas,
@@ -53,34 +77,37 @@ GrowResult growWith(const mesh::TriangleMesh& mesh, std::span<const GrowthLandma
 
 LandmarkGrowth landmarkGrowth(const Vec3& delta, const Vec3& normal) { return {delta, delta.dot(normal)}; }
 
+Grower::Rows Grower::gather(const GrowthWeights& weights, bool expansion) {
+    const std::size_t n = weights.vertexCount;
+    Rows rows;
+    const auto layerOf = [&](const LandmarkWeights& l) -> const SparseWeights& { return expansion ? l.expansion : l.shift; };
+    std::vector<std::uint32_t> counts(n + 1, 0);
+    for (const LandmarkWeights& l : weights.layers)
+        layerOf(l).forEach([&](int v, float) {
+            if (!weights.masked(v)) ++counts[static_cast<std::size_t>(v) + 1];
+        });
+    for (std::size_t v = 0; v < n; ++v) counts[v + 1] += counts[v];
+    if (counts[n] == 0) return rows;
+    rows.offsets = std::move(counts);
+    rows.layers.resize(rows.offsets[n]);
+    rows.weights.resize(rows.offsets[n]);
+    std::vector<std::uint32_t> fill(rows.offsets.begin(), rows.offsets.end() - 1);
+    for (std::size_t i = 0; i < weights.layers.size(); ++i)
+        layerOf(weights.layers[i]).forEach([&](int v, float w) {
+            if (weights.masked(v)) return;
+            const std::uint32_t k = fill[static_cast<std::size_t>(v)]++;
+            rows.layers[k] = static_cast<std::uint16_t>(i);
+            rows.weights[k] = w;
+        });
+    return rows;
+}
+
 Grower::Grower(std::span<const Vec3> positions, std::span<const Vec3> normals, const GrowthWeights& weights)
     : positions_(positions), normals_(normals) {
     assert(positions.size() == normals.size() && positions.size() == weights.vertexCount);
-    const std::size_t n = positions.size();
-    // Counting pass, then fill: row v holds every layer with a non-zero E or S at v, layers ascending.
-    offsets_.assign(n + 1, 0);
-    const auto counted = [&](int v) { return !weights.masked(v); };
-    for (const LandmarkWeights& l : weights.layers) {
-        l.expansion.forEach([&](int v, float) {
-            if (counted(v)) ++offsets_[static_cast<std::size_t>(v) + 1];
-        });
-        l.shift.forEach([&](int v, float) {
-            if (counted(v) && l.expansion.get(v) == 0.0f) ++offsets_[static_cast<std::size_t>(v) + 1];
-        });
-    }
-    for (std::size_t v = 0; v < n; ++v) offsets_[v + 1] += offsets_[v];
-    entries_.resize(offsets_[n]);
-    std::vector<std::uint32_t> fill(offsets_.begin(), offsets_.end() - 1);
-    for (std::size_t i = 0; i < weights.layers.size(); ++i) {
-        const LandmarkWeights& l = weights.layers[i];
-        const auto layer = static_cast<std::uint32_t>(i);
-        l.expansion.forEach([&](int v, float e) {
-            if (counted(v)) entries_[fill[static_cast<std::size_t>(v)]++] = {layer, e, l.shift.get(v)};
-        });
-        l.shift.forEach([&](int v, float s) {
-            if (counted(v) && l.expansion.get(v) == 0.0f) entries_[fill[static_cast<std::size_t>(v)]++] = {layer, 0.0f, s};
-        });
-    }
+    if (weights.layers.size() > 65536) throw Error("growing supports up to 65536 landmarks");
+    shift_ = gather(weights, false);
+    expansion_ = gather(weights, true);
 }
 
 void Grower::grow(std::span<const LandmarkGrowth> growth, std::vector<Vec3>& out) const {
@@ -88,16 +115,22 @@ void Grower::grow(std::span<const LandmarkGrowth> growth, std::vector<Vec3>& out
     out.resize(n);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8192), [&](const tbb::blocked_range<std::size_t>& r) {
         for (std::size_t v = r.begin(); v != r.end(); ++v) {
-            double expansion = 0.0;
-            Vec3 shift = Vec3::Zero();
-            for (std::uint32_t k = offsets_[v]; k < offsets_[v + 1]; ++k) {
-                const Entry& e = entries_[k];
-                const LandmarkGrowth& g = growth[e.layer];
-                expansion += g.expansion * static_cast<double>(e.expansion);
-                shift += static_cast<double>(e.shift) * g.delta;
+            Vec3 moved = positions_[v];
+            if (!shift_.offsets.empty()) {
+                Vec3 shift = Vec3::Zero();
+                for (std::uint32_t k = shift_.offsets[v]; k < shift_.offsets[v + 1]; ++k)
+                    shift += static_cast<double>(shift_.weights[k]) * growth[shift_.layers[k]].delta;
+                moved += shift;
             }
-            out[v] = positions_[v] + expansion * normals_[v] + shift;
+            if (!expansion_.offsets.empty() && expansion_.offsets[v] != expansion_.offsets[v + 1]) {
+                double expansion = 0.0;
+                for (std::uint32_t k = expansion_.offsets[v]; k < expansion_.offsets[v + 1]; ++k)
+                    expansion += growth[expansion_.layers[k]].expansion * static_cast<double>(expansion_.weights[k]);
+                moved += expansion * normals_[v];
+            }
+            storeStreaming(out[v], moved);
         }
+        finishStreaming();
     });
 }
 
@@ -113,10 +146,11 @@ void growVertices(std::span<const Vec3> positions, std::span<const Vec3> normals
         double expansion = 0.0;
         Vec3 shift = Vec3::Zero();
         for (std::size_t l = 0; l < growth.size(); ++l) {
-            expansion += growth[l].expansion * static_cast<double>(weights.layers[l].expansion.get(v));
-            shift += static_cast<double>(weights.layers[l].shift.get(v)) * growth[l].delta;
+            if (const float s = weights.layers[l].shift.get(v); s != 0.0f) shift += static_cast<double>(s) * growth[l].delta;
+            if (const float e = weights.layers[l].expansion.get(v); e != 0.0f) expansion += growth[l].expansion * static_cast<double>(e);
         }
-        out[i] = positions[i] + expansion * normals[i] + shift;
+        // The order of the compiled route: the shift sum, then the expansion along the normal.
+        out[i] = positions[i] + shift + expansion * normals[i];
     }
 }
 

@@ -32,7 +32,8 @@ LandmarkGrowth landmarkGrowth(const Vec3& delta, const Vec3& normal);
 class Grower {
 public:
     // `positions` and unit `normals` (#V each) must outlive the Grower; weights are copied in compact
-    // form (12 bytes per non-zero (vertex, landmark) pair). O(#V + non-zero weights).
+    // form (6 bytes per non-zero weight), masked vertices left out. O(#V + non-zero weights). Throws Error
+    // beyond 65536 landmarks.
     Grower(std::span<const Vec3> positions, std::span<const Vec3> normals, const GrowthWeights& weights);
 
     // Equation 3 for every vertex: out (resized to #V) = grown positions. growth[i] belongs to
@@ -40,19 +41,22 @@ public:
     void grow(std::span<const LandmarkGrowth> growth, std::vector<Vec3>& out) const;
 
     std::size_t vertexCount() const { return positions_.size(); }
-    // Non-zero (vertex, landmark) pairs compiled.
-    std::size_t entryCount() const { return entries_.size(); }
+    // Non-zero (vertex, landmark) weights compiled, both layers.
+    std::size_t entryCount() const { return shift_.layers.size() + expansion_.layers.size(); }
 
 private:
-    struct Entry {
-        std::uint32_t layer;
-        float expansion;
-        float shift;
+    // One layer kind gathered per vertex: row v is [offsets[v], offsets[v+1]) of (landmark, weight); 6 bytes
+    // a weight, which is what a pass over a million vertices reads.
+    struct Rows {
+        std::vector<std::uint32_t> offsets;  // #V + 1, or empty when the kind has no weight at all
+        std::vector<std::uint16_t> layers;
+        std::vector<float> weights;
     };
+    static Rows gather(const GrowthWeights& weights, bool expansion);
+
     std::span<const Vec3> positions_;
     std::span<const Vec3> normals_;
-    std::vector<std::uint32_t> offsets_;  // #V + 1 into entries_
-    std::vector<Entry> entries_;
+    Rows shift_, expansion_;
 };
 
 // Equation 3 for the listed vertices only, read straight from the layers: out[v] for v in `vertices`

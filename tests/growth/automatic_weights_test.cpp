@@ -6,6 +6,7 @@
 
 #include "growth/automatic_weights.h"
 #include "growth/geodesic_distance.h"
+#include "growth/growth_model.h"
 #include "growth_fixtures.h"
 
 using namespace likeness;
@@ -156,4 +157,47 @@ TEST_CASE("automatic weights normalised where overlapping sum to at most 1, exac
     const auto reach = geodesic.from(ls[1].vertex, 20.0);
     CHECK(w.layers[1].shift.nonZeroCount() <= reach.size());
     CHECK(w.layers[1].shift.get(ls[1].vertex) > 0.0f);
+}
+
+TEST_CASE("moving least squares weights sum to one and reproduce an affine growth exactly", "[growth][weights]") {
+    const mesh::TriangleMesh m = test::sphere(4, 80.0);
+    Mat3 A;
+    A << 1.10, 0.03, 0.00, -0.02, 1.06, 0.04, 0.01, 0.00, 1.12;
+    const Vec3 t(1.5, -2.0, 0.5);
+    std::vector<GrowthLandmark> ls;
+    for (int v = 0; v < static_cast<int>(m.vertexCount()); v += 97) {
+        const Vec3& p = m.positions[static_cast<std::size_t>(v)];
+        ls.push_back({"l" + std::to_string(v), v, {{6.0, p}, {12.0, A * p + t}}, std::nullopt});
+    }
+    AutoWeightOptions o;
+    o.radiusMm = 110.0;
+    o.linearPrecision = true;
+    o.ridge = 1e-12;
+    o.minimumWeight = 0.0;
+    const GrowthWeights w = automaticWeights(m, ls, o);
+    double worstSum = 0.0;
+    bool negative = false;
+    for (int v = 0; v < static_cast<int>(m.vertexCount()); ++v) {
+        double sum = 0.0;
+        for (const LandmarkWeights& l : w.layers) {
+            sum += l.shift.get(v);
+            negative |= l.shift.get(v) < 0.0f;
+        }
+        worstSum = std::max(worstSum, std::abs(sum - 1.0));
+    }
+    CHECK(worstSum < 1e-5);
+    CHECK(negative);  // linear precision needs some negative weights
+    const GrowResult r = growMesh(m, ls, w, {6.0, 12.0, Interpolation::Linear});
+    double worst = 0.0;
+    for (std::size_t v = 0; v < m.vertexCount(); ++v)
+        worst = std::max(worst, (r.mesh.positions[v] - (A * m.positions[v] + t)).norm());
+    CHECK(worst < 1e-4);  // float weights: about 1e-7 of the 10 mm displacement
+    // The normalised falloff (Shepard) does not: its error is millimetres.
+    o.linearPrecision = false;
+    o.normalisation = Normalisation::Everywhere;
+    const GrowResult shepard = growMesh(m, ls, automaticWeights(m, ls, o), {6.0, 12.0, Interpolation::Linear});
+    double shepardWorst = 0.0;
+    for (std::size_t v = 0; v < m.vertexCount(); ++v)
+        shepardWorst = std::max(shepardWorst, (shepard.mesh.positions[v] - (A * m.positions[v] + t)).norm());
+    CHECK(shepardWorst > 0.5);
 }
