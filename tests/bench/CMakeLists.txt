@@ -28,3 +28,9 @@ add_executable(likeness_bench_accuracy accuracy_bench.cpp)
 target_link_libraries(likeness_bench_accuracy PRIVATE likeness::forensic likeness::volume likeness::options TBB::tbb)
 target_compile_definitions(likeness_bench_accuracy PRIVATE LIKENESS_BENCH_SAMPLE_DIR="${CMAKE_BINARY_DIR}/sample"
                                                            LIKENESS_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The growth model: validation on ../shared/data/growth-heads and speed (1 M-vertex grow, 500 k brush stroke):
+#   cmake --build build --target likeness_bench_growth && build/bin/likeness_bench_growth [--quick]
+add_executable(likeness_bench_growth growth_bench.cpp)
+target_link_libraries(likeness_bench_growth PRIVATE likeness::growth likeness::options TBB::tbb)
+target_compile_definitions(likeness_bench_growth PRIVATE LIKENESS_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
