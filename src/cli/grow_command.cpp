@@ -41,6 +41,7 @@ struct GrowArgs {
     std::string falloff = "wendland";
     std::string normalise = "overlap";
     double expansionShare = 0.0;
+    bool linearPrecision = false;
     double scale = 1.0;
     bool flipFaces = false;
     std::string weightsOut;
@@ -120,6 +121,7 @@ int runGrow(const GrowArgs& a) {
                           : a.normalise == "everywhere" ? growth::Normalisation::Everywhere
                                                         : growth::Normalisation::WhereOverlapping;
         o.expansionShare = a.expansionShare;
+        o.linearPrecision = a.linearPrecision;
         weights = growth::automaticWeights(m, set.landmarks, o);
     }
     const double weightsMs = weightsTime.elapsedMs();
@@ -184,14 +186,15 @@ int runGrow(const GrowArgs& a) {
                 a.toAge >= a.fromAge ? "forwards" : "backwards", set.landmarks.size(),
                 growth::interpolationName(set.interpolation).c_str());
     char automatic[128];
-    std::snprintf(automatic, sizeof automatic, "automatic, radius %.4g mm, %s falloff, normalised %s", a.autoRadius,
-                  a.falloff.c_str(), a.normalise.c_str());
+    std::snprintf(automatic, sizeof automatic, "automatic, radius %.4g mm, %s falloff, %s", a.autoRadius, a.falloff.c_str(),
+                  a.linearPrecision ? "moving least squares" : ("normalised " + a.normalise).c_str());
     std::printf("weights: %s (%.1f ms)\n", a.weights.empty() ? automatic : a.weights.c_str(), weightsMs);
     if (atlasGrowth) {
         const growth::AtlasTargets& t = atlasGrowth->targets;
-        std::printf("atlas: %s (%s), %zu distances met by the landmarks; %s, largest residual %.2g mm\n", atlas->id.c_str(),
-                    atlas->citation.substr(0, atlas->citation.find('(')).c_str(), t.pairs.size(),
-                    t.converged ? "all met" : "NOT all met (a least-squares compromise)", t.maxResidualMm);
+        std::printf("atlas: %s %s, %zu distances met by the landmarks; %s, largest residual %.2g mm\n  %s\n",
+                    atlas->id.c_str(), growth::sexName(atlasOptions->sex).c_str(), t.pairs.size(),
+                    t.converged ? "all met" : "NOT all met (a least-squares compromise)", t.maxResidualMm,
+                    atlas->citation.c_str());
         for (const growth::AtlasPair& p : t.pairs)
             std::printf("  %-8s %-22s %-22s ratio %.4f: %.2f -> %.2f mm\n", p.measure.c_str(),
                         set.landmarks[static_cast<std::size_t>(p.a)].name.c_str(),
@@ -255,6 +258,9 @@ void addGrowCommand(CLI::App& app, Runner& run) {
     cmd->add_option("--normalise", a->normalise,
                     "Automatic weights: overlap (sum 1 where regions overlap, default), everywhere, none")
         ->check(CLI::IsMember({"overlap", "everywhere", "none"}));
+    cmd->add_flag("--linear-precision", a->linearPrecision,
+                  "Automatic weights by moving least squares: they reproduce uniform (affine) growth exactly; "
+                  "best for a whole skull grown from many landmarks");
     cmd->add_option("--expansion-share", a->expansionShare,
                     "Automatic weights: the share of each weight in the expansion layer, the rest in shift (default 0)")
         ->check(CLI::Range(0.0, 1.0));

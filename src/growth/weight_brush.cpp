@@ -96,8 +96,10 @@ std::vector<WeightChange> WeightBrush::apply(SparseWeights& layer, const BrushDa
         const double w = layer.get(v);
         double next = w;
         switch (dab.mode) {
-            case BrushMode::Add: next = std::min(1.0, w + amount); break;
-            case BrushMode::Subtract: next = std::max(0.0, w - amount); break;
+            // Up to 1 and down to 0, but a weight already beyond (moving least squares makes some) is not
+            // pulled back by a stroke that goes the other way.
+            case BrushMode::Add: next = std::min(std::max(1.0, w), w + amount); break;
+            case BrushMode::Subtract: next = std::max(std::min(0.0, w), w - amount); break;
             case BrushMode::Erase: next = w * (1.0 - amount); break;
             case BrushMode::Smooth: {
                 const auto ring = adjacency_.of(v);

@@ -13,8 +13,8 @@
 namespace likeness::growth {
 
 enum class BrushMode {
-    Add,       // w + strength · f, up to 1
-    Subtract,  // w - strength · f, down to 0
+    Add,       // w + strength · f, up to 1 (a weight above 1 is left as it is)
+    Subtract,  // w - strength · f, down to 0 (a negative weight is left as it is)
     Smooth,    // towards the mean of the one-ring by strength · f
     Erase,     // w · (1 - strength · f)
 };

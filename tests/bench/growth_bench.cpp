@@ -78,6 +78,7 @@ std::vector<int> farthestPoints(const mesh::TriangleMesh& m, int k, int start, d
 
 struct Errors {
     double mean = 0, p95 = 0, max = 0;
+    double landmarkMax = 0;  // the landmarks against their age-12 positions
 };
 
 Errors errors(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
@@ -137,7 +138,10 @@ Errors growError(const Head& h, int k, const Config& c, double* radiusOut = null
     const growth::GrowResult r = growth::growMesh(h.at6, ls, w, {6.0, 12.0, growth::Interpolation::Linear});
     if (ms) *ms = watch.elapsedMs();
     if (radiusOut) *radiusOut = o.radiusMm;
-    return errors(r.mesh.positions, h.at12.positions);
+    Errors e = errors(r.mesh.positions, h.at12.positions);
+    for (int v : picked)
+        e.landmarkMax = std::max(e.landmarkMax, (r.mesh.positions[static_cast<std::size_t>(v)] - h.at12.positions[static_cast<std::size_t>(v)]).norm());
+    return e;
 }
 
 Errors uniformScaling(const Head& h, int k) {
@@ -233,8 +237,8 @@ int main(int argc, char** argv) {
 
         // ==== tuning at K = 20 on the boy ====
         std::printf("### Tuning the automatic weights: boy, K = 20 (radius = factor x covering radius)\n\n");
-        std::printf("| weights | falloff | radius factor | radius (mm) | expansion share | mean (mm) | p95 (mm) | max (mm) |\n");
-        std::printf("|---|---|---:|---:|---:|---:|---:|---:|\n");
+        std::printf("| weights | falloff | radius factor | radius (mm) | expansion share | mean (mm) | p95 (mm) | max (mm) | landmarks max (mm) |\n");
+        std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|\n");
         std::vector<Config> grid;
         using F = growth::Falloff;
         const std::vector<F> falloffs = quick ? std::vector<F>{F::Wendland}
@@ -247,26 +251,28 @@ int main(int argc, char** argv) {
         for (F f : falloffs)
             for (double factor : quick ? std::vector<double>{2.0} : std::vector<double>{1.5, 2.0, 3.0, 4.0})
                 grid.push_back({f, factor, growth::Normalisation::Everywhere, 0.0, true, 1e-3});
+        for (double ridge : {1e-2, 1e-4, 1e-6}) grid.push_back({F::Inverse, 3.0, growth::Normalisation::Everywhere, 0.0, true, ridge});
         for (double ridge : {1e-2, 1e-4, 1e-6}) grid.push_back({F::Wendland, 2.0, growth::Normalisation::Everywhere, 0.0, true, ridge});
         Config best = grid.front(), bestShepard = grid.front();
         double bestMean = 1e300, bestShepardMean = 1e300;
         for (const Config& c : grid) {
             double radius = 0;
             const Errors e = growError(hs[0], 20, c, &radius);
-            std::printf("| %s | %s | %.1f | %.1f | %.1f | %.3f | %.3f | %.3f |\n", methodName(c).c_str(),
+            std::printf("| %s | %s | %.1f | %.1f | %.1f | %.3f | %.3f | %.3f | %.3f |\n", methodName(c).c_str(),
                         growth::falloffName(c.falloff).c_str(), c.radiusFactor, radius, c.expansionShare, e.mean, e.p95,
-                        e.max);
-            if (e.mean < bestMean) {
+                        e.max, e.landmarkMax);
+            // The curve uses weights that take every landmark to its target (as an artist expects).
+            if (e.landmarkMax < 0.01 && e.mean < bestMean) {
                 bestMean = e.mean;
                 best = c;
             }
-            if (!c.linearPrecision && e.mean < bestShepardMean) {
+            if (!c.linearPrecision && e.landmarkMax < 0.01 && e.mean < bestShepardMean) {
                 bestShepardMean = e.mean;
                 bestShepard = c;
             }
         }
         for (const Config* c : {&bestShepard, &best})
-            std::printf("\nbest%s: %s, %s falloff, radius %.1f x covering, expansion share %.1f", c == &best ? "" : " normalised falloff",
+            std::printf("\nbest interpolating%s: %s, %s falloff, radius %.1f x covering, expansion share %.1f", c == &best ? "" : " normalised falloff",
                         methodName(*c).c_str(), growth::falloffName(c->falloff).c_str(), c->radiusFactor, c->expansionShare);
         std::printf("\n\n");
 
@@ -304,10 +310,12 @@ int main(int argc, char** argv) {
             const Vec3 p = m.positions[static_cast<std::size_t>(v)];
             ls.push_back({"v" + std::to_string(v), v, {{6.0, p}, {12.0, 1.08 * p + Vec3(0, 1, 2)}}, std::nullopt});
         }
-        // The weights the validation recommends: moving least squares, radius 3 x covering, shift only.
+        // The weights the validation recommends: moving least squares with the inverse falloff, radius 3 x
+        // covering, shift only.
         growth::AutoWeightOptions o;
         o.radiusMm = 3.0 * covering;
         o.linearPrecision = true;
+        o.falloff = growth::Falloff::Inverse;
         Stopwatch watch;
         const growth::GrowthWeights w = growth::automaticWeights(m, ls, o);
         const double weightsMs = watch.elapsedMs();

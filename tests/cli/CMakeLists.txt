@@ -78,3 +78,9 @@ if(LIKENESS_CLI)
                        PASS_REGULAR_EXPRESSION "error: helmer:white-european:male:20-29: no depth for 1 of 1 landmarks: supraglabella"
                        SKIP_REGULAR_EXPRESSION "sample case is prepared by")
 endif()
+if(LIKENESS_CLI)
+  # Growth on the demo head: automatic and saved weights, backwards, transfer, the atlas, and errors.
+  add_test(NAME likeness_cli_grow COMMAND ${CMAKE_COMMAND} -DLIKENESS=$<TARGET_FILE:likeness>
+           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/grow -P ${CMAKE_CURRENT_SOURCE_DIR}/run_grow.cmake)
+  set_tests_properties(likeness_cli_grow PROPERTIES LABELS "cli;growth")
+endif()

@@ -76,6 +76,17 @@ TEST_CASE("brush modes add, subtract, smooth and erase within the radius only, a
     dab.radiusMm = 5.0;
     const auto sub = brush.apply(layer, dab);
     for (const WeightChange& c : sub) CHECK(c.after == 0.0f);
+    // Weights outside [0, 1] (moving least squares) are not clamped by a stroke going the other way.
+    SparseWeights wide(m.vertexCount());
+    wide.set(0, -0.25f);
+    wide.set(1, 1.5f);
+    BrushDab both{m.positions[0], 1e-3, 0.1, BrushMode::Add, BrushFalloff::Constant};
+    brush.apply(wide, both);
+    CHECK(wide.get(0) == Approx(-0.15f));
+    both.center = m.positions[1];
+    both.mode = BrushMode::Subtract;
+    brush.apply(wide, both);
+    CHECK(wide.get(1) == Approx(1.4f));
     // Smoothing a step edge: values move towards their neighbours' mean, the range shrinks, nothing
     // outside the radius changes.
     SparseWeights step(m.vertexCount());
