@@ -157,7 +157,7 @@ int runGrow(const GrowArgs& a) {
     std::optional<growth::PreventionResult> prevention;
     if (a.preventSteps > 0) {
         printProgress("grow", ++step, steps, "growing in sub-steps with collision checks");
-        prevention = growth::preventInterpenetration(m, grown.mesh.positions, {a.preventSteps, 4});
+        prevention = growth::preventInterpenetration(m, grown.mesh.positions, {a.preventSteps, growth::SubstepOptions{}.maxRounds});
         grown.mesh = prevention->mesh;
     } else if (a.check) {
         printProgress("grow", ++step, steps, "checking for interpenetration");

@@ -23,24 +23,28 @@ struct InterpenetrationReport {
 // excluded) through an Embree BVH of the mesh. O(E log F), parallel (TBB).
 std::vector<std::pair<int, int>> selfIntersections(const mesh::TriangleMesh& mesh);
 
-// Vertices whose straight path from before[v] to after.positions[v] passes through a face of `after`
-// that does not contain v (its end point excluded). O(V log F), parallel.
-std::vector<int> crossedVertices(std::span<const Vec3> before, const mesh::TriangleMesh& after);
+// Vertices whose straight path from before[v] to after.positions[v] passes through a face that does not
+// contain v: the motion of every vertex is split into `samples` equal intervals and each interval's path
+// is checked against the mesh at the interval's end (end points excluded), so that a part that moves
+// through where a vertex used to be does not count. O(samples × V log F), parallel.
+std::vector<int> crossedVertices(std::span<const Vec3> before, const mesh::TriangleMesh& after, int samples = 8);
 
-// Both checks on a grown mesh. Face pairs that already cross in `before` are left out, so a mesh that
-// came in with defects reports only what growing added.
-InterpenetrationReport checkInterpenetration(const mesh::TriangleMesh& before, const mesh::TriangleMesh& after);
+// Both checks on a grown mesh. Face pairs that already cross in `before` are left out, and so are the
+// vertices of those faces and crossings through them, so that a mesh that came in with defects (the folded
+// ears of a scan) reports only what growing added. `samples` as for crossedVertices.
+InterpenetrationReport checkInterpenetration(const mesh::TriangleMesh& before, const mesh::TriangleMesh& after,
+                                             int samples = 8);
 
 struct SubstepOptions {
     int steps = 8;      // the displacement is applied in this many equal steps
-    int maxRounds = 4;  // re-checks within a step after freezing offenders
+    int maxRounds = 10;  // re-checks within a step after freezing offenders
 };
 
 struct PreventionResult {
     mesh::TriangleMesh mesh;          // the grown mesh with frozen vertices held where they collided
     std::vector<int> frozenVertices;  // ascending
     double keptFraction = 1.0;        // Σ|displacement applied| / Σ|displacement asked|
-    InterpenetrationReport remaining; // checkInterpenetration(before, mesh)
+    InterpenetrationReport remaining; // checkInterpenetration(before, mesh, steps)
 };
 
 // Moves every vertex from `before` towards grown[v] in `steps` equal steps; after each step a vertex

@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
     for (const auto& l : head.landmarks) landmarkUv[l.name] = l.uv;
 
     // The skull: the template pulled inwards by the depth field, then moved by a similarity.
-    forensic::Similarity motion;
+    Similarity motion;
     motion.rotation = Eigen::AngleAxisd(0.2, Vec3(0.3, 1, 0.1).normalized()).toRotationMatrix();
     motion.scale = Vec3::Constant(0.95);
     motion.translation = Vec3(20, -15, 40);

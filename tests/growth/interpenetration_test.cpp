@@ -99,3 +99,22 @@ TEST_CASE("sub-stepping stops a region before it passes through the mesh", "[gro
     for (std::size_t v = 0; v < grown.size(); ++v)
         if (grown[v] == m.positions[v]) CHECK(p.mesh.positions[v] == m.positions[v]);
 }
+
+TEST_CASE("a part that moves through where a vertex used to be is not a crossing", "[growth][interpenetration]") {
+    // Sheet A (z = 0) moves up 5 mm; sheet B starts below it (z = -2) and follows it up to z = 2, always
+    // behind. A's vertices' straight paths pierce B's final position, yet the sheets never meet.
+    mesh::TriangleMesh m;
+    for (double z : {0.0, -2.0})
+        for (const auto& [x, y] : {std::pair{-10.0, -10.0}, {10.0, -10.0}, {10.0, 10.0}, {-10.0, 10.0}}) m.positions.emplace_back(x, y, z);
+    m.faces = {{0, 1, 2}, {0, 2, 3}, {4, 6, 5}, {4, 7, 6}};
+    mesh::TriangleMesh after = m;
+    for (int v = 0; v < 4; ++v) after.positions[v].z() += 5.0;
+    for (int v = 4; v < 8; ++v) after.positions[v].z() += 4.0;
+    CHECK(crossedVertices(m.positions, after, 1) == std::vector<int>{0, 1, 2, 3});  // the single straight check
+    CHECK(crossedVertices(m.positions, after, 8).empty());
+    CHECK(checkInterpenetration(m, after).clean());
+    // B overtaking A does cross it (A's vertices, met within one interval of the crossing, may count too).
+    for (int v = 4; v < 8; ++v) after.positions[v].z() = 9.0;
+    const std::vector<int> overtaking = crossedVertices(m.positions, after, 8);
+    for (int v = 4; v < 8; ++v) CHECK(std::count(overtaking.begin(), overtaking.end(), v) == 1);
+}
