@@ -50,9 +50,12 @@ struct GrowArgs {
 
 const char* sourceName(growth::GrowthSource s) {
     switch (s) {
-        case growth::GrowthSource::Atlas: return "atlas";
-        case growth::GrowthSource::Keyframes: return "keyframes";
-        case growth::GrowthSource::Similarity: return "similarity";
+        case growth::GrowthSource::Atlas:
+            return "atlas";
+        case growth::GrowthSource::Keyframes:
+            return "keyframes";
+        case growth::GrowthSource::Similarity:
+            return "similarity";
     }
     return "?";
 }
@@ -63,7 +66,8 @@ void printInterpenetration(const char* what, const growth::InterpenetrationRepor
     std::string list;
     for (std::size_t i = 0; i < r.crossedVertices.size() && i < 10; ++i)
         list += (i ? ", " : "") + std::to_string(r.crossedVertices[i]);
-    if (!list.empty()) std::printf("  crossed vertices: %s%s\n", list.c_str(), r.crossedVertices.size() > 10 ? ", ..." : "");
+    if (!list.empty())
+        std::printf("  crossed vertices: %s%s\n", list.c_str(), r.crossedVertices.size() > 10 ? ", ..." : "");
 }
 
 int runGrow(const GrowArgs& a) {
@@ -74,14 +78,16 @@ int runGrow(const GrowArgs& a) {
     std::string atlasPath;
     if (!a.atlas.empty()) {
         const auto colon = a.atlas.find(':');
-        if (colon == std::string::npos) throw Error("--atlas: expected ATLAS:SEX, e.g. riolo:male (got \"" + a.atlas + "\")");
+        if (colon == std::string::npos)
+            throw Error("--atlas: expected ATLAS:SEX, e.g. riolo:male (got \"" + a.atlas + "\")");
         atlasOptions.emplace();
         atlasOptions->sex = growth::parseSex(a.atlas.substr(colon + 1), "--atlas " + a.atlas);
         atlasOptions->fromAge = a.fromAge;
         atlasOptions->toAge = a.toAge;
         atlasPath = forensic::assetsDirectory() + "/growth/" + a.atlas.substr(0, colon) + ".json";
         if (!std::filesystem::exists(atlasPath))
-            throw Error("--atlas " + a.atlas + ": no atlas '" + a.atlas.substr(0, colon) + "' (" + atlasPath + " not found)");
+            throw Error("--atlas " + a.atlas + ": no atlas '" + a.atlas.substr(0, colon) + "' (" + atlasPath +
+                        " not found)");
     }
     const int steps = 4 + (a.check || a.preventSteps > 0 ? 1 : 0);
     int step = 0;
@@ -99,8 +105,9 @@ int runGrow(const GrowArgs& a) {
     if (a.flipFaces)
         for (Vec3i& f : m.faces) std::swap(f[1], f[2]);
     if (m.signedVolume() < 0.0)
-        logWarning(a.mesh + ": its faces wind inwards (negative enclosed volume), so its normals point into the bone and "
-                            "expansion grows inwards; pass --flip-faces if that is not meant");
+        logWarning(a.mesh +
+                   ": its faces wind inwards (negative enclosed volume), so its normals point into the bone and "
+                   "expansion grows inwards; pass --flip-faces if that is not meant");
     growth::checkLandmarksOnMesh(set, m, a.landmarks);
 
     printProgress("grow", ++step, steps, painted ? "checking the weights" : "computing automatic weights");
@@ -112,7 +119,8 @@ int runGrow(const GrowArgs& a) {
                         " has " + std::to_string(m.vertexCount()));
         weights = std::move(*painted);
         for (const growth::GrowthLandmark& l : set.landmarks)
-            if (!weights.find(l.name)) logWarning(a.weights + ": no layers for landmark '" + l.name + "'; it moves nothing");
+            if (!weights.find(l.name))
+                logWarning(a.weights + ": no layers for landmark '" + l.name + "'; it moves nothing");
     } else {
         growth::AutoWeightOptions o;
         o.radiusMm = a.autoRadius;
@@ -128,7 +136,8 @@ int runGrow(const GrowArgs& a) {
 
     printProgress("grow", ++step, steps, "growth vectors");
     std::vector<Vec3> from;
-    for (const growth::GrowthLandmark& l : set.landmarks) from.push_back(m.positions[static_cast<std::size_t>(l.vertex)]);
+    for (const growth::GrowthLandmark& l : set.landmarks)
+        from.push_back(m.positions[static_cast<std::size_t>(l.vertex)]);
     std::vector<Vec3> deltas;
     std::vector<std::string> sources(set.landmarks.size(), "keyframes");
     std::optional<growth::AtlasGrowth> atlasGrowth;
@@ -157,23 +166,28 @@ int runGrow(const GrowArgs& a) {
     std::optional<growth::PreventionResult> prevention;
     if (a.preventSteps > 0) {
         printProgress("grow", ++step, steps, "growing in sub-steps with collision checks");
-        prevention = growth::preventInterpenetration(m, grown.mesh.positions, {a.preventSteps, growth::SubstepOptions{}.maxRounds});
+        prevention = growth::preventInterpenetration(m, grown.mesh.positions,
+                                                     {a.preventSteps, growth::SubstepOptions{}.maxRounds});
         grown.mesh = prevention->mesh;
     } else if (a.check) {
         printProgress("grow", ++step, steps, "checking for interpenetration");
         check = growth::checkInterpenetration(m, grown.mesh);
     }
     mesh::writeMesh(a.out, grown.mesh);
-    if (!a.weightsOut.empty()) growth::writeGrowthWeights(a.weightsOut, weights, std::filesystem::path(a.mesh).filename().string());
+    if (!a.weightsOut.empty())
+        growth::writeGrowthWeights(a.weightsOut, weights, std::filesystem::path(a.mesh).filename().string());
     if (!a.landmarksOut.empty()) {
         // The landmarks with their positions at both ages as grown, for adjusting and growing again.
         growth::GrowthLandmarkSet out = set;
         for (std::size_t i = 0; i < out.landmarks.size(); ++i) {
             auto& keys = out.landmarks[i].keyframes;
-            for (const auto& [age, p] : {std::pair{a.fromAge, from[i]}, std::pair{a.toAge, Vec3(from[i] + deltas[i])}}) {
-                auto it = std::find_if(keys.begin(), keys.end(), [&](const growth::Keyframe& k) { return std::abs(k.age - age) < 1e-9; });
+            for (const auto& [age, p] :
+                 {std::pair{a.fromAge, from[i]}, std::pair{a.toAge, Vec3(from[i] + deltas[i])}}) {
+                auto it = std::find_if(keys.begin(), keys.end(),
+                                       [&](const growth::Keyframe& k) { return std::abs(k.age - age) < 1e-9; });
                 if (it != keys.end()) continue;
-                keys.insert(std::upper_bound(keys.begin(), keys.end(), age, [](double x, const growth::Keyframe& k) { return x < k.age; }),
+                keys.insert(std::upper_bound(keys.begin(), keys.end(), age,
+                                             [](double x, const growth::Keyframe& k) { return x < k.age; }),
                             growth::Keyframe{age, p});
             }
         }
@@ -186,7 +200,8 @@ int runGrow(const GrowArgs& a) {
                 a.toAge >= a.fromAge ? "forwards" : "backwards", set.landmarks.size(),
                 growth::interpolationName(set.interpolation).c_str());
     char automatic[128];
-    std::snprintf(automatic, sizeof automatic, "automatic, radius %.4g mm, %s falloff, %s", a.autoRadius, a.falloff.c_str(),
+    std::snprintf(automatic, sizeof automatic, "automatic, radius %.4g mm, %s falloff, %s", a.autoRadius,
+                  a.falloff.c_str(),
                   a.linearPrecision ? "moving least squares" : ("normalised " + a.normalise).c_str());
     std::printf("weights: %s (%.1f ms)\n", a.weights.empty() ? automatic : a.weights.c_str(), weightsMs);
     if (atlasGrowth) {
@@ -203,9 +218,11 @@ int runGrow(const GrowArgs& a) {
     std::printf("%-24s %-10s %10s %10s\n", "landmark", "from", "|dl| mm", "g_e mm");
     for (std::size_t i = 0; i < set.landmarks.size(); ++i) {
         const growth::LandmarkWeights* layer = weights.find(set.landmarks[i].name);
-        const double ge = growth::landmarkGrowth(deltas[i], grown.normals[static_cast<std::size_t>(set.landmarks[i].vertex)]).expansion;
-        std::printf("%-24s %-10s %10.3f %+10.3f%s\n", set.landmarks[i].name.c_str(), sources[i].c_str(), deltas[i].norm(), ge,
-                    layer ? "" : "  (no weights)");
+        const double ge =
+            growth::landmarkGrowth(deltas[i], grown.normals[static_cast<std::size_t>(set.landmarks[i].vertex)])
+                .expansion;
+        std::printf("%-24s %-10s %10.3f %+10.3f%s\n", set.landmarks[i].name.c_str(), sources[i].c_str(),
+                    deltas[i].norm(), ge, layer ? "" : "  (no weights)");
     }
     double mean = 0.0, largest = 0.0;
     std::size_t moved = 0;
@@ -216,11 +233,13 @@ int runGrow(const GrowArgs& a) {
         moved += d > 0.0;
     }
     std::printf("displacement: mean %.3f mm, max %.3f mm, %zu of %zu vertices moved (grow %.1f ms)\n",
-                mean / static_cast<double>(std::max<std::size_t>(1, m.vertexCount())), largest, moved, m.vertexCount(), growMs);
+                mean / static_cast<double>(std::max<std::size_t>(1, m.vertexCount())), largest, moved, m.vertexCount(),
+                growMs);
     if (check) printInterpenetration("interpenetration", *check);
     if (prevention) {
-        std::printf("prevention: %d sub-steps, %zu vertices frozen where they collided, %.1f %% of the displacement kept\n",
-                    a.preventSteps, prevention->frozenVertices.size(), 100.0 * prevention->keptFraction);
+        std::printf(
+            "prevention: %d sub-steps, %zu vertices frozen where they collided, %.1f %% of the displacement kept\n",
+            a.preventSteps, prevention->frozenVertices.size(), 100.0 * prevention->keptFraction);
         printInterpenetration("interpenetration left", prevention->remaining);
     }
     if (!a.weightsOut.empty()) std::printf("wrote %s\n", a.weightsOut.c_str());
@@ -234,13 +253,17 @@ int runGrow(const GrowArgs& a) {
 void addGrowCommand(CLI::App& app, Runner& run) {
     auto a = std::make_shared<GrowArgs>();
     CLI::App* cmd = app.add_subcommand("grow", "Grow a skull forwards or backwards in time (seed 002, equations 1-3)");
-    cmd->add_option("--mesh", a->mesh, "Skull mesh at --from-age (.obj .stl .ply .off .gltf .glb), faces wound outwards")->required();
-    cmd->add_option("--landmarks", a->landmarks, "Growth landmarks with their positions by age (likeness-growth-landmarks/1)")
+    cmd->add_option("--mesh", a->mesh,
+                    "Skull mesh at --from-age (.obj .stl .ply .off .gltf .glb), faces wound outwards")
+        ->required();
+    cmd->add_option("--landmarks", a->landmarks,
+                    "Growth landmarks with their positions by age (likeness-growth-landmarks/1)")
         ->required();
     auto* weights = cmd->add_option("--weights", a->weights, "Painted weights (likeness-growth-weights/1)");
-    auto* autoWeights = cmd->add_option("--auto-weights", a->autoRadius,
-                                        "Automatic weights: geodesic falloff of this radius, mm (a landmark's radius_mm wins)")
-                            ->check(CLI::PositiveNumber);
+    auto* autoWeights =
+        cmd->add_option("--auto-weights", a->autoRadius,
+                        "Automatic weights: geodesic falloff of this radius, mm (a landmark's radius_mm wins)")
+            ->check(CLI::PositiveNumber);
     weights->excludes(autoWeights);
     cmd->add_option("--from-age", a->fromAge, "Age of the mesh, years")->required();
     cmd->add_option("--to-age", a->toAge, "Target age, years (below --from-age grows backwards)")->required();

@@ -32,7 +32,9 @@ struct SegmentOptions {
     bool noFill = false;
 };
 
-void progress(int step, int steps, const char* what) { printProgress("segment", step, steps, what); }
+void progress(int step, int steps, const char* what) {
+    printProgress("segment", step, steps, what);
+}
 
 volume::TissueSurfaceOptions surfaceOptions(const SegmentOptions& o, double threshold) {
     volume::TissueSurfaceOptions t;

@@ -34,7 +34,8 @@ int runTransfer(const TransferArgs& a) {
     const growth::GrowthWeights painted = growth::readGrowthWeights(fromWeights);
     std::map<std::string, int> toLandmarks;
     if (!a.toLandmarks.empty())
-        for (const growth::GrowthLandmark& l : growth::readGrowthLandmarks(a.toLandmarks).landmarks) toLandmarks[l.name] = l.vertex;
+        for (const growth::GrowthLandmark& l : growth::readGrowthLandmarks(a.toLandmarks).landmarks)
+            toLandmarks[l.name] = l.vertex;
     const mesh::TriangleMesh source = mesh::readMesh(fromMesh);
     const mesh::TriangleMesh target = mesh::readMesh(a.to);
     if (painted.vertexCount != source.vertexCount())
@@ -42,8 +43,8 @@ int runTransfer(const TransferArgs& a) {
                     " has " + std::to_string(source.vertexCount()));
     for (const auto& [name, v] : toLandmarks)
         if (v < 0 || static_cast<std::size_t>(v) >= target.vertexCount())
-            throw Error(a.toLandmarks + ": landmark '" + name + "': vertex " + std::to_string(v) + " is outside " + a.to +
-                        " (" + std::to_string(target.vertexCount()) + " vertices)");
+            throw Error(a.toLandmarks + ": landmark '" + name + "': vertex " + std::to_string(v) + " is outside " +
+                        a.to + " (" + std::to_string(target.vertexCount()) + " vertices)");
     printProgress("weights transfer", 1, 3, "aligning and interpolating");
     growth::TransferOptions o;
     o.maxDistanceMm = a.maxDistance;
@@ -75,7 +76,8 @@ void addWeightsCommand(CLI::App& app, Runner& run) {
     CLI::App* group = app.add_subcommand("weights", "Growth weight layers");
     group->require_subcommand(1);
     auto a = std::make_shared<TransferArgs>();
-    CLI::App* cmd = group->add_subcommand("transfer", "Transfer Weights: seed a new mesh's weights from a painted mesh");
+    CLI::App* cmd =
+        group->add_subcommand("transfer", "Transfer Weights: seed a new mesh's weights from a painted mesh");
     cmd->add_option("--from", a->from, "The painted mesh and its weights: MESH WEIGHTS")->required()->expected(2);
     cmd->add_option("--to", a->to, "The new mesh")->required();
     cmd->add_option("--out", a->out, "Weights for the new mesh (likeness-growth-weights/1)")->required();

@@ -27,8 +27,8 @@ int matchSide(const AtlasLandmark& l, const std::string& name) {
 
 }  // namespace
 
-AtlasTargets atlasTargets(const GrowthAtlas& atlas, std::span<const std::string> names,
-                          std::span<const Vec3> positions, const AtlasTargetOptions& options) {
+AtlasTargets atlasTargets(const GrowthAtlas& atlas, std::span<const std::string> names, std::span<const Vec3> positions,
+                          const AtlasTargetOptions& options) {
     AtlasTargets result;
     result.positions.assign(positions.begin(), positions.end());
     result.driven.assign(names.size(), 0);
@@ -58,8 +58,10 @@ AtlasTargets atlasTargets(const GrowthAtlas& atlas, std::span<const std::string>
     }
     if (result.pairs.empty()) {
         std::string known;
-        for (const AtlasLandmark& l : atlas.landmarks) known += (known.empty() ? "" : ", ") + l.name + (l.bilateral ? "(-l/-r)" : "");
-        throw Error("atlas " + atlas.id + ": no atlas distance joins two of the landmarks (the atlas names: " + known + ")");
+        for (const AtlasLandmark& l : atlas.landmarks)
+            known += (known.empty() ? "" : ", ") + l.name + (l.bilateral ? "(-l/-r)" : "");
+        throw Error("atlas " + atlas.id + ": no atlas distance joins two of the landmarks (the atlas names: " + known +
+                    ")");
     }
 
     const std::size_t m = names.size(), k = result.pairs.size();
@@ -117,7 +119,8 @@ AtlasTargets atlasTargets(const GrowthAtlas& atlas, std::span<const std::string>
     result.maxResidualMm = worst;
     for (std::size_t i = 0; i < m; ++i) result.positions[i] = y.segment<3>(3 * static_cast<Eigen::Index>(i));
     for (AtlasPair& p : result.pairs)
-        p.achievedMm = (result.positions[static_cast<std::size_t>(p.a)] - result.positions[static_cast<std::size_t>(p.b)]).norm();
+        p.achievedMm =
+            (result.positions[static_cast<std::size_t>(p.a)] - result.positions[static_cast<std::size_t>(p.b)]).norm();
     return result;
 }
 
@@ -154,8 +157,9 @@ AtlasGrowth atlasGrowthVectors(const GrowthAtlas& atlas, std::span<const GrowthL
     if (from.size() < 3 || spread < 1.0) {
         std::string list;
         for (const std::string& n : needSimilarity) list += (list.empty() ? "" : ", ") + n;
-        throw Error("the atlas drives " + std::to_string(from.size()) +
-                    " landmarks, too few (or in a line) to carry the others; give keyframes covering both ages for: " + list);
+        throw Error(
+            "the atlas drives " + std::to_string(from.size()) +
+            " landmarks, too few (or in a line) to carry the others; give keyframes covering both ages for: " + list);
     }
     const Similarity T = fitSimilarity(from, to, {});
     g.similarityScale = T.scale.x();

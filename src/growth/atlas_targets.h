@@ -16,9 +16,9 @@ namespace likeness::growth {
 
 // One atlas distance met by two of the landmarks.
 struct AtlasPair {
-    std::string measure;  // atlas code, e.g. "ME-N"
-    int a = -1, b = -1;   // indices into the landmarks
-    double ratio = 1.0;   // atlas mean at toAge / mean at fromAge
+    std::string measure;      // atlas code, e.g. "ME-N"
+    int a = -1, b = -1;       // indices into the landmarks
+    double ratio = 1.0;       // atlas mean at toAge / mean at fromAge
     double measuredMm = 0.0;  // |x_a - x_b| at fromAge
     double targetMm = 0.0;    // measuredMm · ratio
     double achievedMm = 0.0;  // |y_a - y_b| of the targets
@@ -47,17 +47,17 @@ struct AtlasTargets {
 // `positions[i]` is the position of the landmark named `names[i]` at fromAge. Minimum-norm Gauss-Newton
 // on the distance constraints (y = x + Jᵀλ). Throws Error when no atlas distance joins two landmarks or
 // an age is outside the atlas.
-AtlasTargets atlasTargets(const GrowthAtlas& atlas, std::span<const std::string> names,
-                          std::span<const Vec3> positions, const AtlasTargetOptions& options);
+AtlasTargets atlasTargets(const GrowthAtlas& atlas, std::span<const std::string> names, std::span<const Vec3> positions,
+                          const AtlasTargetOptions& options);
 
 // How one landmark got its growth vector in atlasGrowthVectors.
 enum class GrowthSource { Atlas, Keyframes, Similarity };
 
 struct AtlasGrowth {
-    std::vector<Vec3> deltas;            // Δl per landmark
-    std::vector<GrowthSource> sources;   // per landmark
+    std::vector<Vec3> deltas;           // Δl per landmark
+    std::vector<GrowthSource> sources;  // per landmark
     AtlasTargets targets;
-    double similarityScale = 1.0;        // of the similarity carrying the landmarks the atlas does not name
+    double similarityScale = 1.0;  // of the similarity carrying the landmarks the atlas does not name
 };
 
 // Δl for every landmark: atlas targets where an atlas pair drives it; otherwise its keyframes when they

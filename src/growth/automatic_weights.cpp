@@ -17,11 +17,16 @@ double falloffWeight(Falloff falloff, double t) {
     if (t >= 1.0) return 0.0;
     t = std::max(t, 0.0);
     switch (falloff) {
-        case Falloff::Wendland: return std::pow(1.0 - t, 4) * (4.0 * t + 1.0);
-        case Falloff::Smooth: return 1.0 - t * t * (3.0 - 2.0 * t);
-        case Falloff::Linear: return 1.0 - t;
-        case Falloff::Gaussian: return std::exp(-4.5 * t * t);
-        case Falloff::Inverse: return t > 1e-6 ? (1.0 - t) * (1.0 - t) / (t * t) : 1e12;
+        case Falloff::Wendland:
+            return std::pow(1.0 - t, 4) * (4.0 * t + 1.0);
+        case Falloff::Smooth:
+            return 1.0 - t * t * (3.0 - 2.0 * t);
+        case Falloff::Linear:
+            return 1.0 - t;
+        case Falloff::Gaussian:
+            return std::exp(-4.5 * t * t);
+        case Falloff::Inverse:
+            return t > 1e-6 ? (1.0 - t) * (1.0 - t) / (t * t) : 1e12;
     }
     return 0.0;
 }
@@ -33,8 +38,8 @@ namespace {
 // with linear precision. raw[i] holds (vertex, falloff) of landmark i; `store(i, v, w)` receives each weight.
 template <class Store>
 void linearPrecisionWeights(const mesh::TriangleMesh& mesh, std::span<const GrowthLandmark> landmarks,
-                            const std::vector<std::vector<std::pair<int, double>>>& raw, const AutoWeightOptions& options,
-                            Store&& store) {
+                            const std::vector<std::vector<std::pair<int, double>>>& raw,
+                            const AutoWeightOptions& options, Store&& store) {
     const std::size_t n = mesh.vertexCount();
     // The falloffs regrouped by vertex (compressed rows of (landmark, f)).
     std::vector<int> offsets(n + 1, 0);
@@ -44,7 +49,8 @@ void linearPrecisionWeights(const mesh::TriangleMesh& mesh, std::span<const Grow
     std::vector<std::pair<int, double>> rows(static_cast<std::size_t>(offsets[n]));
     std::vector<int> fill(offsets.begin(), offsets.end() - 1);
     for (std::size_t i = 0; i < raw.size(); ++i)
-        for (const auto& [v, f] : raw[i]) rows[static_cast<std::size_t>(fill[static_cast<std::size_t>(v)]++)] = {static_cast<int>(i), f};
+        for (const auto& [v, f] : raw[i])
+            rows[static_cast<std::size_t>(fill[static_cast<std::size_t>(v)]++)] = {static_cast<int>(i), f};
     std::vector<double> w(rows.size(), 0.0);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 2048), [&](const tbb::blocked_range<std::size_t>& r) {
         for (std::size_t v = r.begin(); v != r.end(); ++v) {
@@ -57,7 +63,8 @@ void linearPrecisionWeights(const mesh::TriangleMesh& mesh, std::span<const Grow
                 scale = std::max(scale, l.radiusMm.value_or(options.radiusMm));
             }
             const auto basis = [&](std::size_t k) {
-                const Vec3& p = mesh.positions[static_cast<std::size_t>(landmarks[static_cast<std::size_t>(rows[k].first)].vertex)];
+                const Vec3& p =
+                    mesh.positions[static_cast<std::size_t>(landmarks[static_cast<std::size_t>(rows[k].first)].vertex)];
                 Eigen::Vector4d b;
                 b << 1.0, (p - mesh.positions[v]) / scale;
                 return b;
@@ -122,11 +129,16 @@ GrowthWeights automaticWeights(const mesh::TriangleMesh& mesh, std::span<const G
 
 std::string falloffName(Falloff falloff) {
     switch (falloff) {
-        case Falloff::Wendland: return "wendland";
-        case Falloff::Smooth: return "smooth";
-        case Falloff::Linear: return "linear";
-        case Falloff::Gaussian: return "gaussian";
-        case Falloff::Inverse: return "inverse";
+        case Falloff::Wendland:
+            return "wendland";
+        case Falloff::Smooth:
+            return "smooth";
+        case Falloff::Linear:
+            return "linear";
+        case Falloff::Gaussian:
+            return "gaussian";
+        case Falloff::Inverse:
+            return "inverse";
     }
     return "?";
 }

@@ -37,9 +37,9 @@ struct AutoWeightOptions {
     // growth, a shear) exactly where four or more landmarks in general position reach the vertex; they
     // may be negative or above one. `normalisation` is then ignored (a partition of unity where reached).
     bool linearPrecision = false;
-    double ridge = 1e-3;  // of the linear part of M, relative to Σ f: Shepard-like where M is near singular
-    double expansionShare = 0.0;   // the normalised weight w goes E = share · w, S = (1 - share) · w
-    double minimumWeight = 1e-6;   // weights of smaller magnitude are not stored
+    double ridge = 1e-3;          // of the linear part of M, relative to Σ f: Shepard-like where M is near singular
+    double expansionShare = 0.0;  // the normalised weight w goes E = share · w, S = (1 - share) · w
+    double minimumWeight = 1e-6;  // weights of smaller magnitude are not stored
 };
 
 // f(t) for t >= 0 (0 beyond 1).

@@ -8,8 +8,8 @@
 
 #include <cmath>
 #include <functional>
-#include <queue>
 #include <limits>
+#include <queue>
 
 namespace likeness::growth {
 namespace {
@@ -75,9 +75,11 @@ std::vector<std::pair<int, double>> GeodesicDistance::from(int source, double ma
                 // u settled, w not: update w through (u, v); and the other way round.
                 const bool uDone = done[static_cast<std::size_t>(u)], wDone = done[static_cast<std::size_t>(w)];
                 if (uDone && !wDone)
-                    offer(w, unfoldedDistance(position(u), position(v), position(w), distance[static_cast<std::size_t>(u)], d));
+                    offer(w, unfoldedDistance(position(u), position(v), position(w),
+                                              distance[static_cast<std::size_t>(u)], d));
                 else if (wDone && !uDone)
-                    offer(u, unfoldedDistance(position(w), position(v), position(u), distance[static_cast<std::size_t>(w)], d));
+                    offer(u, unfoldedDistance(position(w), position(v), position(u),
+                                              distance[static_cast<std::size_t>(w)], d));
             }
         }
     }

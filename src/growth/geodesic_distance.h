@@ -13,7 +13,7 @@ namespace likeness::growth {
 
 // Keeps the mesh's one-rings for repeated queries; the mesh must outlive it.
 class GeodesicDistance {
-public:
+  public:
     explicit GeodesicDistance(const mesh::TriangleMesh& mesh);
 
     // (vertex, distance mm) for every vertex within maxDistance of `source`, in the order they are settled
@@ -24,7 +24,7 @@ public:
 
     const mesh::VertexAdjacency& adjacency() const { return adjacency_; }
 
-private:
+  private:
     const mesh::TriangleMesh& mesh_;
     mesh::VertexAdjacency adjacency_;
     mesh::VertexFaces faces_;

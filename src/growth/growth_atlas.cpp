@@ -126,7 +126,9 @@ double atlasMean(const AtlasMeasure& measure, Sex sex, double age) {
     return s.means[k - 1] + t * (s.means[k] - s.means[k - 1]);
 }
 
-std::string sexName(Sex sex) { return sex == Sex::Male ? "male" : "female"; }
+std::string sexName(Sex sex) {
+    return sex == Sex::Male ? "male" : "female";
+}
 
 Sex parseSex(const std::string& name, const std::string& context) {
     if (name == "male") return Sex::Male;

@@ -28,8 +28,8 @@ struct AtlasMeasure {
 };
 
 struct AtlasLandmark {
-    std::string code;  // e.g. "GO"
-    std::string name;  // the growth landmark name it matches, e.g. "gonion"
+    std::string code;        // e.g. "GO"
+    std::string name;        // the growth landmark name it matches, e.g. "gonion"
     bool bilateral = false;  // also matches "<name>-l" and "<name>-r"
     std::string description;
 };

@@ -52,8 +52,8 @@ Vec3 positionAt(const GrowthLandmark& landmark, double age, Interpolation interp
         return keys[k].position + (age - keys[k].age) * slope;
     }
     // The segment [k, k+1] holding the age.
-    const auto it = std::upper_bound(keys.begin(), keys.end(), age,
-                                     [](double a, const Keyframe& key) { return a < key.age; });
+    const auto it =
+        std::upper_bound(keys.begin(), keys.end(), age, [](double a, const Keyframe& key) { return a < key.age; });
     const std::size_t k = static_cast<std::size_t>(it - keys.begin()) - 1;
     const double h = keys[k + 1].age - keys[k].age;
     const double t = (age - keys[k].age) / h;

@@ -45,7 +45,8 @@ GrowthLandmarkSet readGrowthLandmarks(const std::string& path) {
         if (!e.is_object()) throw Error(where + ": expected an object");
         GrowthLandmark l;
         const Json& name = requireField(e, "name", where);
-        if (!name.is_string() || name.get<std::string>().empty()) throw Error(where + ": 'name' must be a non-empty string");
+        if (!name.is_string() || name.get<std::string>().empty())
+            throw Error(where + ": 'name' must be a non-empty string");
         l.name = name.get<std::string>();
         where += " ('" + l.name + "')";
         if (!names.insert(l.name).second) throw Error(where + ": duplicate name");
@@ -65,7 +66,8 @@ GrowthLandmarkSet readGrowthLandmarks(const std::string& path) {
             const std::string at = where + " keyframe " + std::to_string(k);
             if (!keys[k].is_object()) throw Error(at + ": expected an object {\"age\", \"position\"}");
             const Json& age = requireField(keys[k], "age", at);
-            if (!age.is_number() || !std::isfinite(age.get<double>())) throw Error(at + ": 'age' must be a number (years)");
+            if (!age.is_number() || !std::isfinite(age.get<double>()))
+                throw Error(at + ": 'age' must be a number (years)");
             Keyframe key;
             key.age = age.get<double>();
             key.position = vec3FromJson(requireField(keys[k], "position", at), at + " position");

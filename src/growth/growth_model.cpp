@@ -75,12 +75,16 @@ GrowResult growWith(const mesh::TriangleMesh& mesh, std::span<const GrowthLandma
 
 }  // namespace
 
-LandmarkGrowth landmarkGrowth(const Vec3& delta, const Vec3& normal) { return {delta, delta.dot(normal)}; }
+LandmarkGrowth landmarkGrowth(const Vec3& delta, const Vec3& normal) {
+    return {delta, delta.dot(normal)};
+}
 
 Grower::Rows Grower::gather(const GrowthWeights& weights, bool expansion) {
     const std::size_t n = weights.vertexCount;
     Rows rows;
-    const auto layerOf = [&](const LandmarkWeights& l) -> const SparseWeights& { return expansion ? l.expansion : l.shift; };
+    const auto layerOf = [&](const LandmarkWeights& l) -> const SparseWeights& {
+        return expansion ? l.expansion : l.shift;
+    };
     std::vector<std::uint32_t> counts(n + 1, 0);
     for (const LandmarkWeights& l : weights.layers)
         layerOf(l).forEach([&](int v, float) {
@@ -146,8 +150,10 @@ void growVertices(std::span<const Vec3> positions, std::span<const Vec3> normals
         double expansion = 0.0;
         Vec3 shift = Vec3::Zero();
         for (std::size_t l = 0; l < growth.size(); ++l) {
-            if (const float s = weights.layers[l].shift.get(v); s != 0.0f) shift += static_cast<double>(s) * growth[l].delta;
-            if (const float e = weights.layers[l].expansion.get(v); e != 0.0f) expansion += growth[l].expansion * static_cast<double>(e);
+            if (const float s = weights.layers[l].shift.get(v); s != 0.0f)
+                shift += static_cast<double>(s) * growth[l].delta;
+            if (const float e = weights.layers[l].expansion.get(v); e != 0.0f)
+                expansion += growth[l].expansion * static_cast<double>(e);
         }
         // The order of the compiled route: the shift sum, then the expansion along the normal.
         out[i] = positions[i] + shift + expansion * normals[i];

@@ -30,7 +30,7 @@ LandmarkGrowth landmarkGrowth(const Vec3& delta, const Vec3& normal);
 // A compiled growth model for repeated growing with the same mesh and weights (an age slider): the
 // layers are gathered per vertex once, then grow() is one parallel pass over the vertices.
 class Grower {
-public:
+  public:
     // `positions` and unit `normals` (#V each) must outlive the Grower; weights are copied in compact
     // form (6 bytes per non-zero weight), masked vertices left out. O(#V + non-zero weights). Throws Error
     // beyond 65536 landmarks.
@@ -44,7 +44,7 @@ public:
     // Non-zero (vertex, landmark) weights compiled, both layers.
     std::size_t entryCount() const { return shift_.layers.size() + expansion_.layers.size(); }
 
-private:
+  private:
     // One layer kind gathered per vertex: row v is [offsets[v], offsets[v+1]) of (landmark, weight); 6 bytes
     // a weight, which is what a pass over a million vertices reads.
     struct Rows {

@@ -81,14 +81,15 @@ SparseWeights layerFromJson(const Json& e, std::size_t vertexCount, const std::s
     const Json& count = requireField(e, "count", context);
     if (!count.is_number_unsigned()) throw Error(context + ": 'count' must be a whole number >= 0");
     const std::size_t n = count.get<std::size_t>();
-    const std::vector<int> vertices = decodeVertices(requireField(e, "vertices", context), vertexCount, context + " vertices");
+    const std::vector<int> vertices =
+        decodeVertices(requireField(e, "vertices", context), vertexCount, context + " vertices");
     if (vertices.size() != n)
         throw Error(context + " vertices: holds " + std::to_string(vertices.size()) + " vertices, 'count' says " +
                     std::to_string(n));
     const std::vector<std::uint8_t> bytes = decodeBase64(requireField(e, "weights", context), context + " weights");
     if (bytes.size() != 4 * n)
-        throw Error(context + " weights: " + std::to_string(bytes.size()) + " bytes, expected 4 x count = " +
-                    std::to_string(4 * n));
+        throw Error(context + " weights: " + std::to_string(bytes.size()) +
+                    " bytes, expected 4 x count = " + std::to_string(4 * n));
     SparseWeights layer(vertexCount);
     for (std::size_t i = 0; i < n; ++i) {
         std::uint32_t bits = 0;
@@ -136,7 +137,8 @@ GrowthWeights readGrowthWeights(const std::string& path) {
             vertex = static_cast<int>(v.get<std::size_t>());
         }
         LandmarkWeights& layers = weights.addLayers(name.get<std::string>(), vertex);
-        layers.expansion = layerFromJson(requireField(e, "expansion", where), weights.vertexCount, where + " expansion");
+        layers.expansion =
+            layerFromJson(requireField(e, "expansion", where), weights.vertexCount, where + " expansion");
         layers.shift = layerFromJson(requireField(e, "shift", where), weights.vertexCount, where + " shift");
     }
     return weights;

@@ -27,7 +27,9 @@ bool sharesVertex(const Vec3i& f, const Vec3i& g) {
     return false;
 }
 
-bool hasVertex(const Vec3i& f, int v) { return f[0] == v || f[1] == v || f[2] == v; }
+bool hasVertex(const Vec3i& f, int v) {
+    return f[0] == v || f[1] == v || f[2] == v;
+}
 
 template <class T>
 std::vector<T> gather(tbb::enumerable_thread_specific<std::vector<T>>& local) {
@@ -41,27 +43,27 @@ std::vector<T> gather(tbb::enumerable_thread_specific<std::vector<T>>& local) {
 std::vector<std::pair<int, int>> facePairs(const mesh::TriangleMesh& m, const raycast::RayScene& scene,
                                            const mesh::VertexAdjacency& adj, const mesh::VertexFaces& vf) {
     tbb::enumerable_thread_specific<std::vector<std::pair<int, int>>> local;
-    tbb::parallel_for(tbb::blocked_range<int>(0, static_cast<int>(m.vertexCount()), 1024),
-                      [&](const tbb::blocked_range<int>& r) {
-                          auto& out = local.local();
-                          for (int a = r.begin(); a != r.end(); ++a)
-                              for (int b : adj.of(a)) {
-                                  if (b < a) continue;
-                                  const Vec3 d = m.positions[static_cast<std::size_t>(b)] - m.positions[static_cast<std::size_t>(a)];
-                                  if (!(d.squaredNorm() > 0.0)) continue;
-                                  raycast::Ray ray{m.positions[static_cast<std::size_t>(a)], d, kEndMargin, 1.0 - kEndMargin};
-                                  for (const raycast::Hit& h : scene.intersectAll(ray)) {
-                                      const Vec3i& g = m.faces[static_cast<std::size_t>(h.face)];
-                                      if (hasVertex(g, a) || hasVertex(g, b)) continue;
-                                      // The faces along edge (a, b) cross g.
-                                      for (int f : vf.of(a)) {
-                                          const Vec3i& face = m.faces[static_cast<std::size_t>(f)];
-                                          if (!hasVertex(face, b) || sharesVertex(face, g)) continue;
-                                          out.emplace_back(std::min(f, h.face), std::max(f, h.face));
-                                      }
-                                  }
-                              }
-                      });
+    tbb::parallel_for(
+        tbb::blocked_range<int>(0, static_cast<int>(m.vertexCount()), 1024), [&](const tbb::blocked_range<int>& r) {
+            auto& out = local.local();
+            for (int a = r.begin(); a != r.end(); ++a)
+                for (int b : adj.of(a)) {
+                    if (b < a) continue;
+                    const Vec3 d = m.positions[static_cast<std::size_t>(b)] - m.positions[static_cast<std::size_t>(a)];
+                    if (!(d.squaredNorm() > 0.0)) continue;
+                    raycast::Ray ray{m.positions[static_cast<std::size_t>(a)], d, kEndMargin, 1.0 - kEndMargin};
+                    for (const raycast::Hit& h : scene.intersectAll(ray)) {
+                        const Vec3i& g = m.faces[static_cast<std::size_t>(h.face)];
+                        if (hasVertex(g, a) || hasVertex(g, b)) continue;
+                        // The faces along edge (a, b) cross g.
+                        for (int f : vf.of(a)) {
+                            const Vec3i& face = m.faces[static_cast<std::size_t>(f)];
+                            if (!hasVertex(face, b) || sharesVertex(face, g)) continue;
+                            out.emplace_back(std::min(f, h.face), std::max(f, h.face));
+                        }
+                    }
+                }
+        });
     return gather(local);
 }
 
@@ -76,7 +78,8 @@ Defects defects(const mesh::TriangleMesh& m, const std::vector<std::pair<int, in
     for (const auto& [f, g] : existing)
         for (int face : {f, g}) {
             d.faces[static_cast<std::size_t>(face)] = 1;
-            for (int k = 0; k < 3; ++k) d.vertices[static_cast<std::size_t>(m.faces[static_cast<std::size_t>(face)][k])] = 1;
+            for (int k = 0; k < 3; ++k)
+                d.vertices[static_cast<std::size_t>(m.faces[static_cast<std::size_t>(face)][k])] = 1;
         }
     return d;
 }
@@ -118,7 +121,8 @@ std::vector<int> sweptCrossings(std::span<const Vec3> before, const mesh::Triang
     for (int k = 1; k <= samples; ++k) {
         const double t = static_cast<double>(k) / samples;
         for (std::size_t v = 0; v < at.vertexCount(); ++v)
-            at.positions[v] = k == samples ? after.positions[v] : Vec3(before[v] + t * (after.positions[v] - before[v]));
+            at.positions[v] =
+                k == samples ? after.positions[v] : Vec3(before[v] + t * (after.positions[v] - before[v]));
         const std::vector<int> part = crossed(previous, at, raycast::RayScene(at), nullptr, skip);
         all.insert(all.end(), part.begin(), part.end());
         previous = at.positions;

@@ -36,15 +36,15 @@ InterpenetrationReport checkInterpenetration(const mesh::TriangleMesh& before, c
                                              int samples = 8);
 
 struct SubstepOptions {
-    int steps = 8;      // the displacement is applied in this many equal steps
+    int steps = 8;       // the displacement is applied in this many equal steps
     int maxRounds = 10;  // re-checks within a step after freezing offenders
 };
 
 struct PreventionResult {
-    mesh::TriangleMesh mesh;          // the grown mesh with frozen vertices held where they collided
-    std::vector<int> frozenVertices;  // ascending
-    double keptFraction = 1.0;        // Σ|displacement applied| / Σ|displacement asked|
-    InterpenetrationReport remaining; // checkInterpenetration(before, mesh, steps)
+    mesh::TriangleMesh mesh;           // the grown mesh with frozen vertices held where they collided
+    std::vector<int> frozenVertices;   // ascending
+    double keptFraction = 1.0;         // Σ|displacement applied| / Σ|displacement asked|
+    InterpenetrationReport remaining;  // checkInterpenetration(before, mesh, steps)
 };
 
 // Moves every vertex from `before` towards grown[v] in `steps` equal steps; after each step a vertex

@@ -11,7 +11,7 @@
 namespace likeness::growth {
 
 class SparseWeights {
-public:
+  public:
     static constexpr int kBlock = 64;
 
     explicit SparseWeights(std::size_t vertexCount = 0);
@@ -45,7 +45,7 @@ public:
     // Removes every weight.
     void clear();
 
-private:
+  private:
     std::size_t vertexCount_ = 0;
     std::vector<int> blockOf_;  // per block of 64 vertices: index into blocks_, or -1
     std::vector<std::array<float, kBlock>> blocks_;

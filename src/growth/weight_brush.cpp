@@ -17,9 +17,12 @@ std::uint64_t cellKey(std::int64_t x, std::int64_t y, std::int64_t z) {
 
 double falloff(BrushFalloff f, double t) {
     switch (f) {
-        case BrushFalloff::Constant: return 1.0;
-        case BrushFalloff::Linear: return 1.0 - t;
-        case BrushFalloff::Smooth: return 1.0 - t * t * (3.0 - 2.0 * t);
+        case BrushFalloff::Constant:
+            return 1.0;
+        case BrushFalloff::Linear:
+            return 1.0 - t;
+        case BrushFalloff::Smooth:
+            return 1.0 - t * t * (3.0 - 2.0 * t);
     }
     return 0.0;
 }
@@ -35,7 +38,9 @@ WeightBrush::WeightBrush(const mesh::TriangleMesh& mesh) : mesh_(mesh), adjacenc
     std::size_t count = 0;
     for (const Vec3i& f : mesh.faces)
         for (int k = 0; k < 3; ++k) {
-            edges += (mesh.positions[static_cast<std::size_t>(f[k])] - mesh.positions[static_cast<std::size_t>(f[(k + 1) % 3])]).norm();
+            edges += (mesh.positions[static_cast<std::size_t>(f[k])] -
+                      mesh.positions[static_cast<std::size_t>(f[(k + 1) % 3])])
+                         .norm();
             ++count;
         }
     cell_ = count ? 4.0 * edges / static_cast<double>(count) : 1.0;
@@ -64,7 +69,9 @@ std::vector<int> WeightBrush::verticesWithin(const Vec3& center, double radius) 
     if (cellKeys_.empty() || !(radius > 0.0)) return out;
     const Vec3 lo = ((center - origin_).array() - radius) / cell_;
     const Vec3 hi = ((center - origin_).array() + radius) / cell_;
-    const auto clampCell = [](double c) { return std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor(c)), 0, kMaxCell); };
+    const auto clampCell = [](double c) {
+        return std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor(c)), 0, kMaxCell);
+    };
     const double r2 = radius * radius;
     for (std::int64_t z = clampCell(lo.z()); z <= clampCell(hi.z()); ++z)
         for (std::int64_t y = clampCell(lo.y()); y <= clampCell(hi.y()); ++y) {
@@ -98,9 +105,15 @@ std::vector<WeightChange> WeightBrush::apply(SparseWeights& layer, const BrushDa
         switch (dab.mode) {
             // Up to 1 and down to 0, but a weight already beyond (moving least squares makes some) is not
             // pulled back by a stroke that goes the other way.
-            case BrushMode::Add: next = std::min(std::max(1.0, w), w + amount); break;
-            case BrushMode::Subtract: next = std::max(std::min(0.0, w), w - amount); break;
-            case BrushMode::Erase: next = w * (1.0 - amount); break;
+            case BrushMode::Add:
+                next = std::min(std::max(1.0, w), w + amount);
+                break;
+            case BrushMode::Subtract:
+                next = std::max(std::min(0.0, w), w - amount);
+                break;
+            case BrushMode::Erase:
+                next = w * (1.0 - amount);
+                break;
             case BrushMode::Smooth: {
                 const auto ring = adjacency_.of(v);
                 if (ring.empty()) break;

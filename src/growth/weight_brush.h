@@ -43,7 +43,7 @@ struct WeightChange {
 // Holds a uniform grid over the mesh's vertices and their one-rings for repeated dabs. The mesh must
 // outlive the brush; it does not change.
 class WeightBrush {
-public:
+  public:
     // O(V log V) (sorting the vertices into grid cells) plus the adjacency.
     explicit WeightBrush(const mesh::TriangleMesh& mesh);
 
@@ -59,7 +59,7 @@ public:
 
     double cellSizeMm() const { return cell_; }
 
-private:
+  private:
     const mesh::TriangleMesh& mesh_;
     mesh::VertexAdjacency adjacency_;
     double cell_ = 1.0;

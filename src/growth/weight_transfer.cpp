@@ -3,7 +3,6 @@
 // barycentric coordinates, so a vertex that coincides with a painted vertex receives that vertex's weights.
 #include "growth/weight_transfer.h"
 
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -133,8 +132,8 @@ TransferResult transferWeights(const mesh::TriangleMesh& from, const GrowthWeigh
             // The mask of the face corner nearest to the closest point.
             const double b0 = 1.0 - cp.barycentric.x() - cp.barycentric.y();
             const int corner = b0 >= cp.barycentric.x() && b0 >= cp.barycentric.y() ? 0
-                               : cp.barycentric.x() >= cp.barycentric.y()            ? 1
-                                                                                     : 2;
+                               : cp.barycentric.x() >= cp.barycentric.y()           ? 1
+                                                                                    : 2;
             out.noGrowth[v] = fromWeights.noGrowth[static_cast<std::size_t>(f[corner])];
         }
     }

@@ -49,7 +49,9 @@ VertexFaces vertexFaces(const TriangleMesh& mesh) {
     vf.faces.resize(static_cast<std::size_t>(vf.offsets[n]));
     std::vector<int> fill(vf.offsets.begin(), vf.offsets.end() - 1);
     for (std::size_t i = 0; i < mesh.faces.size(); ++i)
-        corners(mesh.faces[i], [&](int v) { vf.faces[static_cast<std::size_t>(fill[static_cast<std::size_t>(v)]++)] = static_cast<int>(i); });
+        corners(mesh.faces[i], [&](int v) {
+            vf.faces[static_cast<std::size_t>(fill[static_cast<std::size_t>(v)]++)] = static_cast<int>(i);
+        });
     return vf;
 }
 

@@ -96,8 +96,10 @@ Errors errors(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
 std::vector<growth::GrowthLandmark> landmarks(const Head& h, const std::vector<int>& vertices) {
     std::vector<growth::GrowthLandmark> ls;
     for (int v : vertices)
-        ls.push_back({"v" + std::to_string(v), v,
-                      {{6.0, h.at6.positions[static_cast<std::size_t>(v)]}, {12.0, h.at12.positions[static_cast<std::size_t>(v)]}},
+        ls.push_back({"v" + std::to_string(v),
+                      v,
+                      {{6.0, h.at6.positions[static_cast<std::size_t>(v)]},
+                       {12.0, h.at12.positions[static_cast<std::size_t>(v)]}},
                       std::nullopt});
     return ls;
 }
@@ -117,7 +119,7 @@ std::string methodName(const Config& c) {
         std::snprintf(b, sizeof b, "moving least squares (ridge %.0e)", c.ridge);
         return b;
     }
-    return c.normalisation == growth::Normalisation::Everywhere       ? "normalised everywhere"
+    return c.normalisation == growth::Normalisation::Everywhere         ? "normalised everywhere"
            : c.normalisation == growth::Normalisation::WhereOverlapping ? "normalised where overlapping"
                                                                         : "not normalised";
 }
@@ -140,7 +142,9 @@ Errors growError(const Head& h, int k, const Config& c, double* radiusOut = null
     if (radiusOut) *radiusOut = o.radiusMm;
     Errors e = errors(r.mesh.positions, h.at12.positions);
     for (int v : picked)
-        e.landmarkMax = std::max(e.landmarkMax, (r.mesh.positions[static_cast<std::size_t>(v)] - h.at12.positions[static_cast<std::size_t>(v)]).norm());
+        e.landmarkMax = std::max(
+            e.landmarkMax,
+            (r.mesh.positions[static_cast<std::size_t>(v)] - h.at12.positions[static_cast<std::size_t>(v)]).norm());
     return e;
 }
 
@@ -221,9 +225,12 @@ int main(int argc, char** argv) {
     std::string data = std::string(LIKENESS_BENCH_SOURCE_DIR) + "/../shared/data";
     bool quick = false, speedOnly = false;
     for (int i = 1; i < argc; ++i) {
-        if (!std::strcmp(argv[i], "--data") && i + 1 < argc) data = argv[++i];
-        else if (!std::strcmp(argv[i], "--quick")) quick = true;
-        else if (!std::strcmp(argv[i], "--speed")) speedOnly = true;
+        if (!std::strcmp(argv[i], "--data") && i + 1 < argc)
+            data = argv[++i];
+        else if (!std::strcmp(argv[i], "--quick"))
+            quick = true;
+        else if (!std::strcmp(argv[i], "--speed"))
+            speedOnly = true;
     }
     const std::time_t now = std::time(nullptr);
     char date[32];
@@ -233,26 +240,34 @@ int main(int argc, char** argv) {
     const std::string heads = data + "/growth-heads";
     if (speedOnly) {
     } else if (std::filesystem::is_directory(heads)) {
-        const std::vector<Head> hs = {loadHead(heads, "Boy", 15259.0, 16293.2), loadHead(heads, "Girl", 14988.1, 15963.3)};
+        const std::vector<Head> hs = {loadHead(heads, "Boy", 15259.0, 16293.2),
+                                      loadHead(heads, "Girl", 14988.1, 15963.3)};
 
         // ==== tuning at K = 20 on the boy ====
         std::printf("### Tuning the automatic weights: boy, K = 20 (radius = factor x covering radius)\n\n");
-        std::printf("| weights | falloff | radius factor | radius (mm) | expansion share | mean (mm) | p95 (mm) | max (mm) | landmarks max (mm) |\n");
+        std::printf(
+            "| weights | falloff | radius factor | radius (mm) | expansion share | mean (mm) | p95 (mm) | max (mm) | "
+            "landmarks max (mm) |\n");
         std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|\n");
         std::vector<Config> grid;
         using F = growth::Falloff;
-        const std::vector<F> falloffs = quick ? std::vector<F>{F::Wendland}
-                                              : std::vector<F>{F::Wendland, F::Smooth, F::Linear, F::Gaussian, F::Inverse};
+        const std::vector<F> falloffs =
+            quick ? std::vector<F>{F::Wendland}
+                  : std::vector<F>{F::Wendland, F::Smooth, F::Linear, F::Gaussian, F::Inverse};
         const std::vector<double> factors = quick ? std::vector<double>{2.0} : std::vector<double>{1.0, 1.5, 2.0, 3.0};
         for (F f : falloffs)
-            for (double factor : factors) grid.push_back({f, factor, growth::Normalisation::Everywhere, 0.0, false, 0.0});
-        for (double share : {0.5, 1.0}) grid.push_back({F::Wendland, 2.0, growth::Normalisation::Everywhere, share, false, 0.0});
+            for (double factor : factors)
+                grid.push_back({f, factor, growth::Normalisation::Everywhere, 0.0, false, 0.0});
+        for (double share : {0.5, 1.0})
+            grid.push_back({F::Wendland, 2.0, growth::Normalisation::Everywhere, share, false, 0.0});
         grid.push_back({F::Wendland, 2.0, growth::Normalisation::WhereOverlapping, 0.0, false, 0.0});
         for (F f : falloffs)
             for (double factor : quick ? std::vector<double>{2.0} : std::vector<double>{1.5, 2.0, 3.0, 4.0})
                 grid.push_back({f, factor, growth::Normalisation::Everywhere, 0.0, true, 1e-3});
-        for (double ridge : {1e-2, 1e-4, 1e-6}) grid.push_back({F::Inverse, 3.0, growth::Normalisation::Everywhere, 0.0, true, ridge});
-        for (double ridge : {1e-2, 1e-4, 1e-6}) grid.push_back({F::Wendland, 2.0, growth::Normalisation::Everywhere, 0.0, true, ridge});
+        for (double ridge : {1e-2, 1e-4, 1e-6})
+            grid.push_back({F::Inverse, 3.0, growth::Normalisation::Everywhere, 0.0, true, ridge});
+        for (double ridge : {1e-2, 1e-4, 1e-6})
+            grid.push_back({F::Wendland, 2.0, growth::Normalisation::Everywhere, 0.0, true, ridge});
         Config best = grid.front(), bestShepard = grid.front();
         double bestMean = 1e300, bestShepardMean = 1e300;
         for (const Config& c : grid) {
@@ -272,8 +287,9 @@ int main(int argc, char** argv) {
             }
         }
         for (const Config* c : {&bestShepard, &best})
-            std::printf("\nbest interpolating%s: %s, %s falloff, radius %.1f x covering, expansion share %.1f", c == &best ? "" : " normalised falloff",
-                        methodName(*c).c_str(), growth::falloffName(c->falloff).c_str(), c->radiusFactor, c->expansionShare);
+            std::printf("\nbest interpolating%s: %s, %s falloff, radius %.1f x covering, expansion share %.1f",
+                        c == &best ? "" : " normalised falloff", methodName(*c).c_str(),
+                        growth::falloffName(c->falloff).c_str(), c->radiusFactor, c->expansionShare);
         std::printf("\n\n");
 
         // ==== the curve ====
@@ -284,13 +300,16 @@ int main(int argc, char** argv) {
             for (int k : {5, 10, 20, 40}) {
                 double ms = 0;
                 const Errors e = growError(h, k, best, nullptr, &ms);
-                printErrorRow(h.name.c_str(), std::to_string(k), "uniform scaling (landmark centroid size)", uniformScaling(h, k));
+                printErrorRow(h.name.c_str(), std::to_string(k), "uniform scaling (landmark centroid size)",
+                              uniformScaling(h, k));
                 double shepardMs = 0;
                 const Errors es = growError(h, k, bestShepard, nullptr, &shepardMs);
                 char label[128];
-                std::snprintf(label, sizeof label, "growth model, normalised falloff (weights + grow %.0f ms)", shepardMs);
+                std::snprintf(label, sizeof label, "growth model, normalised falloff (weights + grow %.0f ms)",
+                              shepardMs);
                 printErrorRow(h.name.c_str(), std::to_string(k), label, es);
-                std::snprintf(label, sizeof label, "growth model, %s (weights + grow %.0f ms)", methodName(best).c_str(), ms);
+                std::snprintf(label, sizeof label, "growth model, %s (weights + grow %.0f ms)",
+                              methodName(best).c_str(), ms);
                 printErrorRow(h.name.c_str(), std::to_string(k), label, e);
             }
         }
@@ -351,14 +370,17 @@ int main(int argc, char** argv) {
         const growth::GrowResult once = growth::growMesh(m, ls, w, {6.0, 12.0, growth::Interpolation::Linear});
         const double oneShotMs = watch.elapsedMs();
         char what[160];
-        std::snprintf(what, sizeof what, "%zu vertices, %zu triangles, %zu weight pairs", m.vertexCount(), m.faceCount(),
-                      grower.entryCount());
+        std::snprintf(what, sizeof what, "%zu vertices, %zu triangles, %zu weight pairs", m.vertexCount(),
+                      m.faceCount(), grower.entryCount());
         std::printf("| grow, 20 landmarks (`Grower::grow`, median of 21; fastest %.2f) | %s | %.2f | <= 20 %s |\n",
-                    *std::min_element(times.begin(), times.end()), what, median(times), median(times) <= 20.0 ? "met" : "MISSED");
-        std::printf("| the same on 1 thread (median of 7; CPU time %.2f) | same | %.2f | |\n", median(singleCpu), median(single));
+                    *std::min_element(times.begin(), times.end()), what, median(times),
+                    median(times) <= 20.0 ? "met" : "MISSED");
+        std::printf("| the same on 1 thread (median of 7; CPU time %.2f) | same | %.2f | |\n", median(singleCpu),
+                    median(single));
         std::printf("| compile the weights (`Grower`) | same | %.1f | |\n", compileMs);
         std::printf("| one shot (`growMesh`: normals, compile, grow, copy) | same | %.1f | |\n", oneShotMs);
-        std::printf("| automatic weights (moving least squares), radius %.0f mm | same | %.0f | |\n", o.radiusMm, weightsMs);
+        std::printf("| automatic weights (moving least squares), radius %.0f mm | same | %.0f | |\n", o.radiusMm,
+                    weightsMs);
         (void)once;
     }
     {
@@ -397,7 +419,8 @@ int main(int argc, char** argv) {
                 dab.radiusMm = 10.0;
                 dab.strength = 0.3;
                 dab.mode = rep % 2 ? growth::BrushMode::Subtract : growth::BrushMode::Add;
-                for (const growth::WeightChange& c : brush.apply(w.layers[static_cast<std::size_t>(rep % 20)].shift, dab))
+                for (const growth::WeightChange& c :
+                     brush.apply(w.layers[static_cast<std::size_t>(rep % 20)].shift, dab))
                     changed.push_back(c.vertex);
             }
             std::sort(changed.begin(), changed.end());
@@ -408,8 +431,10 @@ int main(int argc, char** argv) {
         }
         char what[128];
         std::snprintf(what, sizeof what, "%zu vertices; up to %zu vertices touched", m.vertexCount(), touched);
-        std::printf("| brush stroke: 10 dabs of 10 mm + re-grow of the touched vertices (median of 20) | %s | %.3f | <= 5 %s |\n",
-                    what, median(times), median(times) <= 5.0 ? "met" : "MISSED");
+        std::printf(
+            "| brush stroke: 10 dabs of 10 mm + re-grow of the touched vertices (median of 20) | %s | %.3f | <= 5 %s "
+            "|\n",
+            what, median(times), median(times) <= 5.0 ? "met" : "MISSED");
         std::printf("| brush set-up (vertex grid, one-rings) | same | %.0f | |\n", brushSetupMs);
     }
     return 0;

@@ -19,11 +19,21 @@ const GrowthAtlas& riolo() {
 
 // Cephalometric landmarks of a six-year-old skull, roughly (mm; +Y up, +Z anterior, +X left).
 std::vector<std::pair<std::string, Vec3>> childSkull() {
-    return {{"sella", {0, 20, -10}},          {"nasion", {0, 25, 60}},          {"basion", {0, -15, -22}},
-            {"anterior-nasal-spine", {0, -18, 70}}, {"posterior-nasal-spine", {0, -20, 8}}, {"pogonion", {0, -70, 55}},
-            {"gnathion", {0, -76, 50}},       {"menton", {0, -79, 44}},         {"condylion-l", {44, -2, -6}},
-            {"condylion-r", {-44, -1, -5}},   {"gonion-l", {43, -52, 2}},       {"gonion-r", {-44, -53, 1}},
-            {"articulare-l", {43, -8, -12}},  {"articulare-r", {-43, -8, -11}}, {"vertex", {0, 95, -5}}};
+    return {{"sella", {0, 20, -10}},
+            {"nasion", {0, 25, 60}},
+            {"basion", {0, -15, -22}},
+            {"anterior-nasal-spine", {0, -18, 70}},
+            {"posterior-nasal-spine", {0, -20, 8}},
+            {"pogonion", {0, -70, 55}},
+            {"gnathion", {0, -76, 50}},
+            {"menton", {0, -79, 44}},
+            {"condylion-l", {44, -2, -6}},
+            {"condylion-r", {-44, -1, -5}},
+            {"gonion-l", {43, -52, 2}},
+            {"gonion-r", {-44, -53, 1}},
+            {"articulare-l", {43, -8, -12}},
+            {"articulare-r", {-43, -8, -11}},
+            {"vertex", {0, 95, -5}}};
 }
 
 }  // namespace
@@ -80,9 +90,11 @@ TEST_CASE("Riolo targets reproduce the atlas distance ratios with the smallest d
         CHECK_FALSE(t.driven.back());  // "vertex" is not an atlas landmark
         CHECK(t.positions.back() == x.back());
         // First-order optimality: y - x lies in the row space of the constraint Jacobian at y.
-        Eigen::MatrixXd J = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(t.pairs.size()), 3 * static_cast<Eigen::Index>(x.size()));
+        Eigen::MatrixXd J =
+            Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(t.pairs.size()), 3 * static_cast<Eigen::Index>(x.size()));
         Eigen::VectorXd d(3 * static_cast<Eigen::Index>(x.size()));
-        for (std::size_t i = 0; i < x.size(); ++i) d.segment<3>(3 * static_cast<Eigen::Index>(i)) = t.positions[i] - x[i];
+        for (std::size_t i = 0; i < x.size(); ++i)
+            d.segment<3>(3 * static_cast<Eigen::Index>(i)) = t.positions[i] - x[i];
         for (std::size_t r = 0; r < t.pairs.size(); ++r) {
             const Vec3 u = (t.positions[t.pairs[r].a] - t.positions[t.pairs[r].b]).normalized();
             J.block<1, 3>(static_cast<Eigen::Index>(r), 3 * t.pairs[r].a) = u.transpose();

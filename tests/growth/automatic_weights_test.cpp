@@ -1,5 +1,5 @@
-// Automatic weights: geodesic and edge-path distances against great circles and Bellman-Ford, falloff shapes, the radius, and the
-// partition of unity where it is declared.
+// Automatic weights: geodesic and edge-path distances against great circles and Bellman-Ford, falloff shapes, the
+// radius, and the partition of unity where it is declared.
 #include <cmath>
 
 #include <catch2/catch.hpp>
@@ -123,9 +123,10 @@ TEST_CASE("automatic weights normalised everywhere are a partition of unity wher
     CHECK(reached < m.vertexCount());  // the radius leaves some of the sphere unreached
 }
 
-TEST_CASE("automatic weights normalised where overlapping sum to at most 1, exactly 1 where the falloffs "
-          "overlap beyond 1, and respect each landmark's radius",
-          "[growth][weights]") {
+TEST_CASE(
+    "automatic weights normalised where overlapping sum to at most 1, exactly 1 where the falloffs "
+    "overlap beyond 1, and respect each landmark's radius",
+    "[growth][weights]") {
     const mesh::TriangleMesh m = test::sphere(4, 80.0);
     auto ls = spread(m, {0, 3, 7});
     ls[1].radiusMm = 20.0;

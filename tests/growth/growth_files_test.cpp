@@ -19,7 +19,8 @@ GrowthLandmarkSet sampleSet() {
     set.mesh = "skull.ply";
     set.interpolation = Interpolation::Smooth;
     set.landmarks.push_back({"nasion", 12, {{6.0, Vec3(0.1, 60.25, 80.5)}, {12.0, Vec3(0.0, 64.0, 86.125)}}, 35.0});
-    set.landmarks.push_back({"menton", 3, {{6.5, Vec3(0, -40, 70)}, {9, Vec3(0, -44, 72)}, {16, Vec3(0, -55, 78)}}, std::nullopt});
+    set.landmarks.push_back(
+        {"menton", 3, {{6.5, Vec3(0, -40, 70)}, {9, Vec3(0, -44, 72)}, {16, Vec3(0, -55, 78)}}, std::nullopt});
     return set;
 }
 
@@ -69,13 +70,17 @@ TEST_CASE("bad growth landmark files give errors naming the file, landmark and f
     fails(head + R"({"vertex": 1, "keyframes": [{"age": 6, "position": [0,0,0]}]}]})", "missing field 'name'");
     fails(head + R"({"name": "n", "vertex": -1, "keyframes": [{"age": 6, "position": [0,0,0]}]}]})", "('n'): 'vertex'");
     fails(head + R"({"name": "n", "vertex": 1, "keyframes": []}]})", "'keyframes' must be a non-empty array");
-    fails(head + R"({"name": "n", "vertex": 1, "keyframes": [{"age": 8, "position": [0,0,0]}, {"age": 6, "position": [0,0,0]}]}]})",
-          "keyframe 1: ages must be strictly ascending");
-    fails(head + R"({"name": "n", "vertex": 1, "keyframes": [{"age": 8, "position": [0,0]}]}]})", "keyframe 0 position");
+    fails(
+        head +
+            R"({"name": "n", "vertex": 1, "keyframes": [{"age": 8, "position": [0,0,0]}, {"age": 6, "position": [0,0,0]}]}]})",
+        "keyframe 1: ages must be strictly ascending");
+    fails(head + R"({"name": "n", "vertex": 1, "keyframes": [{"age": 8, "position": [0,0]}]}]})",
+          "keyframe 0 position");
     fails(head + R"({"name": "n", "vertex": 1, "radius_mm": 0, "keyframes": [{"age": 8, "position": [0,0,0]}]}]})",
           "'radius_mm' must be a positive number");
     fails(head + R"({"name": "n", "vertex": 1, "keyframes": [{"age": 8, "position": [0,0,0]}]},
-                    {"name": "n", "vertex": 2, "keyframes": [{"age": 8, "position": [0,0,0]}]}]})", "duplicate name");
+                    {"name": "n", "vertex": 2, "keyframes": [{"age": 8, "position": [0,0,0]}]}]})",
+          "duplicate name");
     fails(R"({"format": "likeness-growth-landmarks/1", "units": "cm", "landmarks": []})", "'units' must be \"mm\"");
     fails("{\"format\": ", "not valid JSON");
     std::remove(path.c_str());
@@ -90,7 +95,8 @@ TEST_CASE("landmarks outside the mesh are refused by name", "[growth][files]") {
 
 TEST_CASE("growth weights round-trip exactly through likeness-growth-weights/1", "[growth][files]") {
     const mesh::TriangleMesh m = test::sphere(4, 60.0);
-    std::vector<GrowthLandmark> ls = {test::landmarkAt(m, 0, Vec3::Zero(), "a"), test::landmarkAt(m, 1000, Vec3::Zero(), "b"),
+    std::vector<GrowthLandmark> ls = {test::landmarkAt(m, 0, Vec3::Zero(), "a"),
+                                      test::landmarkAt(m, 1000, Vec3::Zero(), "b"),
                                       test::landmarkAt(m, 2561, Vec3::Zero(), "c")};
     AutoWeightOptions o;
     o.radiusMm = 70.0;
@@ -119,19 +125,32 @@ TEST_CASE("bad growth weights files give errors naming the file, layer and field
     fails(R"({"format": "likeness-growth-weights/1", "layers": []})", "missing field 'vertex_count'");
     fails(head + R"({"expansion": )" + empty + R"(, "shift": )" + empty + "}]}", "layer 0: missing field 'landmark'");
     fails(head + R"({"landmark": "a", "expansion": )" + empty + "}]}", "layer 0 ('a'): missing field 'shift'");
-    fails(head + R"({"landmark": "a", "expansion": {"count": 1, "vertices": "A*==", "weights": ""}, "shift": )" + empty + "}]}",
+    fails(head + R"({"landmark": "a", "expansion": {"count": 1, "vertices": "A*==", "weights": ""}, "shift": )" +
+              empty + "}]}",
           "('a') expansion vertices: not valid base64");
-    fails(head + R"({"landmark": "a", "expansion": {"count": 3, "vertices": "AQI=", "weights": "AAAAPwAAgD4="}, "shift": )" + empty + "}]}",
-          "holds 2 vertices, 'count' says 3");
-    fails(head + R"({"landmark": "a", "expansion": {"count": 2, "vertices": "AQI=", "weights": "AAAAPw=="}, "shift": )" + empty + "}]}",
+    fails(
+        head +
+            R"({"landmark": "a", "expansion": {"count": 3, "vertices": "AQI=", "weights": "AAAAPwAAgD4="}, "shift": )" +
+            empty + "}]}",
+        "holds 2 vertices, 'count' says 3");
+    fails(head +
+              R"({"landmark": "a", "expansion": {"count": 2, "vertices": "AQI=", "weights": "AAAAPw=="}, "shift": )" +
+              empty + "}]}",
           "('a') expansion weights: 4 bytes, expected 4 x count = 8");
-    fails(head + R"({"landmark": "a", "expansion": {"count": 1, "vertices": "Cw==", "weights": "AAAAPw=="}, "shift": )" + empty + "}]}",
+    fails(head +
+              R"({"landmark": "a", "expansion": {"count": 1, "vertices": "Cw==", "weights": "AAAAPw=="}, "shift": )" +
+              empty + "}]}",
           "vertex 11 is outside vertex_count 10");
-    fails(head + R"({"landmark": "a", "expansion": {"count": 1, "vertices": "AQ==", "weights": "AADAfw=="}, "shift": )" + empty + "}]}",
+    fails(head +
+              R"({"landmark": "a", "expansion": {"count": 1, "vertices": "AQ==", "weights": "AADAfw=="}, "shift": )" +
+              empty + "}]}",
           "weight of vertex 1 is not finite");
     fails(head + R"({"landmark": "a", "expansion": )" + two + R"(, "shift": )" + empty + R"(},
-                    {"landmark": "a", "expansion": )" + empty + R"(, "shift": )" + empty + "}]}", "layer 1 ('a'): duplicate landmark");
-    test::writeText(path, head + R"({"landmark": "a", "vertex": 3, "expansion": )" + two + R"(, "shift": )" + empty + "}]}");
+                    {"landmark": "a", "expansion": )" +
+              empty + R"(, "shift": )" + empty + "}]}",
+          "layer 1 ('a'): duplicate landmark");
+    test::writeText(path,
+                    head + R"({"landmark": "a", "vertex": 3, "expansion": )" + two + R"(, "shift": )" + empty + "}]}");
     const GrowthWeights ok = readGrowthWeights(path);
     CHECK(ok.layers[0].expansion.get(1) == 0.5f);
     CHECK(ok.layers[0].expansion.get(3) == 0.25f);

@@ -15,7 +15,9 @@
 namespace likeness::growth::test {
 
 // An outward icosphere of `radius` mm around the origin (20 · 4^level faces).
-inline mesh::TriangleMesh sphere(int level, double radius) { return likeness::testing::icosphere(level, radius); }
+inline mesh::TriangleMesh sphere(int level, double radius) {
+    return likeness::testing::icosphere(level, radius);
+}
 
 // A landmark at `vertex` of `mesh`, at its mesh position at age 6 and displaced by `delta` at age 12.
 inline GrowthLandmark landmarkAt(const mesh::TriangleMesh& mesh, int vertex, const Vec3& delta,

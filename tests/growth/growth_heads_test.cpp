@@ -47,9 +47,10 @@ double meanError(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
 
 }  // namespace
 
-TEST_CASE("growth heads: 20 landmarks and interpolating moving-least-squares weights grow 6 to 12 within 1 mm "
-          "on average, every landmark onto its target",
-          "[growth][data]") {
+TEST_CASE(
+    "growth heads: 20 landmarks and interpolating moving-least-squares weights grow 6 to 12 within 1 mm "
+    "on average, every landmark onto its target",
+    "[growth][data]") {
     for (const auto& [who, k6, k12] : {std::tuple{"Boy", 15259.0, 16293.2}, std::tuple{"Girl", 14988.1, 15963.3}}) {
         const mesh::TriangleMesh at6 = head(std::string("Expected") + who + "_6_00.obj", k6);
         const mesh::TriangleMesh at12 = head(std::string("Expected") + who + "_12_00.obj", k12);
@@ -59,8 +60,10 @@ TEST_CASE("growth heads: 20 landmarks and interpolating moving-least-squares wei
         }
         std::vector<GrowthLandmark> ls;
         for (int v : spread(at6, 20))
-            ls.push_back({"v" + std::to_string(v), v,
-                          {{6.0, at6.positions[static_cast<std::size_t>(v)]}, {12.0, at12.positions[static_cast<std::size_t>(v)]}},
+            ls.push_back({"v" + std::to_string(v),
+                          v,
+                          {{6.0, at6.positions[static_cast<std::size_t>(v)]},
+                           {12.0, at12.positions[static_cast<std::size_t>(v)]}},
                           std::nullopt});
         AutoWeightOptions o;
         o.radiusMm = 170.0;  // about 3 times the covering radius of the 20 landmarks (the benchmark's tuning)
@@ -85,7 +88,8 @@ TEST_CASE("growth heads: weights painted on the boy transfer onto the girl", "[g
         return;
     }
     std::vector<GrowthLandmark> ls;
-    for (int v : spread(boy, 10)) ls.push_back({"v" + std::to_string(v), v, {{6.0, boy.positions[static_cast<std::size_t>(v)]}}, std::nullopt});
+    for (int v : spread(boy, 10))
+        ls.push_back({"v" + std::to_string(v), v, {{6.0, boy.positions[static_cast<std::size_t>(v)]}}, std::nullopt});
     AutoWeightOptions o;
     o.radiusMm = 80.0;
     const GrowthWeights painted = automaticWeights(boy, ls, o);

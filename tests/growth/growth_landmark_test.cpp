@@ -61,5 +61,6 @@ TEST_CASE("a single keyframe gives no growth; interpolation names parse", "[grow
     const GrowthLandmark one{"sella", 0, {{8.0, Vec3(1, 2, 3)}}, std::nullopt};
     CHECK(growthVector(one, 6.0, 12.0, Interpolation::Smooth).norm() == 0.0);
     CHECK(parseInterpolation("smooth", "x") == Interpolation::Smooth);
-    CHECK_THROWS_WITH(parseInterpolation("cubic", "file.json"), Catch::Contains("file.json") && Catch::Contains("cubic"));
+    CHECK_THROWS_WITH(parseInterpolation("cubic", "file.json"),
+                      Catch::Contains("file.json") && Catch::Contains("cubic"));
 }

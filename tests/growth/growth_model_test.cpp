@@ -78,9 +78,11 @@ TEST_CASE("shift-only growth backwards then forwards returns the mesh within 1e-
     const mesh::TriangleMesh m = test::sphere(4, 80.0);
     std::vector<GrowthLandmark> ls;
     for (int v : {0, 40, 400, 1500, 2200})
-        ls.push_back({"l" + std::to_string(v), v,
-                      {{6.0, m.positions[v]}, {9.0, m.positions[v] * 1.04}, {12.0, m.positions[v] * 1.1 + Vec3(1, 2, 3)}},
-                      std::nullopt});
+        ls.push_back(
+            {"l" + std::to_string(v),
+             v,
+             {{6.0, m.positions[v]}, {9.0, m.positions[v] * 1.04}, {12.0, m.positions[v] * 1.1 + Vec3(1, 2, 3)}},
+             std::nullopt});
     AutoWeightOptions o;
     o.radiusMm = 90.0;
     const GrowthWeights w = automaticWeights(m, ls, o);
@@ -99,7 +101,8 @@ TEST_CASE("shift-only growth backwards then forwards returns the mesh within 1e-
 
 TEST_CASE("masked vertices never move; the per-vertex route equals the compiled one", "[growth][model]") {
     const mesh::TriangleMesh m = test::sphere(3, 40.0);
-    std::vector<GrowthLandmark> ls = {test::landmarkAt(m, 0, Vec3(1, 1, 1), "a"), test::landmarkAt(m, 9, Vec3(0, -2, 1), "b")};
+    std::vector<GrowthLandmark> ls = {test::landmarkAt(m, 0, Vec3(1, 1, 1), "a"),
+                                      test::landmarkAt(m, 9, Vec3(0, -2, 1), "b")};
     AutoWeightOptions o;
     o.radiusMm = 50.0;
     o.expansionShare = 0.4;

@@ -28,7 +28,8 @@ bool trianglesCross(const mesh::TriangleMesh& m, int f, int g) {
             const Vec3& p = m.positions[static_cast<std::size_t>(m.faces[a][k])];
             const Vec3& q = m.positions[static_cast<std::size_t>(m.faces[a][(k + 1) % 3])];
             const Vec3i& t = m.faces[static_cast<std::size_t>(b)];
-            const auto hit = raycast::intersectTriangle(p, q - p, m.positions[t[0]], m.positions[t[1]], m.positions[t[2]], true);
+            const auto hit =
+                raycast::intersectTriangle(p, q - p, m.positions[t[0]], m.positions[t[1]], m.positions[t[2]], true);
             if (hit && hit->t > 0.0 && hit->t < 1.0) return true;
         }
         return false;
@@ -38,7 +39,8 @@ bool trianglesCross(const mesh::TriangleMesh& m, int f, int g) {
 
 }  // namespace
 
-TEST_CASE("a clean sphere has no self-intersections and growing it outwards crosses nothing", "[growth][interpenetration]") {
+TEST_CASE("a clean sphere has no self-intersections and growing it outwards crosses nothing",
+          "[growth][interpenetration]") {
     const mesh::TriangleMesh m = test::sphere(4, 50.0);
     CHECK(selfIntersections(m).empty());
     mesh::TriangleMesh grown = m;
@@ -86,7 +88,8 @@ TEST_CASE("sub-stepping stops a region before it passes through the mesh", "[gro
     std::vector<Vec3> grown = m.positions;
     const Vec3 axis = m.positions[0].normalized();
     for (std::size_t v = 0; v < grown.size(); ++v)
-        if (m.positions[v].normalized().dot(axis) > 0.95) grown[v] = m.positions[v] - 75.0 * axis;  // a cap pushed through
+        if (m.positions[v].normalized().dot(axis) > 0.95)
+            grown[v] = m.positions[v] - 75.0 * axis;  // a cap pushed through
     mesh::TriangleMesh direct = m;
     direct.positions = grown;
     const InterpenetrationReport before = checkInterpenetration(m, direct);
@@ -105,7 +108,8 @@ TEST_CASE("a part that moves through where a vertex used to be is not a crossing
     // behind. A's vertices' straight paths pierce B's final position, yet the sheets never meet.
     mesh::TriangleMesh m;
     for (double z : {0.0, -2.0})
-        for (const auto& [x, y] : {std::pair{-10.0, -10.0}, {10.0, -10.0}, {10.0, 10.0}, {-10.0, 10.0}}) m.positions.emplace_back(x, y, z);
+        for (const auto& [x, y] : {std::pair{-10.0, -10.0}, {10.0, -10.0}, {10.0, 10.0}, {-10.0, 10.0}})
+            m.positions.emplace_back(x, y, z);
     m.faces = {{0, 1, 2}, {0, 2, 3}, {4, 6, 5}, {4, 7, 6}};
     mesh::TriangleMesh after = m;
     for (int v = 0; v < 4; ++v) after.positions[v].z() += 5.0;

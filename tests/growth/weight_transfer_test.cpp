@@ -35,7 +35,8 @@ double largestDifference(const GrowthWeights& a, const GrowthWeights& b) {
     double worst = 0.0;
     for (std::size_t k = 0; k < a.layers.size(); ++k)
         for (int v = 0; v < static_cast<int>(a.vertexCount); ++v) {
-            worst = std::max(worst, static_cast<double>(std::abs(a.layers[k].expansion.get(v) - b.layers[k].expansion.get(v))));
+            worst = std::max(
+                worst, static_cast<double>(std::abs(a.layers[k].expansion.get(v) - b.layers[k].expansion.get(v))));
             worst = std::max(worst, static_cast<double>(std::abs(a.layers[k].shift.get(v) - b.layers[k].shift.get(v))));
         }
     return worst;
@@ -47,7 +48,8 @@ TEST_CASE("transfer onto the same mesh is the identity", "[growth][transfer]") {
     const mesh::TriangleMesh m = test::sphere(4, 50.0);
     const GrowthWeights w = painted(m);
     for (bool withLandmarks : {true, false}) {
-        const TransferResult r = transferWeights(m, w, m, withLandmarks ? sameVertices(w) : std::map<std::string, int>{});
+        const TransferResult r =
+            transferWeights(m, w, m, withLandmarks ? sameVertices(w) : std::map<std::string, int>{});
         CHECK(r.landmarkPairs == (withLandmarks ? 6 : 0));
         CHECK(r.coverage == 1.0);
         CHECK(r.residualMaxMm < 1e-9);
@@ -83,7 +85,8 @@ TEST_CASE("transfer onto another tessellation interpolates a smooth layer and re
     CHECK(r.coverage == 1.0);
     CHECK(r.residualMaxMm < 0.5);  // chordal gap between the two tessellations
     for (std::size_t v = 0; v < to.vertexCount(); ++v)
-        CHECK(r.weights.layers[0].shift.get(static_cast<int>(v)) == Approx(0.5 * (1.0 + to.positions[v].x() / 50.0)).margin(0.01));
+        CHECK(r.weights.layers[0].shift.get(static_cast<int>(v)) ==
+              Approx(0.5 * (1.0 + to.positions[v].x() / 50.0)).margin(0.01));
     CHECK(r.weights.layers[0].vertex >= 0);
     // A far-away part of the new mesh is not covered and gets no weights.
     mesh::TriangleMesh far = to;
