@@ -44,19 +44,12 @@ if(NOT format STREQUAL "likeness-eval/1" OR mean LESS 1.999999 OR mean GREATER 2
 endif()
 
 # Errors: one line on stderr naming the file, exit status 1.
-function(expect_error what pattern)
-  execute_process(COMMAND ${LIKENESS} eval ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  string(REGEX MATCHALL "\n" lines "${err}")
-  list(LENGTH lines n)
-  if(NOT rc EQUAL 1 OR NOT n EQUAL 1 OR NOT err MATCHES "${pattern}")
-    message(FATAL_ERROR "${what}: exit ${rc}, stderr '${err}'")
-  endif()
-endfunction()
-expect_error("missing mesh" "^likeness: error: .*missing\\.obj" --truth ${OUT}/missing.obj --recon ${OUT}/recon.obj)
+include(${CMAKE_CURRENT_LIST_DIR}/expect_error.cmake)
+expect_error("missing mesh" "^likeness: error: .*missing\\.obj" eval --truth ${OUT}/missing.obj --recon ${OUT}/recon.obj)
 file(WRITE ${OUT}/few.json "{\"format\": \"likeness-dowels/1\", \"units\": \"mm\", \"dowels\": [{\"name\": \"nasion\", \"position\": [0, 0, 10]}]}")
-expect_error("landmarks missing" "few\\.json.*missing landmarks.*supraglabella" --truth ${OUT}/truth.obj
+expect_error("landmarks missing" "few\\.json.*missing landmarks.*supraglabella" eval --truth ${OUT}/truth.obj
              --recon ${OUT}/recon.obj --dowels ${OUT}/few.json)
-expect_error("face without landmarks" "--dowels" --truth ${OUT}/truth.obj --recon ${OUT}/recon.obj --region face)
+expect_error("face without landmarks" "--dowels" eval --truth ${OUT}/truth.obj --recon ${OUT}/recon.obj --region face)
 file(WRITE ${OUT}/broken.json "{\"format\": \"likeness-dowels/1\", \"dowels\": [{\"name\": \"nasion\"}]}")
-expect_error("dowel without position" "broken\\.json: dowels\\[0\\].*position" --truth ${OUT}/truth.obj
+expect_error("dowel without position" "broken\\.json: dowels\\[0\\].*position" eval --truth ${OUT}/truth.obj
              --recon ${OUT}/recon.obj --dowels ${OUT}/broken.json --region all)

@@ -87,14 +87,7 @@ if(NOT out MATCHES "ME-N +menton +nasion +ratio 1\\.1[0-9]+" OR NOT out MATCHES 
 endif()
 
 # Errors: one line on stderr naming the file or option, exit status 1.
-function(expect_error what pattern)
-  execute_process(COMMAND ${LIKENESS} -q ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  string(REGEX MATCHALL "\n" lines "${err}")
-  list(LENGTH lines n)
-  if(NOT rc EQUAL 1 OR NOT n EQUAL 1 OR NOT err MATCHES "${pattern}")
-    message(FATAL_ERROR "${what}: exit ${rc}, stderr '${err}'")
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/expect_error.cmake)
 set(common --mesh ${OUT}/head.ply --from-age 6 --to-age 12 --out ${OUT}/x.ply)
 expect_error("no weights" "give either --weights W or --auto-weights" grow --landmarks ${OUT}/landmarks.json ${common})
 expect_error("one keyframe without an atlas" "atlas-landmarks\\.json: landmark 'sella' has one keyframe"
