@@ -157,3 +157,24 @@ TEST_CASE("bad growth weights files give errors naming the file, layer and field
     CHECK(ok.layers[0].expansion.nonZeroCount() == 2);
     std::remove(path.c_str());
 }
+
+TEST_CASE("growth files are saved through a temporary file: a failed save names the path and leaves no file",
+          "[growth][files]") {
+    const std::string dir = test::tempPath("no-such-folder");
+    CHECK_THROWS_WITH(writeGrowthLandmarks(dir + "/l.json", sampleSet()), Catch::Contains(dir + "/l.json"));
+    GrowthWeights w;
+    w.vertexCount = 3;
+    CHECK_THROWS_WITH(writeGrowthWeights(dir + "/w.json", w), Catch::Contains(dir + "/w.json"));
+    CHECK_FALSE(std::filesystem::exists(dir));
+    // Overwriting keeps the file whole: the new content replaces the old in one rename.
+    const std::string path = test::tempPath("overwrite.json");
+    writeGrowthLandmarks(path, sampleSet());
+    GrowthLandmarkSet one = sampleSet();
+    one.landmarks.resize(1);
+    writeGrowthLandmarks(path, one);
+    CHECK(readGrowthLandmarks(path).landmarks.size() == 1);
+    for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(path).parent_path()))
+        CHECK(e.path().filename().string().rfind(
+                  "likeness_growth_" + std::to_string(::getpid()) + "_overwrite.json.tmp", 0) == std::string::npos);
+    std::remove(path.c_str());
+}
