@@ -177,19 +177,24 @@ int runGrow(const GrowArgs& a) {
     if (!a.weightsOut.empty())
         growth::writeGrowthWeights(a.weightsOut, weights, std::filesystem::path(a.mesh).filename().string());
     if (!a.landmarksOut.empty()) {
-        // The landmarks with their positions at both ages as grown, for adjusting and growing again.
+        // The landmarks with their positions at both ages as grown, for adjusting and growing again: a
+        // missing keyframe at the start age is the landmark's mesh vertex, at the target age that plus Δl.
         growth::GrowthLandmarkSet out = set;
+        const auto keyAt = [](std::vector<growth::Keyframe>& keys, double age) {
+            return std::find_if(keys.begin(), keys.end(),
+                                [&](const growth::Keyframe& k) { return std::abs(k.age - age) < 1e-9; });
+        };
+        const auto insert = [](std::vector<growth::Keyframe>& keys, double age, const Vec3& p) {
+            keys.insert(std::upper_bound(keys.begin(), keys.end(), age,
+                                         [](double x, const growth::Keyframe& k) { return x < k.age; }),
+                        growth::Keyframe{age, p});
+        };
         for (std::size_t i = 0; i < out.landmarks.size(); ++i) {
             auto& keys = out.landmarks[i].keyframes;
-            for (const auto& [age, p] :
-                 {std::pair{a.fromAge, from[i]}, std::pair{a.toAge, Vec3(from[i] + deltas[i])}}) {
-                auto it = std::find_if(keys.begin(), keys.end(),
-                                       [&](const growth::Keyframe& k) { return std::abs(k.age - age) < 1e-9; });
-                if (it != keys.end()) continue;
-                keys.insert(std::upper_bound(keys.begin(), keys.end(), age,
-                                             [](double x, const growth::Keyframe& k) { return x < k.age; }),
-                            growth::Keyframe{age, p});
-            }
+            auto start = keyAt(keys, a.fromAge);
+            const Vec3 base = start != keys.end() ? start->position : from[i];
+            if (start == keys.end()) insert(keys, a.fromAge, base);
+            if (keyAt(keys, a.toAge) == keys.end()) insert(keys, a.toAge, base + deltas[i]);
         }
         growth::writeGrowthLandmarks(a.landmarksOut, out);
     }
