@@ -4,7 +4,9 @@ add_executable(likeness
   eval_command.cpp
   eval_landmarks.cpp
   frame_option.cpp
+  grow_command.cpp
   place_command.cpp
+  progress.cpp
   project_command.cpp
   reconstruct_command.cpp
   sample_directory.cpp
@@ -13,8 +15,9 @@ add_executable(likeness
   snapshot_render.cpp
   tables_command.cpp
   template_command.cpp
+  weights_command.cpp
 )
-target_link_libraries(likeness PRIVATE likeness::studio_document likeness::forensic likeness::fitting likeness::spline likeness::volume likeness::raycast
+target_link_libraries(likeness PRIVATE likeness::studio_document likeness::growth likeness::forensic likeness::fitting likeness::spline likeness::volume likeness::raycast
                                        likeness::mesh likeness::core CLI11::CLI11 PkgConfig::stb TBB::tbb)
 # The sample case tools/setup.sh prepares (overridden at run time by LIKENESS_SAMPLE_DIR).
 target_compile_definitions(likeness PRIVATE LIKENESS_DEFAULT_SAMPLE_DIR="${CMAKE_BINARY_DIR}/sample")

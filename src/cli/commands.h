@@ -23,5 +23,7 @@ void addProjectCommand(CLI::App& app, Runner& run);
 #ifdef LIKENESS_WITH_RENDER
 void addRenderCommand(CLI::App& app, Runner& run);
 #endif
+void addGrowCommand(CLI::App& app, Runner& run);
+void addWeightsCommand(CLI::App& app, Runner& run);
 
 }  // namespace likeness::cli

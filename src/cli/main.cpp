@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
     likeness::cli::addTemplateCommand(app, run);
     likeness::cli::addEvalCommand(app, run);
     likeness::cli::addPlaceCommand(app, run);
+    likeness::cli::addGrowCommand(app, run);
+    likeness::cli::addWeightsCommand(app, run);
     likeness::cli::addProjectCommand(app, run);
 #ifdef LIKENESS_WITH_RENDER
     likeness::cli::addRenderCommand(app, run);

@@ -1,11 +1,13 @@
 add_library(likeness_core
   error.cpp
   atomic_file.cpp
+  base64.cpp
   json_file.cpp
   log.cpp
   png_file.cpp
   resource_directory.cpp
   sha256.cpp
+  similarity_fit.cpp
   stopwatch.cpp
 )
 add_library(likeness::core ALIAS likeness_core)

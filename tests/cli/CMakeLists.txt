@@ -88,6 +88,10 @@ if(LIKENESS_CLI)
                    --dowels /nonexistent/dowels.json --template /nonexistent/template.json --out x.likeness.json)
   set_tests_properties(likeness_cli_project_missing_dowels PROPERTIES LABELS cli
                        PASS_REGULAR_EXPRESSION "error: /nonexistent/dowels.json")
+  # Growth on the demo head: automatic and saved weights, backwards, transfer, the atlas, and errors.
+  add_test(NAME likeness_cli_grow COMMAND ${CMAKE_COMMAND} -DLIKENESS=$<TARGET_FILE:likeness>
+           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/grow -P ${CMAKE_CURRENT_SOURCE_DIR}/run_grow.cmake)
+  set_tests_properties(likeness_cli_grow PROPERTIES LABELS "cli;growth")
 endif()
 if(LIKENESS_CLI AND LIKENESS_STUDIO)
   # likeness render, off screen through EGL (no display needed): the sample case, and one-line errors.

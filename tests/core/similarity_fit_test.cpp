@@ -3,10 +3,9 @@
 
 #include <catch2/catch.hpp>
 
-#include "forensic/similarity_fit.h"
+#include "core/similarity_fit.h"
 
 using namespace likeness;
-using namespace likeness::forensic;
 
 namespace {
 
