@@ -10,15 +10,16 @@
 #include <string>
 
 #include "core/error.h"
+#include "spline/cubic_basis.h"
 
 namespace likeness::spline {
 namespace {
 
-Mat3 localFrame(const SurfacePoint& sp) {
-    Vec3 e1 = sp.du;
+Mat3 localFrame(const Vec3& du, const Vec3& dv) {
+    Vec3 e1 = du;
     const double l1 = e1.norm();
     e1 = l1 > 0.0 ? Vec3(e1 / l1) : Vec3::UnitX();
-    Vec3 e2 = sp.dv - sp.dv.dot(e1) * e1;
+    Vec3 e2 = dv - dv.dot(e1) * e1;
     const double l2 = e2.norm();
     e2 = l2 > 0.0 ? Vec3(e2 / l2) : e1.unitOrthogonal();
     Mat3 r;
@@ -31,6 +32,135 @@ Mat3 localFrame(const SurfacePoint& sp) {
 double ringAngle(int column, int cellsU) {
     return 2.0 * std::numbers::pi * column / cellsU;
 }
+
+int wrap(int i, int n) {
+    const int r = i % n;
+    return r < 0 ? r + n : r;
+}
+
+// The cubic weights of the parent at the Greville abscissa of refined index k, t = k/2 in parent knot
+// units: a knot (s = 0) or a cell midpoint (s = 1/2), or past an open end (s = -1/2, 1, 3/2 in the
+// first or last cell). Taps with zero value and derivative are dropped.
+struct GrevilleTaps {
+    int first = 0;  // logical parent index of the first tap
+    int count = 0;
+    std::array<double, 4> value{}, d1{};
+};
+
+GrevilleTaps grevilleTaps(int k, int cells, bool periodic) {
+    const int cell = periodic ? k >> 1 : std::clamp(k >> 1, 0, cells - 1);
+    const CubicWeights w = cubicWeights(0.5 * k - cell);
+    int lo = 0, hi = 4;
+    while (lo < hi && w.value[lo] == 0.0 && w.d1[lo] == 0.0) ++lo;
+    while (hi > lo && w.value[hi - 1] == 0.0 && w.d1[hi - 1] == 0.0) --hi;
+    GrevilleTaps t;
+    t.first = cell - 1 + lo;
+    t.count = hi - lo;
+    for (int a = 0; a < t.count; ++a) {
+        t.value[a] = w.value[lo + a];
+        t.d1[a] = w.d1[lo + a];
+    }
+    return t;
+}
+
+// The local frame of `parent` at the Greville parameter of refined control point (i, j): the
+// orthonormalised partials there (their scale per parameter unit does not change the frame).
+Mat3 grevilleFrame(const TensorSurface& parent, int i, int j) {
+    const SurfaceDomain& pd = parent.domain();
+    const GrevilleTaps tu = grevilleTaps(i, pd.cellsU, pd.periodicU), tv = grevilleTaps(j, pd.cellsV, false);
+    const int cols = pd.columns();
+    std::array<int, 4> col{}, mirrored{};
+    for (int a = 0; a < tu.count; ++a) {
+        const int c = tu.first + a;
+        col[a] = pd.periodicU ? wrap(c, pd.cellsU) : c + 1;
+        mirrored[a] = pd.periodicU ? wrap(c + pd.cellsU / 2, pd.cellsU) : col[a];
+    }
+    const std::vector<Vec3>& net = parent.controlPoints();
+    Vec3 du = Vec3::Zero(), dv = Vec3::Zero();
+    for (int b = 0; b < tv.count; ++b) {
+        int row = tv.first + b;
+        const std::array<int, 4>* cs = &col;
+        if (pd.closedCrown && row == pd.cellsV + 1) {
+            row = pd.cellsV - 1;
+            cs = &mirrored;
+        }
+        const Vec3* p = &net[static_cast<std::size_t>(row + 1) * cols];
+        Vec3 along = Vec3::Zero(), across = Vec3::Zero();
+        for (int a = 0; a < tu.count; ++a) {
+            const Vec3& q = p[(*cs)[a]];
+            along += tu.d1[a] * q;
+            across += tu.value[a] * q;
+        }
+        du += tv.value[b] * along;
+        dv += tv.d1[b] * across;
+    }
+    return localFrame(du, dv);
+}
+
+// Buffers of the local rebuilds, per thread: the surface keeps none, so copying it stays cheap.
+struct RebuildScratch {
+    std::vector<std::uint8_t> mark;  // per refined storage index, zero between uses
+    std::vector<int> region;         // refined storage indices to recompute
+    std::vector<int> changed, next;  // storage indices whose cumulative control point moved
+    TensorSurface subdivided;        // a whole subdivided net
+};
+
+RebuildScratch& rebuildScratch() {
+    thread_local RebuildScratch scratch;
+    return scratch;
+}
+
+// The refined indices whose subdivision mask (2c-2 .. 2c+2) or Greville frame (2c-3 .. 2c+3; past an
+// open end, the first and last refined index also read the third parent point from the end) read
+// parent index c, clamped to the refined indices [-1, last].
+std::array<int, 2> refinedWindow(int c, int cells, int last) {
+    int lo = 2 * c - 3, hi = 2 * c + 3;
+    if (c <= 2) lo = -1;
+    if (c >= cells - 2) hi = 2 * cells + 1;
+    return {std::max(lo, -1), std::min(hi, last)};
+}
+
+// Storage indices of `fd` (the refinement of `pd`) that depend on any of the parent storage indices
+// `changed`, each once; `mark` is left zeroed.
+void collectRegion(const SurfaceDomain& pd, const SurfaceDomain& fd, const std::vector<int>& changed,
+                   std::vector<std::uint8_t>& mark, std::vector<int>& region) {
+    region.clear();
+    if (mark.size() < fd.size()) mark.resize(fd.size(), 0);
+    const int fcols = fd.columns();
+    const int lastRow = fd.rows() - 2;  // a closed crown stores no mirrored row
+    auto visit = [&](int i, int j) {
+        const auto [v0, v1] = refinedWindow(j, pd.cellsV, lastRow);
+        int u0, u1;
+        if (pd.periodicU) {
+            u0 = 2 * i - 3;
+            u1 = 2 * i + 3;
+        } else {
+            const auto w = refinedWindow(i, pd.cellsU, 2 * pd.cellsU + 1);
+            u0 = w[0];
+            u1 = w[1];
+        }
+        for (int fj = v0; fj <= v1; ++fj) {
+            const int rowBase = (fj + 1) * fcols;
+            for (int fi = u0; fi <= u1; ++fi) {
+                const int st = rowBase + (fd.periodicU ? wrap(fi, fd.cellsU) : fi + 1);
+                if (!mark[st]) {
+                    mark[st] = 1;
+                    region.push_back(st);
+                }
+            }
+        }
+    };
+    for (int st : changed) {
+        const auto [i, j] = pd.logicalIndex(st);
+        visit(i, j);
+        // Across a closed crown, row cellsV-1 is also read as the mirrored row cellsV+1.
+        if (pd.closedCrown && j == pd.cellsV - 1) visit(i + pd.cellsU / 2, pd.cellsV + 1);
+    }
+    for (int st : region) mark[st] = 0;
+}
+
+// Above this share of a level's points, a rebuild recomputes the whole level (separable subdivision).
+constexpr double kWholeLevelShare = 0.4;
 
 }  // namespace
 
@@ -84,32 +214,89 @@ std::vector<Vec3> HierarchicalSurface::netFromUnknowns() const {
 }
 
 void HierarchicalSurface::rebuildFrom(int level) {
+    RebuildScratch& scratch = rebuildScratch();
     for (int l = std::max(level, 0); l < levelCount(); ++l) {
         if (l == 0) {
             cumulative_[0].controlPoints() = netFromUnknowns();
             continue;
         }
-        const TensorSurface& parent = cumulative_[l - 1];
-        TensorSurface& fine = cumulative_[l];
-        parent.subdivideInto(fine);
-        Overlay& ov = overlays_[l];
-        const SurfaceDomain& fd = fine.domain();
-        // Frames are needed for points that carry an offset; the others get theirs when first
-        // moved (frameFor), which keeps a coarse edit or fit step from evaluating every point.
-        std::fill(ov.frameValid.begin(), ov.frameValid.end(), 0);
-        for (std::size_t s = 0; s < ov.storage.size(); ++s) {
-            if (ov.offset[s] == Vec3::Zero()) {
-                ov.world[s].setZero();
-                continue;
-            }
-            const auto [i, j] = fd.logicalIndex(ov.storage[s]);
-            const auto [u, v] = fd.greville(i, j);
-            ov.frame[s] = localFrame(parent.evaluate(makeStencil(parent.domain(), u, v), false));
-            ov.frameValid[s] = 1;
-            ov.world[s] = ov.frame[s] * ov.offset[s];
-            fine.controlPoints()[ov.storage[s]] += ov.world[s];
-        }
+        scratch.next.clear();
+        recompute(l, nullptr, scratch.next);
     }
+}
+
+void HierarchicalSurface::rebuild() {
+    rebuildFrom(0);
+}
+
+void HierarchicalSurface::recompute(int level, const std::vector<int>* region, std::vector<int>& moved) {
+    const TensorSurface& parent = cumulative_[level - 1];
+    std::vector<Vec3>& net = cumulative_[level].controlPoints();
+    const SurfaceDomain& fd = domain(level);
+    Overlay& ov = overlays_[level];
+    // A point is its subdivided parent plus R * offset. Frames are needed for points that carry an
+    // offset; the others get theirs when first moved (frameFor), which keeps a coarse edit or fit step
+    // from evaluating every point.
+    auto update = [&](int st, Vec3 value) {
+        if (const int s = ov.slotOf[st]; s >= 0) {
+            if (ov.offset[s] == Vec3::Zero()) {
+                ov.frameValid[s] = 0;
+                ov.world[s].setZero();
+            } else {
+                const auto [i, j] = fd.logicalIndex(st);
+                ov.frame[s] = grevilleFrame(parent, i, j);
+                ov.frameValid[s] = 1;
+                ov.world[s] = ov.frame[s] * ov.offset[s];
+                value += ov.world[s];
+            }
+        }
+        if (value != net[st]) {
+            net[st] = value;
+            moved.push_back(st);
+        }
+    };
+    if (!region) {
+        TensorSurface& whole = rebuildScratch().subdivided;
+        parent.subdivideInto(whole);
+        const std::vector<Vec3>& sub = whole.controlPoints();
+        for (int st = 0; st < static_cast<int>(net.size()); ++st) update(st, sub[st]);
+        return;
+    }
+    for (int st : *region) {
+        const auto [i, j] = fd.logicalIndex(st);
+        update(st, parent.subdividedControlPoint(i, j));
+    }
+}
+
+void HierarchicalSurface::propagate(int level, std::vector<int>& changed) {
+    RebuildScratch& scratch = rebuildScratch();
+    for (int l = level + 1; l < levelCount() && !changed.empty(); ++l) {
+        const double fineSize = static_cast<double>(domain(l).size());
+        scratch.next.clear();
+        // Each parent point reaches about 4 refined points once regions merge: a dense change
+        // recomputes the whole level without collecting its region.
+        if (4.0 * static_cast<double>(changed.size()) > kWholeLevelShare * fineSize) {
+            recompute(l, nullptr, scratch.next);
+        } else {
+            collectRegion(domain(l - 1), domain(l), changed, scratch.mark, scratch.region);
+            const bool whole = static_cast<double>(scratch.region.size()) > kWholeLevelShare * fineSize;
+            recompute(l, whole ? nullptr : &scratch.region, scratch.next);
+        }
+        std::swap(changed, scratch.next);
+    }
+}
+
+void HierarchicalSurface::updateLevel0() {
+    RebuildScratch& scratch = rebuildScratch();
+    scratch.changed.clear();
+    std::vector<Vec3>& net = cumulative_[0].controlPoints();
+    const std::vector<Vec3> fresh = netFromUnknowns();
+    for (std::size_t k = 0; k < net.size(); ++k)
+        if (fresh[k] != net[k]) {
+            net[k] = fresh[k];
+            scratch.changed.push_back(static_cast<int>(k));
+        }
+    propagate(0, scratch.changed);
 }
 
 void HierarchicalSurface::updateActiveSlots(int level) {
@@ -270,14 +457,21 @@ void HierarchicalSurface::setOffset(int level, int i, int j, const Vec3& localOf
 void HierarchicalSurface::setOffsets(int level, const std::vector<std::array<int, 2>>& points,
                                      const std::vector<Vec3>& localOffsets) {
     assert(points.size() == localOffsets.size());
+    RebuildScratch& scratch = rebuildScratch();
+    std::vector<int> region;
     for (std::size_t k = 0; k < points.size(); ++k) {
         const int s = level > 0 ? slot(level, points[k][0], points[k][1]) : -1;
         if (s < 0)
             throw Error("control point (" + std::to_string(points[k][0]) + ", " + std::to_string(points[k][1]) +
                         ") of level " + std::to_string(level) + " is not active");
         overlays_[level].offset[s] = localOffsets[k];
+        region.push_back(overlays_[level].storage[s]);
     }
-    rebuildFrom(level);
+    scratch.changed.clear();
+    const bool whole =
+        static_cast<double>(region.size()) > kWholeLevelShare * static_cast<double>(domain(level).size());
+    recompute(level, whole ? nullptr : &region, scratch.changed);
+    propagate(level, scratch.changed);
 }
 
 Mat3 HierarchicalSurface::frame(int level, int i, int j) const {
@@ -291,10 +485,8 @@ Mat3 HierarchicalSurface::frame(int level, int i, int j) const {
 Mat3 HierarchicalSurface::computeFrame(int level, int s) const {
     const Overlay& ov = overlays_[level];
     if (ov.frameValid[s]) return ov.frame[s];
-    const SurfaceDomain& fd = domain(level);
-    const auto [i, j] = fd.logicalIndex(ov.storage[s]);
-    const auto [u, v] = fd.greville(i, j);
-    return localFrame(cumulative_[level - 1].evaluate(makeStencil(domain(level - 1), u, v), false));
+    const auto [i, j] = domain(level).logicalIndex(ov.storage[s]);
+    return grevilleFrame(cumulative_[level - 1], i, j);
 }
 
 const Mat3& HierarchicalSurface::frameFor(int level, int s) {
@@ -382,25 +574,28 @@ void HierarchicalSurface::addDisplacements(int level, const std::vector<int>& do
     assert(dofs.size() == deltas.size());
     if (level == 0) {
         for (std::size_t k = 0; k < dofs.size(); ++k) dofs0_[dofs[k]] += deltas[k];
-        rebuildFrom(0);
+        updateLevel0();
         return;
     }
     Overlay& ov = overlays_[level];
     auto& net = cumulative_[level].controlPoints();
+    std::vector<int>& changed = rebuildScratch().changed;
+    changed.clear();
     for (std::size_t k = 0; k < dofs.size(); ++k) {
         const int s = dofs[k];
         ov.offset[s] += frameFor(level, s).transpose() * deltas[k];
         ov.world[s] += deltas[k];
         net[ov.storage[s]] += deltas[k];
+        changed.push_back(ov.storage[s]);
     }
-    if (level + 1 < levelCount()) rebuildFrom(level + 1);
+    propagate(level, changed);
 }
 
 void HierarchicalSurface::setLevel0Unknowns(const std::vector<Vec3>& values) {
     if (values.size() != dofs0_.size())
         throw Error("level 0 has " + std::to_string(dofs0_.size()) + " unknowns, got " + std::to_string(values.size()));
     dofs0_ = values;
-    rebuildFrom(0);
+    updateLevel0();
 }
 
 }  // namespace likeness::spline

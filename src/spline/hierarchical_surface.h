@@ -95,6 +95,13 @@ class HierarchicalSurface {
     const std::vector<Vec3>& level0Unknowns() const { return dofs0_; }
     void setLevel0Unknowns(const std::vector<Vec3>& values);
 
+    // ===== Rebuilds =====
+    // Every edit above recomputes only what depends on what it changed: on each finer level, the
+    // control points whose subdivision masks or Greville frames read a moved coarser point. rebuild()
+    // recomputes every level whole from the level-0 unknowns and the offsets instead; both give the
+    // same surface to rounding (for tests, and after changing many offsets at once).
+    void rebuild();
+
   private:
     struct Overlay {
         std::vector<std::uint8_t> refined;  // parent cells, index cv * parentCellsU + cu
@@ -111,7 +118,16 @@ class HierarchicalSurface {
 
     int freeRows() const;
     std::vector<Vec3> netFromUnknowns() const;
+    // Whole levels from `level` on.
     void rebuildFrom(int level);
+    // Recomputes level >= 1 from its parent at the storage indices `region` (all when null); appends
+    // those whose cumulative control point moved to `moved`.
+    void recompute(int level, const std::vector<int>* region, std::vector<int>& moved);
+    // Recomputes the finer levels after the cumulative control points `changed` (storage indices) of
+    // `level` moved; `changed` is used as scratch.
+    void propagate(int level, std::vector<int>& changed);
+    // Level 0's net from its unknowns, then the finer levels where it moved.
+    void updateLevel0();
     void updateActiveSlots(int level);
     int slot(int level, int i, int j) const;
 

@@ -22,7 +22,8 @@ Vec3 surfaceNormal(const Vec3& du, const Vec3& dv, const Vec3& duv) {
     return len > 0.0 ? Vec3(n / len) : Vec3::Zero();
 }
 
-TensorSurface::TensorSurface(const SurfaceDomain& domain) : TensorSurface(domain, std::vector<Vec3>(domain.size(), Vec3::Zero())) {}
+TensorSurface::TensorSurface(const SurfaceDomain& domain)
+    : TensorSurface(domain, std::vector<Vec3>(domain.size(), Vec3::Zero())) {}
 
 TensorSurface::TensorSurface(const SurfaceDomain& domain, std::vector<Vec3> controlPoints)
     : domain_(domain), points_(std::move(controlPoints)) {
@@ -46,7 +47,9 @@ SurfacePoint TensorSurface::evaluate(const Stencil& st, bool withNormal) const {
     return sp;
 }
 
-SurfacePoint TensorSurface::evaluate(double u, double v) const { return evaluate(makeStencil(domain_, u, v)); }
+SurfacePoint TensorSurface::evaluate(double u, double v) const {
+    return evaluate(makeStencil(domain_, u, v));
+}
 
 Vec3 TensorSurface::evaluatePosition(double u, double v) const {
     const Stencil st = makeStencil(domain_, u, v);
@@ -141,30 +144,34 @@ void TensorSurface::evaluateGrid(const std::vector<double>& us, const std::vecto
 
 void TensorSurface::evaluateGrid(const std::vector<double>& us, const std::vector<double>& vs, Vec3* positions,
                                  Vec3* normals) const {
-    evaluateGridInto(domain_, points_, us, vs, [&](std::size_t k, const Vec3& p, const Vec3&, const Vec3&, const Vec3& n) {
-        positions[k] = p;
-        if (normals) normals[k] = n;
-    });
+    evaluateGridInto(domain_, points_, us, vs,
+                     [&](std::size_t k, const Vec3& p, const Vec3&, const Vec3&, const Vec3& n) {
+                         positions[k] = p;
+                         if (normals) normals[k] = n;
+                     });
 }
 
 namespace {
 
-// Refines one curve of control points: get(i) for logical i; output logical k (even 2i ->
-// (P[i-1] + 6 P[i] + P[i+1]) / 8, odd 2i+1 -> (P[i] + P[i+1]) / 2) goes to put(slot, value).
-// Periodic: cells points in, 2 cells out. Open: logical -1..cells+1 in, -1..2cells+1 out (slot k+1).
-template <typename Get, typename Put>
-void refineCurve(int cells, bool periodic, Get get, Put put) {
-    if (periodic) {
-        for (int i = 0; i < cells; ++i) {
-            put(2 * i, (get(i - 1) + 6.0 * get(i) + get(i + 1)) / 8.0);
-            put(2 * i + 1, (get(i) + get(i + 1)) / 2.0);
-        }
-        return;
-    }
-    for (int k = -1; k <= 2 * cells + 1; ++k) {
-        const int i = k >> 1;  // floor(k/2)
-        put(k + 1, (k & 1) ? Vec3((get(i) + get(i + 1)) / 2.0) : Vec3((get(i - 1) + 6.0 * get(i) + get(i + 1)) / 8.0));
-    }
+// The cubic subdivision masks (1,6,1)/8 at even and (1,1)/2 at odd refined indices. The whole-net and
+// single-point routes below both use these, so that they give the same bits.
+inline Vec3 evenMask(const Vec3& a, const Vec3& b, const Vec3& c) {
+    return (a + 6.0 * b + c) / 8.0;
+}
+inline Vec3 oddMask(const Vec3& a, const Vec3& b) {
+    return (a + b) / 2.0;
+}
+
+int wrapIndex(int i, int n) {
+    const int r = i % n;
+    return r < 0 ? r + n : r;
+}
+
+// Refined logical index k of one curve; get(i) reads logical coarse index i.
+template <typename Get>
+Vec3 refinedAt(int k, Get get) {
+    const int i = k >> 1;  // floor(k/2)
+    return (k & 1) ? oddMask(get(i), get(i + 1)) : evenMask(get(i - 1), get(i), get(i + 1));
 }
 
 }  // namespace
@@ -180,29 +187,64 @@ void TensorSurface::subdivideInto(TensorSurface& out) const {
     const SurfaceDomain f = d.refined();
     const int cols = d.columns();
     const int fcols = f.columns();
-    // Pass 1: refine every stored row in u into a scratch grid (rows x fcols); the mirrored row is
-    // read from its source row, shifted by half the refined columns.
+    // Pass 1: refine every stored row in u into a scratch grid (rows x fcols), plus the mirrored row
+    // of a closed crown (row cellsV-1 seen across the pole, shifted by half the refined columns).
     thread_local std::vector<Vec3> rowsU;
-    rowsU.resize(static_cast<std::size_t>(d.rows()) * fcols);
+    rowsU.resize(static_cast<std::size_t>(d.rows() + 1) * fcols);
     for (int r = 0; r < d.rows(); ++r) {
         const Vec3* row = &points_[static_cast<std::size_t>(r) * cols];
         Vec3* dst = &rowsU[static_cast<std::size_t>(r) * fcols];
-        auto get = [&](int i) -> const Vec3& { return d.periodicU ? row[((i % cols) + cols) % cols] : row[i + 1]; };
-        refineCurve(d.cellsU, d.periodicU, get, [&](int k, const Vec3& p) { dst[k] = p; });
+        if (d.periodicU) {
+            auto get = [&](int i) -> const Vec3& { return row[wrapIndex(i, cols)]; };
+            for (int k = 0; k < fcols; ++k) dst[k] = refinedAt(k, get);
+        } else {
+            auto get = [&](int i) -> const Vec3& { return row[i + 1]; };
+            for (int k = -1; k <= 2 * d.cellsU + 1; ++k) dst[k + 1] = refinedAt(k, get);
+        }
     }
-    auto rowAt = [&](int j, int c) -> const Vec3& {
-        if (d.closedCrown && j == d.cellsV + 1) return rowsU[static_cast<std::size_t>(d.cellsV) * fcols + (c + fcols / 2) % fcols];
-        return rowsU[static_cast<std::size_t>(j + 1) * fcols + c];
+    Vec3* mirror = &rowsU[static_cast<std::size_t>(d.rows()) * fcols];
+    if (d.closedCrown) {
+        const Vec3* source = &rowsU[static_cast<std::size_t>(d.cellsV) * fcols];
+        for (int c = 0; c < fcols; ++c) mirror[c] = source[(c + fcols / 2) % fcols];
+    }
+    auto rowU = [&](int j) -> const Vec3* {
+        if (d.closedCrown && j == d.cellsV + 1) return mirror;
+        return &rowsU[static_cast<std::size_t>(j + 1) * fcols];
     };
+    // Pass 2: refine in v, a whole refined row at a time (rows of a crown up to 2 cellsV only).
     out.domain_ = f;
     out.points_.resize(f.size());
-    const int frows = f.rows();  // the crown stores rows up to 2 cellsV only
-    for (int c = 0; c < fcols; ++c) {
-        auto get = [&](int j) -> const Vec3& { return rowAt(j, c); };
-        refineCurve(d.cellsV, false, get, [&](int k, const Vec3& p) {
-            if (k < frows) out.points_[static_cast<std::size_t>(k) * fcols + c] = p;
-        });
+    for (int k = -1; k + 1 < f.rows(); ++k) {
+        Vec3* dst = &out.points_[static_cast<std::size_t>(k + 1) * fcols];
+        const int j = k >> 1;
+        if (k & 1) {
+            const Vec3 *a = rowU(j), *b = rowU(j + 1);
+            for (int c = 0; c < fcols; ++c) dst[c] = oddMask(a[c], b[c]);
+        } else {
+            const Vec3 *a = rowU(j - 1), *b = rowU(j), *c2 = rowU(j + 1);
+            for (int c = 0; c < fcols; ++c) dst[c] = evenMask(a[c], b[c], c2[c]);
+        }
     }
+}
+
+Vec3 TensorSurface::subdividedControlPoint(int i, int j) const {
+    const SurfaceDomain& d = domain_;
+    const int cols = d.columns();
+    // The u-refined value of logical coarse row r at refined logical column i.
+    auto rowU = [&](int r) -> Vec3 {
+        int k = i;
+        if (d.closedCrown && r == d.cellsV + 1) {
+            r = d.cellsV - 1;
+            k += d.cellsU;  // half the refined columns
+        }
+        const Vec3* row = &points_[static_cast<std::size_t>(r + 1) * cols];
+        if (d.periodicU) {
+            k = wrapIndex(k, 2 * d.cellsU);
+            return refinedAt(k, [&](int c) -> const Vec3& { return row[wrapIndex(c, cols)]; });
+        }
+        return refinedAt(k, [&](int c) -> const Vec3& { return row[c + 1]; });
+    };
+    return refinedAt(j, rowU);
 }
 
 }  // namespace likeness::spline

@@ -18,7 +18,7 @@ struct SurfacePoint {
 };
 
 class TensorSurface {
-public:
+  public:
     TensorSurface() = default;
     // A surface with all control points at the origin.
     explicit TensorSurface(const SurfaceDomain& domain);
@@ -50,8 +50,11 @@ public:
     TensorSurface subdivided() const;
     // The same into `out`, reusing its storage (no allocation when `out` already has the size).
     void subdivideInto(TensorSurface& out) const;
+    // Control point (i,j) (logical, refined domain, a stored row) of subdivided(), computed alone from
+    // at most 3 x 3 control points; bitwise equal to the whole-net route.
+    Vec3 subdividedControlPoint(int i, int j) const;
 
-private:
+  private:
     SurfaceDomain domain_;
     std::vector<Vec3> points_;
 };

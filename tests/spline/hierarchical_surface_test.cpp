@@ -1,7 +1,9 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include "spline/hierarchical_surface.h"
 #include "test_surfaces.h"
@@ -14,7 +16,8 @@ namespace {
 double maxDifference(const HierarchicalSurface& a, const HierarchicalSurface& b) {
     double m = 0.0;
     for (double u = 0.0; u < 1.0; u += 0.031)
-        for (double v = 0.0; v <= 1.0; v += 0.029) m = std::max(m, (a.evaluate(u, v).position - b.evaluate(u, v).position).norm());
+        for (double v = 0.0; v <= 1.0; v += 0.029)
+            m = std::max(m, (a.evaluate(u, v).position - b.evaluate(u, v).position).norm());
     return m;
 }
 
@@ -37,7 +40,8 @@ TEST_CASE("refining with zero offsets leaves the surface unchanged", "[spline][h
     CHECK(maxDifference(base, refined) <= 1e-12);
 }
 
-TEST_CASE("hierarchical evaluation (sum of level contributions) equals the flattened tensor surface", "[spline][hierarchy]") {
+TEST_CASE("hierarchical evaluation (sum of level contributions) equals the flattened tensor surface",
+          "[spline][hierarchy]") {
     HierarchicalSurface h = likeness::testing::detailedHead();
     h.refine(2, {{40, 30}, {41, 30}, {42, 30}, {40, 31}, {41, 31}, {42, 31}, {41, 32}});
     h.setOffsets(3, h.activeControlPoints(3), std::vector<Vec3>(h.activeControlPoints(3).size(), Vec3(0.3, -0.2, 2.0)));
@@ -100,7 +104,7 @@ TEST_CASE("detail rides along when a coarse control point is edited", "[spline][
 TEST_CASE("the crown stays closed under editing and fitting unknowns", "[spline][hierarchy][crown]") {
     HierarchicalSurface h = likeness::testing::detailedHead();
     h.moveControlPoint(0, 3, h.domain(0).cellsV - 1, Vec3(4, 2, -3));  // a ring point
-    h.moveControlPoint(0, 0, h.domain(0).cellsV, Vec3(0, 5, 1));        // the pole
+    h.moveControlPoint(0, 0, h.domain(0).cellsV, Vec3(0, 5, 1));       // the pole
     const Vec3 pole = h.evaluate(0.0, 1.0).position;
     for (double u = 0.0; u < 1.0; u += 0.05) CHECK((h.evaluate(u, 1.0).position - pole).norm() <= 1e-9);
     CHECK_FALSE(h.isActive(2, 5, h.domain(2).cellsV));      // locked pole row
@@ -135,4 +139,108 @@ TEST_CASE("regions: only control points whose support lies in refined cells are 
     }
     CHECK_THROWS_WITH(h.refine(0, {{99, 0}}), Catch::Contains("outside"));
     CHECK_THROWS_WITH(h.refine(3, {{0, 0}}), Catch::Contains("does not exist"));
+}
+
+namespace {
+
+// Largest difference, over every level, between the cumulative control points and the frames of the
+// active points of `h` and those of a copy rebuilt whole.
+double differenceToRebuilt(const HierarchicalSurface& h) {
+    HierarchicalSurface full = h;
+    full.rebuild();
+    double worst = 0.0;
+    for (int l = 0; l < h.levelCount(); ++l) {
+        const auto& a = h.cumulative(l).controlPoints();
+        const auto& b = full.cumulative(l).controlPoints();
+        for (std::size_t k = 0; k < a.size(); ++k) worst = std::max(worst, (a[k] - b[k]).norm());
+        if (l == 0) continue;
+        for (const auto& [i, j] : h.activeControlPoints(l))
+            worst = std::max(worst, (h.frame(l, i, j) - full.frame(l, i, j)).norm());
+    }
+    return worst;
+}
+
+// Random edits, one to three points at a time, on a random level: moving control points (level 0:
+// the whole net, crown ring and pole included) and setting offsets, each checked against the full
+// rebuild. Returns the largest difference seen.
+double randomEdits(HierarchicalSurface& h, int edits, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> U(-3.0, 3.0);
+    double worst = 0.0;
+    for (int e = 0; e < edits; ++e) {
+        const int level = std::uniform_int_distribution<int>(0, h.levelCount() - 1)(rng);
+        const int count = std::uniform_int_distribution<int>(1, 3)(rng);
+        if (level == 0) {
+            const SurfaceDomain& d = h.domain(0);
+            const int i0 = d.periodicU ? 0 : -1, i1 = d.periodicU ? d.cellsU - 1 : d.cellsU + 1;
+            const int j1 = d.closedCrown ? d.cellsV : d.cellsV + 1;
+            for (int c = 0; c < count; ++c) {
+                const int i = std::uniform_int_distribution<int>(i0, i1)(rng);
+                const int j = std::uniform_int_distribution<int>(-1, j1)(rng);
+                h.moveControlPoint(0, i, j, Vec3(U(rng), U(rng), U(rng)));
+            }
+        } else {
+            const auto active = h.activeControlPoints(level);
+            std::uniform_int_distribution<std::size_t> pick(0, active.size() - 1);
+            std::vector<std::array<int, 2>> pts;
+            std::vector<Vec3> offs;
+            for (int c = 0; c < count; ++c) {
+                pts.push_back(active[pick(rng)]);
+                offs.emplace_back(U(rng), U(rng), U(rng));
+            }
+            if (e % 2)
+                h.setOffsets(level, pts, offs);
+            else
+                for (std::size_t c = 0; c < pts.size(); ++c) h.moveControlPoint(level, pts[c][0], pts[c][1], offs[c]);
+        }
+        worst = std::max(worst, differenceToRebuilt(h));
+    }
+    return worst;
+}
+
+}  // namespace
+
+TEST_CASE("local rebuilds equal the full rebuild after random edits on every level", "[spline][hierarchy][rebuild]") {
+    SECTION("closed head: periodic u wrap, crown rows, region boundaries") {
+        HierarchicalSurface h = makeGenericHead();
+        h.refineAll(0);
+        // Level 2 over a block across the u seam reaching the locked crown rows, and a small block
+        // beside the neck; level 3 across the seam inside it.
+        std::vector<std::array<int, 2>> cells;
+        for (int cv = 14; cv < 24; ++cv)
+            for (int cu : {28, 29, 30, 31, 0, 1, 2, 3}) cells.push_back({cu, cv});
+        for (int cv = 0; cv < 3; ++cv)
+            for (int cu = 10; cu < 14; ++cu) cells.push_back({cu, cv});
+        h.refine(1, cells);
+        cells.clear();
+        for (int cv = 30; cv < 46; ++cv)
+            for (int cu : {60, 61, 62, 63, 0, 1, 2, 3, 4}) cells.push_back({cu, cv});
+        h.refine(2, cells);
+        REQUIRE(h.levelCount() == 4);
+        std::mt19937 rng(11);
+        std::uniform_real_distribution<double> U(-1.0, 1.0);
+        for (int l = 1; l < h.levelCount(); ++l) {
+            const auto pts = h.activeControlPoints(l);
+            std::vector<Vec3> offs;
+            for (std::size_t k = 0; k < pts.size(); ++k) offs.emplace_back(U(rng), U(rng), U(rng));
+            h.setOffsets(l, pts, offs);
+        }
+        CHECK(differenceToRebuilt(h) <= 1e-12);
+        CHECK(randomEdits(h, 120, 5) <= 1e-12);
+        // Detail rides along: a level-0 edit after all that still leaves every offset as it was.
+        const auto [i3, j3] = h.activeControlPoints(3).front();
+        const Vec3 before = h.offset(3, i3, j3);
+        h.moveControlPoint(0, 0, 9, Vec3(0, 4, 0));
+        CHECK(h.offset(3, i3, j3) == before);
+        CHECK(differenceToRebuilt(h) <= 1e-12);
+    }
+    SECTION("open patch: both open ends in u and v") {
+        TensorSurface patch = likeness::testing::openPatch(6);
+        likeness::testing::jitter(patch, 2.0);
+        HierarchicalSurface h(patch);
+        h.refineAll(0);
+        h.refine(1, {{0, 0}, {1, 0}, {2, 0}, {0, 1}, {1, 1}, {2, 1}, {9, 10}, {10, 10}, {11, 10}, {10, 11}, {11, 11}});
+        REQUIRE(h.levelCount() == 3);
+        CHECK(randomEdits(h, 120, 9) <= 1e-12);
+    }
 }
