@@ -70,6 +70,7 @@ struct SurfaceFitter::LevelCache {
     std::vector<int> members;                  // constraint indices bound to this level
     std::vector<spline::DofStencil> stencils;  // per member, when few enough to keep (else recomputed)
     std::vector<int> tangentMembers;           // positions in `members` with a target normal
+    std::vector<int> finestPoints;             // finest control points the members read (small sets only)
     ScatteredUpdate update;
     // Least-norm route.
     bool solverBuilt = false;
@@ -154,6 +155,15 @@ std::unique_ptr<SurfaceFitter::LevelCache> SurfaceFitter::makeCache(int level,
         c.members.push_back(k);
         if (keep) c.stencils.push_back(stencils[q]);
     }
+    if (!finest_.empty()) {
+        std::vector<std::uint8_t> seen(base_.flattened().controlPoints().size(), 0);
+        for (int k : c.members)
+            for (int e = 0; e < finest_[k].count; ++e)
+                if (!seen[finest_[k].index[e]]) {
+                    seen[finest_[k].index[e]] = 1;
+                    c.finestPoints.push_back(finest_[k].index[e]);
+                }
+    }
     return cache;
 }
 
@@ -204,9 +214,18 @@ spline::SurfacePoint SurfaceFitter::evaluateAt(int k, bool withNormal) const {
     return flat.evaluate(spline::makeStencil(flat.domain(), uv.x(), uv.y()), withNormal);
 }
 
-void SurfaceFitter::evaluateMembers(const std::vector<int>& members, bool withNormals) {
+void SurfaceFitter::evaluateMembers(const LevelCache& c, const std::vector<int>& members, bool withNormals) {
+    // The passes defer the finer levels' updates; only what the members read is brought up to date.
+    if (finest_.empty())
+        surface_.refresh();
+    else
+        surface_.refreshFinest(c.finestPoints);
     auto body = [&](std::size_t begin, std::size_t end) {
-        for (std::size_t m = begin; m < end; ++m) current_[members[m]] = evaluateAt(members[m], withNormals);
+        for (std::size_t m = begin; m < end; ++m) {
+            const int k = members[m];
+            current_[k] =
+                finest_.empty() ? evaluateAt(k, withNormals) : surface_.evaluateFinest(finest_[k], withNormals);
+        }
     };
     if (members.size() < 4096) {
         body(0, members.size());
@@ -252,7 +271,7 @@ double SurfaceFitter::scatteredStep(LevelCache& c, double fraction) {
     const int dofCount = surface_.dofCount(c.level);
     std::vector<int> dofs;
     std::vector<Vec3> moves;
-    evaluateMembers(c.members, false);
+    evaluateMembers(c, c.members, false);
     double maxBefore = 0.0;
     c.update.begin(dofCount);
     forRows(c, nullptr, [&](std::size_t m, const spline::DofStencil& row) {
@@ -262,13 +281,13 @@ double SurfaceFitter::scatteredStep(LevelCache& c, double fraction) {
         c.update.add(row, BasisKind::Position, fraction * residual, k.weight);
     });
     c.update.finish(dofs, moves);
-    surface_.addDisplacements(c.level, dofs, moves);
+    surface_.addDisplacementsDeferred(c.level, dofs, moves);
     if (!options_.fitTangents || c.tangentMembers.empty()) return maxBefore;
 
     std::vector<int> tangentIds(c.tangentMembers.size());
     for (std::size_t t = 0; t < tangentIds.size(); ++t) tangentIds[t] = c.members[c.tangentMembers[t]];
     for (BasisKind kind : {BasisKind::DerivativeU, BasisKind::DerivativeV}) {
-        evaluateMembers(tangentIds, false);
+        evaluateMembers(c, tangentIds, false);
         c.update.begin(dofCount);
         forRows(c, &c.tangentMembers, [&](std::size_t t, const spline::DofStencil& row) {
             const Constraint& k = constraints_[tangentIds[t]];
@@ -277,7 +296,7 @@ double SurfaceFitter::scatteredStep(LevelCache& c, double fraction) {
             c.update.add(row, kind, fraction * tangentCorrection(partial, *k.normal), k.weight);
         });
         c.update.finish(dofs, moves);
-        surface_.addDisplacements(c.level, dofs, moves);
+        surface_.addDisplacementsDeferred(c.level, dofs, moves);
     }
     return maxBefore;
 }
@@ -326,7 +345,7 @@ double SurfaceFitter::leastNormStep(LevelCache& c, double fraction) {
         c.coupled = tangents;
         c.solverBuilt = true;
     }
-    evaluateMembers(c.members, false);
+    evaluateMembers(c, c.members, false);
     double maxBefore = 0.0;
     for (int k : c.members) maxBefore = std::max(maxBefore, (constraints_[k].target - current_[k].position).norm());
     if (!c.solver.ready()) return maxBefore;  // reported through the residuals
@@ -345,7 +364,7 @@ double SurfaceFitter::leastNormStep(LevelCache& c, double fraction) {
     const Eigen::MatrixXd x = c.solver.solve(rhs);
     std::vector<Vec3> moves(c.compactDofs.size());
     for (std::size_t a = 0; a < moves.size(); ++a) moves[a] = x.row(static_cast<Eigen::Index>(a)).transpose();
-    surface_.addDisplacements(c.level, c.compactDofs, moves);
+    surface_.addDisplacementsDeferred(c.level, c.compactDofs, moves);
     return maxBefore;
 }
 
@@ -359,7 +378,7 @@ FitResult SurfaceFitter::fit() {
         double maxD = 0.0, sumD = 0.0, maxA = 0.0;
         std::size_t n = 0;
         for (const LevelCache* c : groups) {
-            evaluateMembers(c->members, options_.fitTangents && !c->tangentMembers.empty());
+            evaluateMembers(*c, c->members, options_.fitTangents && !c->tangentMembers.empty());
             for (int k : c->members) {
                 const double dist = (current_[k].position - constraints_[k].target).norm();
                 maxD = std::max(maxD, dist);
@@ -420,6 +439,7 @@ FitResult SurfaceFitter::fit() {
         result.steps.push_back(st);
     }
     result.converged = lastConverged;
+    surface_.refresh();
     result = summarise(std::move(result));
     result.timeMs = total.elapsedMs();
     return result;

@@ -19,7 +19,7 @@
 namespace likeness::fitting {
 
 class SurfaceFitter {
-public:
+  public:
     // `base` is the surface every fit starts from (the template); it is copied.
     SurfaceFitter(const spline::HierarchicalSurface& base, std::vector<Constraint> constraints, FitPlan plan,
                   FitOptions options = {});
@@ -44,7 +44,7 @@ public:
     const FitPlan& plan() const { return plan_; }
     const FitOptions& options() const { return options_; }
 
-private:
+  private:
     struct LevelCache;
     std::unique_ptr<LevelCache> makeCache(int level, const std::vector<int>& candidates) const;
     LevelCache& cacheFor(int level);
@@ -55,8 +55,9 @@ private:
     static constexpr std::size_t kStencilCacheLimit = 8192;
     spline::SurfacePoint evaluateAt(int constraint, bool withNormal) const;
     const spline::DofStencil& rowOf(const LevelCache& cache, std::size_t member, spline::DofStencil& scratch) const;
-    // Fills current_ for `members` (normals only when asked: the passes need positions and partials).
-    void evaluateMembers(const std::vector<int>& members, bool withNormals);
+    // Fills current_ for `members` of `cache` (normals only when asked: the passes need positions and
+    // partials).
+    void evaluateMembers(const LevelCache& cache, const std::vector<int>& members, bool withNormals);
     // One pass at the cache's level; returns the largest position residual before it.
     double scatteredStep(LevelCache& cache, double fraction);
     double leastNormStep(LevelCache& cache, double fraction);

@@ -48,19 +48,33 @@ struct GrevilleTaps {
 };
 
 GrevilleTaps grevilleTaps(int k, int cells, bool periodic) {
+    // s = k/2 - cell takes five values; their taps are computed once.
+    static const std::array<GrevilleTaps, 5> table = [] {
+        std::array<GrevilleTaps, 5> t;
+        for (int n = 0; n < 5; ++n) {
+            const CubicWeights w = cubicWeights(0.5 * (n - 1));
+            int lo = 0, hi = 4;
+            while (lo < hi && w.value[lo] == 0.0 && w.d1[lo] == 0.0) ++lo;
+            while (hi > lo && w.value[hi - 1] == 0.0 && w.d1[hi - 1] == 0.0) --hi;
+            t[n].first = lo - 1;  // relative to the cell
+            t[n].count = hi - lo;
+            for (int a = 0; a < t[n].count; ++a) {
+                t[n].value[a] = w.value[lo + a];
+                t[n].d1[a] = w.d1[lo + a];
+            }
+        }
+        return t;
+    }();
     const int cell = periodic ? k >> 1 : std::clamp(k >> 1, 0, cells - 1);
-    const CubicWeights w = cubicWeights(0.5 * k - cell);
-    int lo = 0, hi = 4;
-    while (lo < hi && w.value[lo] == 0.0 && w.d1[lo] == 0.0) ++lo;
-    while (hi > lo && w.value[hi - 1] == 0.0 && w.d1[hi - 1] == 0.0) --hi;
-    GrevilleTaps t;
-    t.first = cell - 1 + lo;
-    t.count = hi - lo;
-    for (int a = 0; a < t.count; ++a) {
-        t.value[a] = w.value[lo + a];
-        t.d1[a] = w.d1[lo + a];
-    }
+    GrevilleTaps t = table[k - 2 * cell + 1];  // k - 2 cell = 2 s
+    t.first += cell;
     return t;
+}
+
+// The parent cell of refined index k: its subdivision mask and its Greville taps read parent indices
+// cell-1 .. cell+2 (at most).
+int parentCell(int k, int cells, bool periodic) {
+    return periodic ? wrap(k >> 1, cells) : std::clamp(k >> 1, 0, cells - 1);
 }
 
 // The local frame of `parent` at the Greville parameter of refined control point (i, j): the
@@ -99,10 +113,11 @@ Mat3 grevilleFrame(const TensorSurface& parent, int i, int j) {
 
 // Buffers of the local rebuilds, per thread: the surface keeps none, so copying it stays cheap.
 struct RebuildScratch {
-    std::vector<std::uint8_t> mark;  // per refined storage index, zero between uses
-    std::vector<int> region;         // refined storage indices to recompute
-    std::vector<int> changed, next;  // storage indices whose cumulative control point moved
-    TensorSurface subdivided;        // a whole subdivided net
+    std::vector<std::uint8_t> mark;        // per refined storage index, zero between uses
+    std::vector<int> region;               // refined storage indices
+    std::vector<int> changed, next;        // storage indices whose cumulative control point may have moved
+    std::vector<std::vector<int>> needed;  // per level, stale points to refresh
+    TensorSurface subdivided;              // a whole subdivided net
 };
 
 RebuildScratch& rebuildScratch() {
@@ -159,7 +174,8 @@ void collectRegion(const SurfaceDomain& pd, const SurfaceDomain& fd, const std::
     for (int st : region) mark[st] = 0;
 }
 
-// Above this share of a level's points, a rebuild recomputes the whole level (separable subdivision).
+// Above this share of a level's points, a rebuild recomputes the whole level (separable subdivision),
+// and marking stale gives up on regions.
 constexpr double kWholeLevelShare = 0.4;
 
 }  // namespace
@@ -214,14 +230,15 @@ std::vector<Vec3> HierarchicalSurface::netFromUnknowns() const {
 }
 
 void HierarchicalSurface::rebuildFrom(int level) {
-    RebuildScratch& scratch = rebuildScratch();
     for (int l = std::max(level, 0); l < levelCount(); ++l) {
         if (l == 0) {
             cumulative_[0].controlPoints() = netFromUnknowns();
             continue;
         }
-        scratch.next.clear();
-        recompute(l, nullptr, scratch.next);
+        recompute(l, nullptr);
+        Overlay& ov = overlays_[l];
+        std::fill(ov.stale.begin(), ov.stale.end(), 0);
+        ov.staleCount = 0;
     }
 }
 
@@ -229,74 +246,190 @@ void HierarchicalSurface::rebuild() {
     rebuildFrom(0);
 }
 
-void HierarchicalSurface::recompute(int level, const std::vector<int>* region, std::vector<int>& moved) {
-    const TensorSurface& parent = cumulative_[level - 1];
-    std::vector<Vec3>& net = cumulative_[level].controlPoints();
-    const SurfaceDomain& fd = domain(level);
-    Overlay& ov = overlays_[level];
+void HierarchicalSurface::setPoint(int level, int st, Vec3 value) {
     // A point is its subdivided parent plus R * offset. Frames are needed for points that carry an
     // offset; the others get theirs when first moved (frameFor), which keeps a coarse edit or fit step
     // from evaluating every point.
-    auto update = [&](int st, Vec3 value) {
-        if (const int s = ov.slotOf[st]; s >= 0) {
-            if (ov.offset[s] == Vec3::Zero()) {
-                ov.frameValid[s] = 0;
-                ov.world[s].setZero();
-            } else {
-                const auto [i, j] = fd.logicalIndex(st);
-                ov.frame[s] = grevilleFrame(parent, i, j);
-                ov.frameValid[s] = 1;
-                ov.world[s] = ov.frame[s] * ov.offset[s];
-                value += ov.world[s];
-            }
+    Overlay& ov = overlays_[level];
+    if (const int s = ov.slotOf[st]; s >= 0) {
+        if (ov.offset[s] == Vec3::Zero()) {
+            ov.frameValid[s] = 0;
+            ov.world[s].setZero();
+        } else {
+            const auto [i, j] = domain(level).logicalIndex(st);
+            ov.frame[s] = grevilleFrame(cumulative_[level - 1], i, j);
+            ov.frameValid[s] = 1;
+            ov.world[s] = ov.frame[s] * ov.offset[s];
+            value += ov.world[s];
         }
-        if (value != net[st]) {
-            net[st] = value;
-            moved.push_back(st);
-        }
-    };
+    }
+    cumulative_[level].controlPoints()[st] = value;
+}
+
+void HierarchicalSurface::recompute(int level, const std::vector<int>* region, bool staleOnly) {
+    const TensorSurface& parent = cumulative_[level - 1];
     if (!region) {
         TensorSurface& whole = rebuildScratch().subdivided;
         parent.subdivideInto(whole);
         const std::vector<Vec3>& sub = whole.controlPoints();
-        for (int st = 0; st < static_cast<int>(net.size()); ++st) update(st, sub[st]);
+        const std::vector<std::uint8_t>& stale = overlays_[level].stale;
+        for (int st = 0; st < static_cast<int>(sub.size()); ++st)
+            if (!staleOnly || stale[st]) setPoint(level, st, sub[st]);
         return;
     }
+    const SurfaceDomain& fd = domain(level);
     for (int st : *region) {
         const auto [i, j] = fd.logicalIndex(st);
-        update(st, parent.subdividedControlPoint(i, j));
+        setPoint(level, st, parent.subdividedControlPoint(i, j));
     }
 }
 
-void HierarchicalSurface::propagate(int level, std::vector<int>& changed) {
+void HierarchicalSurface::markStale(int level, std::vector<int>& changed) {
     RebuildScratch& scratch = rebuildScratch();
     for (int l = level + 1; l < levelCount() && !changed.empty(); ++l) {
-        const double fineSize = static_cast<double>(domain(l).size());
+        Overlay& ov = overlays_[l];
+        const double size = static_cast<double>(ov.stale.size());
+        if (ov.staleCount == ov.stale.size()) return;  // then every finer point is stale too
+        // Each parent point reaches about 4 refined points once regions merge; a level mostly stale
+        // will be refreshed whole anyway.
+        if (4.0 * static_cast<double>(changed.size()) > kWholeLevelShare * size ||
+            static_cast<double>(ov.staleCount) > kWholeLevelShare * size) {
+            markAllStale(l);
+            return;
+        }
+        collectRegion(domain(l - 1), domain(l), changed, scratch.mark, scratch.region);
+        // Points stale already have stale dependents: only the newly stale ones go on.
         scratch.next.clear();
-        // Each parent point reaches about 4 refined points once regions merge: a dense change
-        // recomputes the whole level without collecting its region.
-        if (4.0 * static_cast<double>(changed.size()) > kWholeLevelShare * fineSize) {
-            recompute(l, nullptr, scratch.next);
-        } else {
-            collectRegion(domain(l - 1), domain(l), changed, scratch.mark, scratch.region);
-            const bool whole = static_cast<double>(scratch.region.size()) > kWholeLevelShare * fineSize;
-            recompute(l, whole ? nullptr : &scratch.region, scratch.next);
+        for (int st : scratch.region)
+            if (!ov.stale[st]) {
+                ov.stale[st] = 1;
+                ++ov.staleCount;
+                scratch.next.push_back(st);
+            }
+        if (static_cast<double>(ov.staleCount) > kWholeLevelShare * size) {
+            markAllStale(l);
+            return;
         }
         std::swap(changed, scratch.next);
     }
 }
 
-void HierarchicalSurface::updateLevel0() {
+void HierarchicalSurface::markAllStale(int level) {
+    for (int l = level; l < levelCount(); ++l) {
+        Overlay& ov = overlays_[l];
+        std::fill(ov.stale.begin(), ov.stale.end(), 1);
+        ov.staleCount = ov.stale.size();
+    }
+}
+
+void HierarchicalSurface::refreshPoints(int level, const std::vector<int>& points) {
+    if (level == 0 || upToDate()) return;
     RebuildScratch& scratch = rebuildScratch();
-    scratch.changed.clear();
+    std::vector<std::vector<int>>& needed = scratch.needed;
+    needed.resize(levelCount());
+    // Top down: the stale points wanted on `level`, then the stale parents they read, level by level,
+    // until a level needs most of its points (then it and everything coarser are refreshed whole).
+    auto keepStale = [&](int l, int st) {
+        if (overlays_[l].stale[st] && !scratch.mark[st]) {
+            scratch.mark[st] = 1;
+            needed[l].push_back(st);
+        }
+    };
+    auto share = [&](int l) { return static_cast<double>(needed[l].size()) / static_cast<double>(domain(l).size()); };
+    if (scratch.mark.size() < domain(level).size()) scratch.mark.resize(domain(level).size(), 0);
+    needed[level].clear();
+    for (int st : points) keepStale(level, st);
+    for (int st : needed[level]) scratch.mark[st] = 0;
+    int whole = share(level) > kWholeLevelShare ? level : 0, lowest = level;
+    for (int l = level; !whole && l > 1 && !needed[l].empty() && overlays_[l - 1].staleCount; --l) {
+        // The parent cells of the needed points, then the 4 x 4 parents of each cell.
+        const SurfaceDomain& pd = domain(l - 1);
+        const SurfaceDomain& fd = domain(l);
+        std::vector<int>& cells = scratch.region;
+        cells.clear();
+        for (int st : needed[l]) {
+            const auto [i, j] = fd.logicalIndex(st);
+            const int cell = parentCell(j, pd.cellsV, false) * pd.cellsU + parentCell(i, pd.cellsU, pd.periodicU);
+            if (!scratch.mark[cell]) {
+                scratch.mark[cell] = 1;
+                cells.push_back(cell);
+            }
+        }
+        for (int cell : cells) scratch.mark[cell] = 0;
+        needed[l - 1].clear();
+        for (int cell : cells) {
+            const int cu = cell % pd.cellsU, cv = cell / pd.cellsU;
+            for (int pj = cv - 1; pj <= cv + 2; ++pj)
+                for (int pi = cu - 1; pi <= cu + 2; ++pi) keepStale(l - 1, pd.storageIndex(pi, pj));
+        }
+        for (int st : needed[l - 1]) scratch.mark[st] = 0;
+        lowest = l - 1;
+        if (share(l - 1) > kWholeLevelShare) whole = l - 1;
+    }
+    // Bottom up.
+    for (int l = 1; l <= whole; ++l) refreshLevel(l);
+    for (int l = std::max(lowest, whole + 1); l <= level; ++l) {
+        Overlay& ov = overlays_[l];
+        const SurfaceDomain& fd = domain(l);
+        for (int st : needed[l]) {
+            const auto [i, j] = fd.logicalIndex(st);
+            setPoint(l, st, cumulative_[l - 1].subdividedControlPoint(i, j));
+            ov.stale[st] = 0;
+            --ov.staleCount;
+        }
+    }
+}
+
+void HierarchicalSurface::refreshLevel(int level) {
+    Overlay& ov = overlays_[level];
+    if (!ov.staleCount) return;
+    if (static_cast<double>(ov.staleCount) > kWholeLevelShare * static_cast<double>(ov.stale.size())) {
+        recompute(level, nullptr, true);
+    } else {
+        std::vector<int>& region = rebuildScratch().region;
+        region.clear();
+        for (int st = 0; st < static_cast<int>(ov.stale.size()); ++st)
+            if (ov.stale[st]) region.push_back(st);
+        recompute(level, &region);
+    }
+    std::fill(ov.stale.begin(), ov.stale.end(), 0);
+    ov.staleCount = 0;
+}
+
+void HierarchicalSurface::refresh() {
+    for (int l = 1; l < levelCount(); ++l) refreshLevel(l);
+}
+
+bool HierarchicalSurface::upToDate() const {
+    for (const Overlay& ov : overlays_)
+        if (ov.staleCount) return false;
+    return true;
+}
+
+void HierarchicalSurface::refreshFinest(const std::vector<int>& points) {
+    refreshPoints(levelCount() - 1, points);
+}
+
+SurfacePoint HierarchicalSurface::evaluateFinest(const Stencil& stencil, bool withNormal) const {
+#ifndef NDEBUG
+    const Overlay& ov = overlays_.back();
+    if (ov.staleCount)
+        for (int k = 0; k < stencil.count; ++k) assert(!ov.stale[stencil.index[k]]);
+#endif
+    return cumulative_.back().evaluate(stencil, withNormal);
+}
+
+void HierarchicalSurface::updateLevel0() {
+    std::vector<int>& changed = rebuildScratch().changed;
+    changed.clear();
     std::vector<Vec3>& net = cumulative_[0].controlPoints();
     const std::vector<Vec3> fresh = netFromUnknowns();
     for (std::size_t k = 0; k < net.size(); ++k)
         if (fresh[k] != net[k]) {
             net[k] = fresh[k];
-            scratch.changed.push_back(static_cast<int>(k));
+            changed.push_back(static_cast<int>(k));
         }
-    propagate(0, scratch.changed);
+    markStale(0, changed);
 }
 
 void HierarchicalSurface::updateActiveSlots(int level) {
@@ -335,6 +468,7 @@ void HierarchicalSurface::updateActiveSlots(int level) {
         }
     }
     next.slotOf = std::move(newSlotOf);
+    next.stale.assign(fd.size(), 0);
     ov = std::move(next);
 }
 
@@ -342,6 +476,7 @@ void HierarchicalSurface::refine(int parentLevel, const std::vector<std::array<i
     if (parentLevel < 0 || parentLevel >= levelCount())
         throw Error("refine: level " + std::to_string(parentLevel) + " does not exist (the surface has " +
                     std::to_string(levelCount()) + " levels)");
+    refresh();
     const SurfaceDomain pd = domain(parentLevel);  // a copy: adding a level reallocates
     const int level = parentLevel + 1;
     if (level == levelCount()) {
@@ -403,6 +538,7 @@ std::vector<std::array<int, 2>> HierarchicalSurface::activeControlPoints(int lev
 }
 
 TensorSurface HierarchicalSurface::levelContribution(int level) const {
+    assert(upToDate());
     if (level == 0) return cumulative_[0];
     TensorSurface t(domain(level));
     const Overlay& ov = overlays_[level];
@@ -411,6 +547,7 @@ TensorSurface HierarchicalSurface::levelContribution(int level) const {
 }
 
 Vec3 HierarchicalSurface::controlPoint(int level, int i, int j) const {
+    assert(upToDate());
     return cumulative_[level].controlPoint(i, j);
 }
 
@@ -457,21 +594,22 @@ void HierarchicalSurface::setOffset(int level, int i, int j, const Vec3& localOf
 void HierarchicalSurface::setOffsets(int level, const std::vector<std::array<int, 2>>& points,
                                      const std::vector<Vec3>& localOffsets) {
     assert(points.size() == localOffsets.size());
-    RebuildScratch& scratch = rebuildScratch();
-    std::vector<int> region;
+    refresh();
+    std::vector<int>& changed = rebuildScratch().changed;
+    changed.clear();
     for (std::size_t k = 0; k < points.size(); ++k) {
         const int s = level > 0 ? slot(level, points[k][0], points[k][1]) : -1;
         if (s < 0)
             throw Error("control point (" + std::to_string(points[k][0]) + ", " + std::to_string(points[k][1]) +
                         ") of level " + std::to_string(level) + " is not active");
         overlays_[level].offset[s] = localOffsets[k];
-        region.push_back(overlays_[level].storage[s]);
+        changed.push_back(overlays_[level].storage[s]);
     }
-    scratch.changed.clear();
     const bool whole =
-        static_cast<double>(region.size()) > kWholeLevelShare * static_cast<double>(domain(level).size());
-    recompute(level, whole ? nullptr : &region, scratch.changed);
-    propagate(level, scratch.changed);
+        static_cast<double>(changed.size()) > kWholeLevelShare * static_cast<double>(domain(level).size());
+    recompute(level, whole ? nullptr : &changed);
+    markStale(level, changed);
+    refresh();
 }
 
 Mat3 HierarchicalSurface::frame(int level, int i, int j) const {
@@ -479,6 +617,7 @@ Mat3 HierarchicalSurface::frame(int level, int i, int j) const {
     if (s < 0)
         throw Error("control point (" + std::to_string(i) + ", " + std::to_string(j) + ") of level " +
                     std::to_string(level) + " has no frame");
+    assert(upToDate());
     return computeFrame(level, s);
 }
 
@@ -571,6 +710,12 @@ DofStencil HierarchicalSurface::dofStencil(int level, double u, double v) const 
 }
 
 void HierarchicalSurface::addDisplacements(int level, const std::vector<int>& dofs, const std::vector<Vec3>& deltas) {
+    addDisplacementsDeferred(level, dofs, deltas);
+    refresh();
+}
+
+void HierarchicalSurface::addDisplacementsDeferred(int level, const std::vector<int>& dofs,
+                                                   const std::vector<Vec3>& deltas) {
     assert(dofs.size() == deltas.size());
     if (level == 0) {
         for (std::size_t k = 0; k < dofs.size(); ++k) dofs0_[dofs[k]] += deltas[k];
@@ -581,14 +726,16 @@ void HierarchicalSurface::addDisplacements(int level, const std::vector<int>& do
     auto& net = cumulative_[level].controlPoints();
     std::vector<int>& changed = rebuildScratch().changed;
     changed.clear();
+    for (int s : dofs) changed.push_back(ov.storage[s]);
+    refreshPoints(level, changed);  // their values, and their parents for the frames
     for (std::size_t k = 0; k < dofs.size(); ++k) {
         const int s = dofs[k];
+        const int st = ov.storage[s];
         ov.offset[s] += frameFor(level, s).transpose() * deltas[k];
         ov.world[s] += deltas[k];
-        net[ov.storage[s]] += deltas[k];
-        changed.push_back(ov.storage[s]);
+        net[st] += deltas[k];
     }
-    propagate(level, changed);
+    markStale(level, changed);
 }
 
 void HierarchicalSurface::setLevel0Unknowns(const std::vector<Vec3>& values) {
@@ -596,6 +743,7 @@ void HierarchicalSurface::setLevel0Unknowns(const std::vector<Vec3>& values) {
         throw Error("level 0 has " + std::to_string(dofs0_.size()) + " unknowns, got " + std::to_string(values.size()));
     dofs0_ = values;
     updateLevel0();
+    refresh();
 }
 
 }  // namespace likeness::spline

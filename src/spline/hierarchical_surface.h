@@ -18,6 +18,8 @@
 // (offsets stay zero), which keeps the closure: the crown is shaped at level 0.
 
 #include <array>
+#include <cassert>
+#include <cstdint>
 #include <vector>
 
 #include "core/types.h"
@@ -59,8 +61,14 @@ class HierarchicalSurface {
     // ===== Evaluation =====
     SurfacePoint evaluate(double u, double v) const { return flattened().evaluate(u, v); }
     // The surface through `level` as one tensor surface; flattened() is the finest.
-    const TensorSurface& cumulative(int level) const { return cumulative_[level]; }
-    const TensorSurface& flattened() const { return cumulative_.back(); }
+    const TensorSurface& cumulative(int level) const {
+        assert(upToDate());
+        return cumulative_[level];
+    }
+    const TensorSurface& flattened() const {
+        assert(upToDate());
+        return cumulative_.back();
+    }
     // Level `level`'s own world-space contribution as a tensor surface on its domain (level 0: its
     // control net; finer levels: R_k o_k at active points, zero elsewhere). Summing the evaluations
     // of all levels gives the surface; used to check the flattening.
@@ -91,13 +99,26 @@ class HierarchicalSurface {
     DofStencil dofStencil(int level, double u, double v) const;
     // Adds world-space displacements to unknowns of `level` and updates everything finer.
     void addDisplacements(int level, const std::vector<int>& dofs, const std::vector<Vec3>& deltas);
+    // The same, but the finer control points that depend on the change are only marked stale: a fit
+    // that edits many times between looks at a few surface points brings just those up to date
+    // (refreshFinest, evaluateFinest) and the rest once at the end (refresh). Until then, read the
+    // surface only through evaluateFinest.
+    void addDisplacementsDeferred(int level, const std::vector<int>& dofs, const std::vector<Vec3>& deltas);
+    // Brings the finest level's control points `points` (storage indices) and what they depend on up
+    // to date; costs about as much as those points and their parents, a whole level where most is needed.
+    void refreshFinest(const std::vector<int>& points);
+    // Evaluates the finest level with a stencil of its domain whose control points are up to date.
+    SurfacePoint evaluateFinest(const Stencil& stencil, bool withNormal = true) const;
+    // Brings every stale control point up to date; upToDate() tells whether any is stale.
+    void refresh();
+    bool upToDate() const;
     // Level 0 unknowns (free control points, then C, M, A, B with a closed crown).
     const std::vector<Vec3>& level0Unknowns() const { return dofs0_; }
     void setLevel0Unknowns(const std::vector<Vec3>& values);
 
     // ===== Rebuilds =====
-    // Every edit above recomputes only what depends on what it changed: on each finer level, the
-    // control points whose subdivision masks or Greville frames read a moved coarser point. rebuild()
+    // Every edit recomputes only what depends on what it changed: on each finer level, the control
+    // points whose subdivision masks or Greville frames read a moved coarser point. rebuild()
     // recomputes every level whole from the level-0 unknowns and the offsets instead; both give the
     // same surface to rounding (for tests, and after changing many offsets at once).
     void rebuild();
@@ -111,6 +132,8 @@ class HierarchicalSurface {
         std::vector<Vec3> world;            // slot -> R * offset
         std::vector<Mat3> frame;            // slot -> R, where frameValid
         std::vector<std::uint8_t> frameValid;
+        std::vector<std::uint8_t> stale;  // storage index -> not yet recomputed after a deferred edit
+        std::size_t staleCount = 0;
     };
 
     Mat3 computeFrame(int level, int slot) const;
@@ -118,15 +141,22 @@ class HierarchicalSurface {
 
     int freeRows() const;
     std::vector<Vec3> netFromUnknowns() const;
-    // Whole levels from `level` on.
+    // Whole levels from `level` on (the coarser ones up to date).
     void rebuildFrom(int level);
-    // Recomputes level >= 1 from its parent at the storage indices `region` (all when null); appends
-    // those whose cumulative control point moved to `moved`.
-    void recompute(int level, const std::vector<int>* region, std::vector<int>& moved);
-    // Recomputes the finer levels after the cumulative control points `changed` (storage indices) of
-    // `level` moved; `changed` is used as scratch.
-    void propagate(int level, std::vector<int>& changed);
-    // Level 0's net from its unknowns, then the finer levels where it moved.
+    // Sets cumulative control point `st` of `level` >= 1 to `subdivided` (its subdivided parent) plus
+    // R * offset, recomputing the frame where the offset is not zero.
+    void setPoint(int level, int st, Vec3 subdivided);
+    // Recomputes level >= 1 from its parent at the storage indices `region` (all when null; only the
+    // stale ones with `staleOnly`).
+    void recompute(int level, const std::vector<int>* region, bool staleOnly = false);
+    // Marks stale, on every finer level, what depends on the cumulative control points `changed`
+    // (storage indices) of `level`; `changed` is used as scratch.
+    void markStale(int level, std::vector<int>& changed);
+    void markAllStale(int level);
+    // Brings the points `points` (storage indices) of `level` and what they read up to date.
+    void refreshPoints(int level, const std::vector<int>& points);
+    void refreshLevel(int level);
+    // Level 0's net from its unknowns; marks stale what depends on the points that moved.
     void updateLevel0();
     void updateActiveSlots(int level);
     int slot(int level, int i, int j) const;

@@ -198,24 +198,29 @@ double randomEdits(HierarchicalSurface& h, int edits, unsigned seed) {
     return worst;
 }
 
+// The generic head with level 1 everywhere, level 2 over a block across the u seam reaching the
+// locked crown rows and a small block beside the neck, level 3 across the seam inside it.
+HierarchicalSurface seamAndCrownHead() {
+    HierarchicalSurface h = makeGenericHead();
+    h.refineAll(0);
+    std::vector<std::array<int, 2>> cells;
+    for (int cv = 14; cv < 24; ++cv)
+        for (int cu : {28, 29, 30, 31, 0, 1, 2, 3}) cells.push_back({cu, cv});
+    for (int cv = 0; cv < 3; ++cv)
+        for (int cu = 10; cu < 14; ++cu) cells.push_back({cu, cv});
+    h.refine(1, cells);
+    cells.clear();
+    for (int cv = 30; cv < 46; ++cv)
+        for (int cu : {60, 61, 62, 63, 0, 1, 2, 3, 4}) cells.push_back({cu, cv});
+    h.refine(2, cells);
+    return h;
+}
+
 }  // namespace
 
 TEST_CASE("local rebuilds equal the full rebuild after random edits on every level", "[spline][hierarchy][rebuild]") {
     SECTION("closed head: periodic u wrap, crown rows, region boundaries") {
-        HierarchicalSurface h = makeGenericHead();
-        h.refineAll(0);
-        // Level 2 over a block across the u seam reaching the locked crown rows, and a small block
-        // beside the neck; level 3 across the seam inside it.
-        std::vector<std::array<int, 2>> cells;
-        for (int cv = 14; cv < 24; ++cv)
-            for (int cu : {28, 29, 30, 31, 0, 1, 2, 3}) cells.push_back({cu, cv});
-        for (int cv = 0; cv < 3; ++cv)
-            for (int cu = 10; cu < 14; ++cu) cells.push_back({cu, cv});
-        h.refine(1, cells);
-        cells.clear();
-        for (int cv = 30; cv < 46; ++cv)
-            for (int cu : {60, 61, 62, 63, 0, 1, 2, 3, 4}) cells.push_back({cu, cv});
-        h.refine(2, cells);
+        HierarchicalSurface h = seamAndCrownHead();
         REQUIRE(h.levelCount() == 4);
         std::mt19937 rng(11);
         std::uniform_real_distribution<double> U(-1.0, 1.0);
@@ -243,4 +248,54 @@ TEST_CASE("local rebuilds equal the full rebuild after random edits on every lev
         REQUIRE(h.levelCount() == 3);
         CHECK(randomEdits(h, 120, 9) <= 1e-12);
     }
+}
+
+TEST_CASE("deferred edits read where refreshed equal eager edits; refresh completes them",
+          "[spline][hierarchy][rebuild]") {
+    HierarchicalSurface eager = seamAndCrownHead();
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> U(-2.0, 2.0), P(0.0, 1.0);
+    for (int l = 1; l < eager.levelCount(); ++l) {
+        const auto pts = eager.activeControlPoints(l);
+        std::vector<Vec3> offs;
+        for (std::size_t k = 0; k < pts.size(); ++k) offs.emplace_back(U(rng), U(rng), U(rng));
+        eager.setOffsets(l, pts, offs);
+    }
+    HierarchicalSurface deferred = eager;
+    const SurfaceDomain& fd = eager.flattened().domain();
+    bool sawStale = false;
+    double worstPoint = 0.0, worstPartial = 0.0;
+    for (int e = 0; e < 80; ++e) {
+        const int level = std::uniform_int_distribution<int>(0, eager.levelCount() - 1)(rng);
+        std::uniform_int_distribution<int> pick(0, eager.dofCount(level) - 1);
+        std::vector<int> dofs;
+        std::vector<Vec3> deltas;
+        for (int c = std::uniform_int_distribution<int>(1, 4)(rng); c > 0; --c) {
+            dofs.push_back(pick(rng));
+            deltas.emplace_back(U(rng), U(rng), U(rng));
+        }
+        eager.addDisplacements(level, dofs, deltas);
+        deferred.addDisplacementsDeferred(level, dofs, deltas);
+        sawStale = sawStale || !deferred.upToDate();
+        for (int q = 0; q < 5; ++q) {
+            const Stencil st = makeStencil(fd, P(rng), P(rng));
+            deferred.refreshFinest(std::vector<int>(st.index.begin(), st.index.begin() + st.count));
+            const SurfacePoint a = eager.flattened().evaluate(st), b = deferred.evaluateFinest(st);
+            worstPoint = std::max(worstPoint, (a.position - b.position).norm());
+            worstPartial = std::max({worstPartial, (a.du - b.du).norm(), (a.dv - b.dv).norm()});
+        }
+    }
+    CHECK(sawStale);
+    CHECK(worstPoint <= 1e-12);
+    CHECK(worstPartial <= 1e-9);
+    deferred.refresh();
+    REQUIRE(deferred.upToDate());
+    double worst = 0.0;
+    for (int l = 0; l < eager.levelCount(); ++l) {
+        const auto& a = eager.cumulative(l).controlPoints();
+        const auto& b = deferred.cumulative(l).controlPoints();
+        for (std::size_t k = 0; k < a.size(); ++k) worst = std::max(worst, (a[k] - b[k]).norm());
+    }
+    CHECK(worst <= 1e-12);
+    CHECK(differenceToRebuilt(deferred) <= 1e-12);
 }
