@@ -113,7 +113,8 @@ Mat3 grevilleFrame(const TensorSurface& parent, int i, int j) {
 
 // Buffers of the local rebuilds, per thread: the surface keeps none, so copying it stays cheap.
 struct RebuildScratch {
-    std::vector<std::uint8_t> mark;        // per refined storage index, zero between uses
+    std::vector<std::uint8_t> mark;        // per storage index or parent cell, zero between uses
+    std::vector<int> cells;                // parent cells
     std::vector<int> region;               // refined storage indices
     std::vector<int> changed, next;        // storage indices whose cumulative control point may have moved
     std::vector<std::vector<int>> needed;  // per level, stale points to refresh
@@ -125,45 +126,26 @@ RebuildScratch& rebuildScratch() {
     return scratch;
 }
 
-// The refined indices whose subdivision mask (2c-2 .. 2c+2) or Greville frame (2c-3 .. 2c+3; past an
-// open end, the first and last refined index also read the third parent point from the end) read
-// parent index c, clamped to the refined indices [-1, last].
-std::array<int, 2> refinedWindow(int c, int cells, int last) {
-    int lo = 2 * c - 3, hi = 2 * c + 3;
-    if (c <= 2) lo = -1;
-    if (c >= cells - 2) hi = 2 * cells + 1;
-    return {std::max(lo, -1), std::min(hi, last)};
-}
-
-// Storage indices of `fd` (the refinement of `pd`) that depend on any of the parent storage indices
-// `changed`, each once; `mark` is left zeroed.
+// Storage indices of `fd` (the refinement of `pd`) that read any of the parent storage indices
+// `changed`, each once. A refined point reads parent indices parentCell-1 .. parentCell+2 at most, so
+// parent index c reaches the refined points of parent cells c-2 .. c+1; each refined point has one
+// parent cell. `mark` (parent cells) is left zeroed.
 void collectRegion(const SurfaceDomain& pd, const SurfaceDomain& fd, const std::vector<int>& changed,
-                   std::vector<std::uint8_t>& mark, std::vector<int>& region) {
+                   std::vector<std::uint8_t>& mark, std::vector<int>& cells, std::vector<int>& region) {
     region.clear();
-    if (mark.size() < fd.size()) mark.resize(fd.size(), 0);
-    const int fcols = fd.columns();
-    const int lastRow = fd.rows() - 2;  // a closed crown stores no mirrored row
+    cells.clear();
+    const std::size_t cellCount = static_cast<std::size_t>(pd.cellsU) * pd.cellsV;
+    if (mark.size() < cellCount) mark.resize(cellCount, 0);
     auto visit = [&](int i, int j) {
-        const auto [v0, v1] = refinedWindow(j, pd.cellsV, lastRow);
-        int u0, u1;
-        if (pd.periodicU) {
-            u0 = 2 * i - 3;
-            u1 = 2 * i + 3;
-        } else {
-            const auto w = refinedWindow(i, pd.cellsU, 2 * pd.cellsU + 1);
-            u0 = w[0];
-            u1 = w[1];
-        }
-        for (int fj = v0; fj <= v1; ++fj) {
-            const int rowBase = (fj + 1) * fcols;
-            for (int fi = u0; fi <= u1; ++fi) {
-                const int st = rowBase + (fd.periodicU ? wrap(fi, fd.cellsU) : fi + 1);
-                if (!mark[st]) {
-                    mark[st] = 1;
-                    region.push_back(st);
+        for (int cv = std::max(j - 2, 0); cv <= std::min(j + 1, pd.cellsV - 1); ++cv)
+            for (int c = i - 2; c <= i + 1; ++c) {
+                if (!pd.periodicU && (c < 0 || c >= pd.cellsU)) continue;
+                const int cell = cv * pd.cellsU + (pd.periodicU ? wrap(c, pd.cellsU) : c);
+                if (!mark[cell]) {
+                    mark[cell] = 1;
+                    cells.push_back(cell);
                 }
             }
-        }
     };
     for (int st : changed) {
         const auto [i, j] = pd.logicalIndex(st);
@@ -171,7 +153,30 @@ void collectRegion(const SurfaceDomain& pd, const SurfaceDomain& fd, const std::
         // Across a closed crown, row cellsV-1 is also read as the mirrored row cellsV+1.
         if (pd.closedCrown && j == pd.cellsV - 1) visit(i + pd.cellsU / 2, pd.cellsV + 1);
     }
-    for (int st : region) mark[st] = 0;
+    // The refined indices of parent cell c: 2c and 2c+1, and past an open end -1 (first cell) or
+    // 2 cells and 2 cells + 1 (last cell), up to the last stored one.
+    auto refined = [](int c, int cells, bool open, int last, int* out) {
+        int n = 0;
+        if (open && c == 0) out[n++] = -1;
+        out[n++] = 2 * c;
+        out[n++] = 2 * c + 1;
+        if (open && c == cells - 1) {
+            out[n++] = 2 * cells;
+            out[n++] = 2 * cells + 1;
+        }
+        while (n > 0 && out[n - 1] > last) --n;
+        return n;
+    };
+    const int fcols = fd.columns();
+    const int lastRow = fd.rows() - 2;  // a closed crown stores no mirrored row
+    for (int cell : cells) {
+        mark[cell] = 0;
+        int us[4], vs[4];
+        const int nu = refined(cell % pd.cellsU, pd.cellsU, !pd.periodicU, 2 * pd.cellsU + 1, us);
+        const int nv = refined(cell / pd.cellsU, pd.cellsV, true, lastRow, vs);
+        for (int b = 0; b < nv; ++b)
+            for (int a = 0; a < nu; ++a) region.push_back((vs[b] + 1) * fcols + (fd.periodicU ? us[a] : us[a] + 1));
+    }
 }
 
 // Above this share of a level's points, a rebuild recomputes the whole level (separable subdivision),
@@ -290,14 +295,12 @@ void HierarchicalSurface::markStale(int level, std::vector<int>& changed) {
         Overlay& ov = overlays_[l];
         const double size = static_cast<double>(ov.stale.size());
         if (ov.staleCount == ov.stale.size()) return;  // then every finer point is stale too
-        // Each parent point reaches about 4 refined points once regions merge; a level mostly stale
-        // will be refreshed whole anyway.
-        if (4.0 * static_cast<double>(changed.size()) > kWholeLevelShare * size ||
-            static_cast<double>(ov.staleCount) > kWholeLevelShare * size) {
+        // Each parent point reaches about 4 refined points once regions merge.
+        if (4.0 * static_cast<double>(changed.size()) > kWholeLevelShare * size) {
             markAllStale(l);
             return;
         }
-        collectRegion(domain(l - 1), domain(l), changed, scratch.mark, scratch.region);
+        collectRegion(domain(l - 1), domain(l), changed, scratch.mark, scratch.cells, scratch.region);
         // Points stale already have stale dependents: only the newly stale ones go on.
         scratch.next.clear();
         for (int st : scratch.region)
@@ -306,10 +309,6 @@ void HierarchicalSurface::markStale(int level, std::vector<int>& changed) {
                 ++ov.staleCount;
                 scratch.next.push_back(st);
             }
-        if (static_cast<double>(ov.staleCount) > kWholeLevelShare * size) {
-            markAllStale(l);
-            return;
-        }
         std::swap(changed, scratch.next);
     }
 }
@@ -345,7 +344,7 @@ void HierarchicalSurface::refreshPoints(int level, const std::vector<int>& point
         // The parent cells of the needed points, then the 4 x 4 parents of each cell.
         const SurfaceDomain& pd = domain(l - 1);
         const SurfaceDomain& fd = domain(l);
-        std::vector<int>& cells = scratch.region;
+        std::vector<int>& cells = scratch.cells;
         cells.clear();
         for (int st : needed[l]) {
             const auto [i, j] = fd.logicalIndex(st);
