@@ -33,11 +33,6 @@ double ringAngle(int column, int cellsU) {
     return 2.0 * std::numbers::pi * column / cellsU;
 }
 
-int wrap(int i, int n) {
-    const int r = i % n;
-    return r < 0 ? r + n : r;
-}
-
 // The cubic weights of the parent at the Greville abscissa of refined index k, t = k/2 in parent knot
 // units: a knot (s = 0) or a cell midpoint (s = 1/2), or past an open end (s = -1/2, 1, 3/2 in the
 // first or last cell). Taps with zero value and derivative are dropped.
@@ -74,7 +69,7 @@ GrevilleTaps grevilleTaps(int k, int cells, bool periodic) {
 // The parent cell of refined index k: its subdivision mask and its Greville taps read parent indices
 // cell-1 .. cell+2 (at most).
 int parentCell(int k, int cells, bool periodic) {
-    return periodic ? wrap(k >> 1, cells) : std::clamp(k >> 1, 0, cells - 1);
+    return periodic ? wrapIndex(k >> 1, cells) : std::clamp(k >> 1, 0, cells - 1);
 }
 
 // The local frame of `parent` at the Greville parameter of refined control point (i, j): the
@@ -84,24 +79,23 @@ Mat3 grevilleFrame(const TensorSurface& parent, int i, int j) {
     const GrevilleTaps tu = grevilleTaps(i, pd.cellsU, pd.periodicU), tv = grevilleTaps(j, pd.cellsV, false);
     const int cols = pd.columns();
     std::array<int, 4> col{}, mirrored{};
-    for (int a = 0; a < tu.count; ++a) {
-        const int c = tu.first + a;
-        col[a] = pd.periodicU ? wrap(c, pd.cellsU) : c + 1;
-        mirrored[a] = pd.periodicU ? wrap(c + pd.cellsU / 2, pd.cellsU) : col[a];
-    }
+    for (int a = 0; a < tu.count; ++a) col[a] = pd.periodicU ? wrapIndex(tu.first + a, cols) : tu.first + a + 1;
+    const bool mirror = pd.closedCrown && tv.first + tv.count - 1 == pd.cellsV + 1;  // reads row cellsV + 1
+    if (mirror)
+        for (int a = 0; a < tu.count; ++a) mirrored[a] = wrapIndex(tu.first + a + pd.cellsU / 2, cols);
     const std::vector<Vec3>& net = parent.controlPoints();
     Vec3 du = Vec3::Zero(), dv = Vec3::Zero();
     for (int b = 0; b < tv.count; ++b) {
         int row = tv.first + b;
-        const std::array<int, 4>* cs = &col;
-        if (pd.closedCrown && row == pd.cellsV + 1) {
+        const int* cs = col.data();
+        if (mirror && row == pd.cellsV + 1) {
             row = pd.cellsV - 1;
-            cs = &mirrored;
+            cs = mirrored.data();
         }
         const Vec3* p = &net[static_cast<std::size_t>(row + 1) * cols];
         Vec3 along = Vec3::Zero(), across = Vec3::Zero();
         for (int a = 0; a < tu.count; ++a) {
-            const Vec3& q = p[(*cs)[a]];
+            const Vec3& q = p[cs[a]];
             along += tu.d1[a] * q;
             across += tu.value[a] * q;
         }
@@ -140,7 +134,7 @@ void collectRegion(const SurfaceDomain& pd, const SurfaceDomain& fd, const std::
         for (int cv = std::max(j - 2, 0); cv <= std::min(j + 1, pd.cellsV - 1); ++cv)
             for (int c = i - 2; c <= i + 1; ++c) {
                 if (!pd.periodicU && (c < 0 || c >= pd.cellsU)) continue;
-                const int cell = cv * pd.cellsU + (pd.periodicU ? wrap(c, pd.cellsU) : c);
+                const int cell = cv * pd.cellsU + (pd.periodicU ? wrapIndex(c, pd.cellsU) : c);
                 if (!mark[cell]) {
                     mark[cell] = 1;
                     cells.push_back(cell);

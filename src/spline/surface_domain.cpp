@@ -11,11 +11,6 @@
 namespace likeness::spline {
 namespace {
 
-int wrap(int i, int n) {
-    const int r = i % n;
-    return r < 0 ? r + n : r;
-}
-
 // Cell index and local coordinate of knot-unit parameter t on `cells` cells.
 void locate(double t, int cells, bool periodic, int& cell, double& s) {
     if (periodic) {
@@ -26,7 +21,7 @@ void locate(double t, int cells, bool periodic, int& cell, double& s) {
             s -= 1.0;
             ++cell;
         }
-        cell = wrap(cell, cells);
+        cell = wrapIndex(cell, cells);
         return;
     }
     cell = std::clamp(static_cast<int>(std::floor(t)), 0, cells - 1);
@@ -41,7 +36,7 @@ int SurfaceDomain::storageIndex(int i, int j) const {
         j = cellsV - 1;
         i += cellsU / 2;
     }
-    const int col = periodicU ? wrap(i, cellsU) : i + 1;
+    const int col = periodicU ? wrapIndex(i, cellsU) : i + 1;
     assert(col >= 0 && col < columns());
     return (j + 1) * columns() + col;
 }
@@ -86,8 +81,8 @@ Stencil makeStencil(const SurfaceDomain& d, double u, double v) {
     int col[4], mirrored[4];
     for (int a = 0; a < 4; ++a) {
         const int i = cu - 1 + a;
-        col[a] = d.periodicU ? wrap(i, d.cellsU) : i + 1;
-        mirrored[a] = d.periodicU ? wrap(i + d.cellsU / 2, d.cellsU) : col[a];
+        col[a] = d.periodicU ? wrapIndex(i, d.cellsU) : i + 1;
+        mirrored[a] = d.periodicU ? wrapIndex(i + d.cellsU / 2, d.cellsU) : col[a];
     }
     double wu[4], wv[4];
     for (int a = 0; a < 4; ++a) {

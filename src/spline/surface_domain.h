@@ -43,6 +43,15 @@ struct SurfaceDomain {
     void validate() const;
 };
 
+// i modulo n in [0, n), for n > 0; cheap for i within one period of the range (the usual case).
+inline int wrapIndex(int i, int n) {
+    if (i >= 0 && i < n) return i;
+    if (i < 0 && i >= -n) return i + n;
+    if (i >= n && i < 2 * n) return i - n;
+    const int r = i % n;
+    return r < 0 ? r + n : r;
+}
+
 // The (up to 16) control points acting at one parameter, with the weights of position and
 // of the first and mixed derivatives with respect to u and v (not knot units).
 struct Stencil {

@@ -162,11 +162,6 @@ inline Vec3 oddMask(const Vec3& a, const Vec3& b) {
     return (a + b) / 2.0;
 }
 
-int wrapIndex(int i, int n) {
-    const int r = i % n;
-    return r < 0 ? r + n : r;
-}
-
 // Refined logical index k of one curve; get(i) reads logical coarse index i.
 template <typename Get>
 Vec3 refinedAt(int k, Get get) {
@@ -230,21 +225,24 @@ void TensorSurface::subdivideInto(TensorSurface& out) const {
 Vec3 TensorSurface::subdividedControlPoint(int i, int j) const {
     const SurfaceDomain& d = domain_;
     const int cols = d.columns();
-    // The u-refined value of logical coarse row r at refined logical column i.
+    // Refined column i reads logical columns m-1, m, m+1 (m = floor(i/2)); across a closed crown the
+    // mirrored row reads them half a turn away.
+    const int m = i >> 1, n = j >> 1;
+    int col[3], mirrored[3];
+    for (int t = 0; t < 3; ++t) col[t] = d.periodicU ? wrapIndex(m - 1 + t, cols) : m + t;
+    const bool mirror = d.closedCrown && n == d.cellsV;  // reads row cellsV + 1
+    if (mirror)
+        for (int t = 0; t < 3; ++t) mirrored[t] = wrapIndex(m - 1 + t + d.cellsU / 2, cols);
     auto rowU = [&](int r) -> Vec3 {
-        int k = i;
-        if (d.closedCrown && r == d.cellsV + 1) {
+        const int* c = col;
+        if (mirror && r == d.cellsV + 1) {
             r = d.cellsV - 1;
-            k += d.cellsU;  // half the refined columns
+            c = mirrored;
         }
         const Vec3* row = &points_[static_cast<std::size_t>(r + 1) * cols];
-        if (d.periodicU) {
-            k = wrapIndex(k, 2 * d.cellsU);
-            return refinedAt(k, [&](int c) -> const Vec3& { return row[wrapIndex(c, cols)]; });
-        }
-        return refinedAt(k, [&](int c) -> const Vec3& { return row[c + 1]; });
+        return (i & 1) ? oddMask(row[c[1]], row[c[2]]) : evenMask(row[c[0]], row[c[1]], row[c[2]]);
     };
-    return refinedAt(j, rowU);
+    return (j & 1) ? oddMask(rowU(n), rowU(n + 1)) : evenMask(rowU(n - 1), rowU(n), rowU(n + 1));
 }
 
 }  // namespace likeness::spline
