@@ -14,9 +14,12 @@ namespace {
 
 const std::array<double, 16>& basisOf(const spline::DofStencil& s, BasisKind kind) {
     switch (kind) {
-        case BasisKind::DerivativeU: return s.wu;
-        case BasisKind::DerivativeV: return s.wv;
-        default: return s.w;
+        case BasisKind::DerivativeU:
+            return s.wu;
+        case BasisKind::DerivativeV:
+            return s.wv;
+        default:
+            return s.w;
     }
 }
 
@@ -56,6 +59,17 @@ void ScatteredUpdate::finish(std::vector<int>& dofs, std::vector<Vec3>& displace
         denominator_[a] = 0.0;
     }
     touched_.clear();
+}
+
+void ScatteredUpdate::absorb(ScatteredUpdate& other) {
+    for (int a : other.touched_) {
+        if (denominator_[a] == 0.0) touched_.push_back(a);
+        numerator_[a] += other.numerator_[a];
+        denominator_[a] += other.denominator_[a];
+        other.numerator_[a].setZero();
+        other.denominator_[a] = 0.0;
+    }
+    other.touched_.clear();
 }
 
 }  // namespace likeness::fitting

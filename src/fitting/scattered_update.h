@@ -14,7 +14,7 @@ enum class BasisKind { Position, DerivativeU, DerivativeV };
 
 // Accumulates one pass over a level's unknowns; reusable (its buffers keep their size).
 class ScatteredUpdate {
-public:
+  public:
     // Starts a pass over a level with `dofCount` unknowns.
     void begin(int dofCount);
     // Adds a row: at `row` the surface (kind Position) or a partial should change by `delta`;
@@ -22,8 +22,10 @@ public:
     void add(const spline::DofStencil& row, BasisKind kind, const Vec3& delta, double weight);
     // The touched unknowns and their displacements; clears the buffers for the next pass.
     void finish(std::vector<int>& dofs, std::vector<Vec3>& displacements);
+    // Adds the rows `other` gathered (over the same unknowns) to this pass and clears `other`.
+    void absorb(ScatteredUpdate& other);
 
-private:
+  private:
     std::vector<Vec3> numerator_;
     std::vector<double> denominator_;
     std::vector<int> touched_;

@@ -21,6 +21,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
 
 namespace likeness::fitting {
 namespace {
@@ -104,6 +105,9 @@ void SurfaceFitter::setBase(const spline::HierarchicalSurface& base) {
         for (const Constraint& c : constraints_) finest_.push_back(spline::makeStencil(fd, c.uv.x(), c.uv.y()));
     }
     current_.assign(constraints_.size(), {});
+    evaluatedVersion_.assign(constraints_.size(), 0);
+    evaluatedDepth_.assign(constraints_.size(), Depth::None);
+    ++version_;
 }
 
 void SurfaceFitter::setTargets(const std::vector<Vec3>& targets) {
@@ -138,9 +142,13 @@ std::unique_ptr<SurfaceFitter::LevelCache> SurfaceFitter::makeCache(int level,
     auto body = [&](std::size_t begin, std::size_t end) {
         for (std::size_t q = begin; q < end; ++q) {
             const Vec2& uv = constraints_[candidates[q]].uv;
+            if (!keep) {
+                member[q] = base_.coverage(level, uv.x(), uv.y()) >= options_.minimumCoverage;
+                continue;
+            }
             const spline::DofStencil s = base_.dofStencil(level, uv.x(), uv.y());
             member[q] = coverage(level, s) >= options_.minimumCoverage;  // not outside or at the rim
-            if (keep) stencils[q] = s;
+            stencils[q] = s;
         }
     };
     if (candidates.size() < 4096)
@@ -190,9 +198,8 @@ std::vector<SurfaceFitter::LevelCache*> SurfaceFitter::finalGroups() {
             if (covered[k] || plan_.softDataSets.count(constraints_[k].dataSet)) continue;
             for (auto it = plan_.steps.rbegin(); it != plan_.steps.rend(); ++it) {
                 if (it->level == last.level || !plan_.bindsToLevel(constraints_[k].dataSet, it->level)) continue;
-                const spline::DofStencil st =
-                    base_.dofStencil(it->level, constraints_[k].uv.x(), constraints_[k].uv.y());
-                if (coverage(it->level, st) < options_.minimumCoverage) continue;
+                const Vec2& uv = constraints_[k].uv;
+                if (base_.coverage(it->level, uv.x(), uv.y()) < options_.minimumCoverage) continue;
                 byLevel[it->level].push_back(static_cast<int>(k));
                 break;
             }
@@ -207,14 +214,25 @@ std::vector<SurfaceFitter::LevelCache*> SurfaceFitter::finalGroups() {
     return groups;
 }
 
-spline::SurfacePoint SurfaceFitter::evaluateAt(int k, bool withNormal) const {
-    const spline::TensorSurface& flat = surface_.flattened();
-    if (!finest_.empty()) return flat.evaluate(finest_[k], withNormal);
+void SurfaceFitter::evaluateConstraint(int k, Depth depth) {
+    spline::SurfacePoint& sp = current_[k];
     const Vec2& uv = constraints_[k].uv;
-    return flat.evaluate(spline::makeStencil(flat.domain(), uv.x(), uv.y()), withNormal);
+    if (finest_.empty()) {  // large sets: the whole surface is up to date (evaluateMembers)
+        const spline::TensorSurface& flat = surface_.flattened();
+        if (depth == Depth::Position)
+            sp.position = flat.evaluatePosition(uv.x(), uv.y());
+        else
+            sp = flat.evaluate(spline::makeStencil(flat.domain(), uv.x(), uv.y()), depth == Depth::Normal);
+    } else if (depth == Depth::Position) {
+        sp.position = surface_.evaluateFinestPosition(finest_[k]);
+    } else {
+        sp = surface_.evaluateFinest(finest_[k], depth == Depth::Normal);
+    }
+    evaluatedVersion_[k] = version_;
+    evaluatedDepth_[k] = depth;
 }
 
-void SurfaceFitter::evaluateMembers(const LevelCache& c, const std::vector<int>& members, bool withNormals) {
+void SurfaceFitter::evaluateMembers(const LevelCache& c, const std::vector<int>& members, Depth depth) {
     // The passes defer the finer levels' updates; only what the members read is brought up to date.
     if (finest_.empty())
         surface_.refresh();
@@ -223,8 +241,7 @@ void SurfaceFitter::evaluateMembers(const LevelCache& c, const std::vector<int>&
     auto body = [&](std::size_t begin, std::size_t end) {
         for (std::size_t m = begin; m < end; ++m) {
             const int k = members[m];
-            current_[k] =
-                finest_.empty() ? evaluateAt(k, withNormals) : surface_.evaluateFinest(finest_[k], withNormals);
+            if (evaluatedVersion_[k] != version_ || evaluatedDepth_[k] < depth) evaluateConstraint(k, depth);
         }
     };
     if (members.size() < 4096) {
@@ -235,29 +252,66 @@ void SurfaceFitter::evaluateMembers(const LevelCache& c, const std::vector<int>&
                       [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
 }
 
-template <typename Body>
-void SurfaceFitter::forRows(const LevelCache& c, const std::vector<int>* positions, Body body) {
-    // body(t, stencil of member positions[t]), or of member t for every member when positions is
-    // null. Large sets compute their stencils in parallel chunks.
-    const std::size_t count = positions ? positions->size() : c.members.size();
-    auto at = [&](std::size_t t) { return positions ? static_cast<std::size_t>((*positions)[t]) : t; };
-    if (!c.stencils.empty()) {
-        for (std::size_t t = 0; t < count; ++t) body(t, c.stencils[at(t)]);
+void SurfaceFitter::evaluateAll() {
+    surface_.refresh();
+    auto body = [&](std::size_t begin, std::size_t end) {
+        for (std::size_t k = begin; k < end; ++k) {
+            const Depth depth = constraints_[k].normal ? Depth::Normal : Depth::Position;
+            if (evaluatedVersion_[k] != version_ || evaluatedDepth_[k] < depth)
+                evaluateConstraint(static_cast<int>(k), depth);
+        }
+    };
+    if (constraints_.size() < 4096) {
+        body(0, constraints_.size());
         return;
     }
-    constexpr std::size_t kChunk = 16384;
-    chunk_.resize(std::min(kChunk, count));
-    for (std::size_t start = 0; start < count; start += kChunk) {
-        const std::size_t end = std::min(count, start + kChunk);
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(start, end, 1024),
-                          [&](const tbb::blocked_range<std::size_t>& r) {
-                              for (std::size_t t = r.begin(); t < r.end(); ++t) {
-                                  const Vec2& uv = constraints_[c.members[at(t)]].uv;
-                                  chunk_[t - start] = base_.dofStencil(c.level, uv.x(), uv.y());
-                              }
-                          });
-        for (std::size_t t = start; t < end; ++t) body(t, chunk_[t - start]);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, constraints_.size(), 2048),
+                      [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
+}
+
+template <typename Delta>
+void SurfaceFitter::accumulate(LevelCache& c, const std::vector<int>* positions, BasisKind kind, Delta delta) {
+    const std::size_t count = positions ? positions->size() : c.members.size();
+    auto member = [&](std::size_t t) { return positions ? static_cast<std::size_t>((*positions)[t]) : t; };
+    const int dofCount = surface_.dofCount(c.level);
+    c.update.begin(dofCount);
+    if (!c.stencils.empty()) {
+        for (std::size_t t = 0; t < count; ++t) {
+            const std::size_t m = member(t);
+            c.update.add(c.stencils[m], kind, delta(m), constraints_[c.members[m]].weight);
+        }
+        return;
     }
+    // Large sets: the stencils are computed on the fly (position rows need no derivative weights).
+    constexpr std::size_t kBlocks = 8;
+    thread_local std::vector<ScatteredUpdate> scratch(kBlocks);
+    std::vector<ScatteredUpdate>& blocks = scratch;  // the calling thread's, shared with the workers
+    const bool derivatives = kind != BasisKind::Position;
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, kBlocks, 1),
+        [&](const tbb::blocked_range<std::size_t>& r) {
+            for (std::size_t b = r.begin(); b < r.end(); ++b) {
+                ScatteredUpdate& u = blocks[b];
+                u.begin(dofCount);
+                for (std::size_t t = count * b / kBlocks; t < count * (b + 1) / kBlocks; ++t) {
+                    const std::size_t m = member(t);
+                    const Constraint& k = constraints_[c.members[m]];
+                    u.add(base_.dofStencil(c.level, k.uv.x(), k.uv.y(), derivatives), kind, delta(m), k.weight);
+                }
+            }
+        },
+        tbb::simple_partitioner());
+    for (ScatteredUpdate& u : blocks) c.update.absorb(u);
+}
+
+void SurfaceFitter::displace(LevelCache& c) {
+    c.update.finish(dofs_, moves_);
+    displace(c.level, dofs_, moves_);
+}
+
+void SurfaceFitter::displace(int level, const std::vector<int>& dofs, const std::vector<Vec3>& moves) {
+    surface_.addDisplacementsDeferred(level, dofs, moves);
+    ++version_;
 }
 
 const spline::DofStencil& SurfaceFitter::rowOf(const LevelCache& c, std::size_t m, spline::DofStencil& scratch) const {
@@ -268,35 +322,27 @@ const spline::DofStencil& SurfaceFitter::rowOf(const LevelCache& c, std::size_t 
 }
 
 double SurfaceFitter::scatteredStep(LevelCache& c, double fraction) {
-    const int dofCount = surface_.dofCount(c.level);
-    std::vector<int> dofs;
-    std::vector<Vec3> moves;
-    evaluateMembers(c, c.members, false);
+    evaluateMembers(c, c.members, Depth::Position);
     double maxBefore = 0.0;
-    c.update.begin(dofCount);
-    forRows(c, nullptr, [&](std::size_t m, const spline::DofStencil& row) {
-        const Constraint& k = constraints_[c.members[m]];
-        const Vec3 residual = k.target - current_[c.members[m]].position;
-        maxBefore = std::max(maxBefore, residual.norm());
-        c.update.add(row, BasisKind::Position, fraction * residual, k.weight);
+    for (int k : c.members) maxBefore = std::max(maxBefore, (constraints_[k].target - current_[k].position).norm());
+    accumulate(c, nullptr, BasisKind::Position, [&](std::size_t m) {
+        const int id = c.members[m];
+        return Vec3(fraction * (constraints_[id].target - current_[id].position));
     });
-    c.update.finish(dofs, moves);
-    surface_.addDisplacementsDeferred(c.level, dofs, moves);
+    displace(c);
     if (!options_.fitTangents || c.tangentMembers.empty()) return maxBefore;
 
     std::vector<int> tangentIds(c.tangentMembers.size());
     for (std::size_t t = 0; t < tangentIds.size(); ++t) tangentIds[t] = c.members[c.tangentMembers[t]];
     for (BasisKind kind : {BasisKind::DerivativeU, BasisKind::DerivativeV}) {
-        evaluateMembers(c, tangentIds, false);
-        c.update.begin(dofCount);
-        forRows(c, &c.tangentMembers, [&](std::size_t t, const spline::DofStencil& row) {
-            const Constraint& k = constraints_[tangentIds[t]];
-            const spline::SurfacePoint& sp = current_[tangentIds[t]];
+        evaluateMembers(c, tangentIds, Depth::Partials);
+        accumulate(c, &c.tangentMembers, kind, [&](std::size_t m) {
+            const int id = c.members[m];
+            const spline::SurfacePoint& sp = current_[id];
             const Vec3& partial = kind == BasisKind::DerivativeU ? sp.du : sp.dv;
-            c.update.add(row, kind, fraction * tangentCorrection(partial, *k.normal), k.weight);
+            return Vec3(fraction * tangentCorrection(partial, *constraints_[id].normal));
         });
-        c.update.finish(dofs, moves);
-        surface_.addDisplacementsDeferred(c.level, dofs, moves);
+        displace(c);
     }
     return maxBefore;
 }
@@ -345,7 +391,7 @@ double SurfaceFitter::leastNormStep(LevelCache& c, double fraction) {
         c.coupled = tangents;
         c.solverBuilt = true;
     }
-    evaluateMembers(c, c.members, false);
+    evaluateMembers(c, c.members, tangents ? Depth::Partials : Depth::Position);
     double maxBefore = 0.0;
     for (int k : c.members) maxBefore = std::max(maxBefore, (constraints_[k].target - current_[k].position).norm());
     if (!c.solver.ready()) return maxBefore;  // reported through the residuals
@@ -364,13 +410,14 @@ double SurfaceFitter::leastNormStep(LevelCache& c, double fraction) {
     const Eigen::MatrixXd x = c.solver.solve(rhs);
     std::vector<Vec3> moves(c.compactDofs.size());
     for (std::size_t a = 0; a < moves.size(); ++a) moves[a] = x.row(static_cast<Eigen::Index>(a)).transpose();
-    surface_.addDisplacementsDeferred(c.level, c.compactDofs, moves);
+    displace(c.level, c.compactDofs, moves);
     return maxBefore;
 }
 
 FitResult SurfaceFitter::fit() {
     Stopwatch total;
     surface_ = base_;
+    ++version_;
     FitResult result;
     bool lastConverged = true;
     // Residual statistics of `groups`' members after a pass; true when all are within tolerance.
@@ -378,7 +425,8 @@ FitResult SurfaceFitter::fit() {
         double maxD = 0.0, sumD = 0.0, maxA = 0.0;
         std::size_t n = 0;
         for (const LevelCache* c : groups) {
-            evaluateMembers(*c, c->members, options_.fitTangents && !c->tangentMembers.empty());
+            evaluateMembers(*c, c->members,
+                            options_.fitTangents && !c->tangentMembers.empty() ? Depth::Normal : Depth::Position);
             for (int k : c->members) {
                 const double dist = (current_[k].position - constraints_[k].target).norm();
                 maxD = std::max(maxD, dist);
@@ -439,7 +487,7 @@ FitResult SurfaceFitter::fit() {
         result.steps.push_back(st);
     }
     result.converged = lastConverged;
-    surface_.refresh();
+    evaluateAll();
     result = summarise(std::move(result));
     result.timeMs = total.elapsedMs();
     return result;
@@ -449,7 +497,7 @@ FitResult SurfaceFitter::summarise(FitResult r) const {
     r.residuals.resize(constraints_.size());
     double sum = 0.0;
     for (std::size_t k = 0; k < constraints_.size(); ++k) {
-        const spline::SurfacePoint sp = evaluateAt(static_cast<int>(k), true);
+        const spline::SurfacePoint& sp = current_[k];  // evaluateAll()
         ConstraintResidual& cr = r.residuals[k];
         cr.distance = (sp.position - constraints_[k].target).norm();
         cr.normalAngleDeg = constraints_[k].normal ? angleDeg(sp.normal, *constraints_[k].normal) : -1.0;

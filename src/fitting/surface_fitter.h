@@ -7,6 +7,7 @@
 // constraint and the least-norm factorisations, so refitting after only the targets change (a
 // new tissue-depth set) skips all of that set-up.
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "fitting/constraint.h"
 #include "fitting/fit_plan.h"
 #include "fitting/fit_result.h"
+#include "fitting/scattered_update.h"
 #include "spline/hierarchical_surface.h"
 
 namespace likeness::fitting {
@@ -53,16 +55,26 @@ class SurfaceFitter {
     std::vector<LevelCache*> finalGroups();
     // Per-constraint stencils are kept up to this many constraints, recomputed beyond (memory).
     static constexpr std::size_t kStencilCacheLimit = 8192;
-    spline::SurfacePoint evaluateAt(int constraint, bool withNormal) const;
+    // What an evaluation at a constraint computes (each includes the ones before).
+    enum class Depth : std::uint8_t { None, Position, Partials, Normal };
     const spline::DofStencil& rowOf(const LevelCache& cache, std::size_t member, spline::DofStencil& scratch) const;
-    // Fills current_ for `members` of `cache` (normals only when asked: the passes need positions and
-    // partials).
-    void evaluateMembers(const LevelCache& cache, const std::vector<int>& members, bool withNormals);
+    // Fills current_ for `members` of `cache` to `depth`, skipping those evaluated since the surface
+    // last moved.
+    void evaluateMembers(const LevelCache& cache, const std::vector<int>& members, Depth depth);
+    // The same for every constraint (normals where they have a target normal), on the whole surface.
+    void evaluateAll();
+    void evaluateConstraint(int constraint, Depth depth);
     // One pass at the cache's level; returns the largest position residual before it.
     double scatteredStep(LevelCache& cache, double fraction);
     double leastNormStep(LevelCache& cache, double fraction);
-    template <typename Body>
-    void forRows(const LevelCache& cache, const std::vector<int>* positions, Body body);
+    // Adds to cache.update the rows of its members (those at `positions`, or all): row m asks for
+    // delta(m) on the basis `kind`. Large sets accumulate fixed blocks of rows in parallel and merge
+    // them in order, so results do not depend on the threads.
+    template <typename Delta>
+    void accumulate(LevelCache& cache, const std::vector<int>* positions, BasisKind kind, Delta delta);
+    // Applies cache.update to the surface (deferred: see HierarchicalSurface::addDisplacementsDeferred).
+    void displace(LevelCache& cache);
+    void displace(int level, const std::vector<int>& dofs, const std::vector<Vec3>& moves);
     FitResult summarise(FitResult result) const;
 
     spline::HierarchicalSurface base_;
@@ -74,9 +86,13 @@ class SurfaceFitter {
     std::vector<std::unique_ptr<LevelCache>> caches_;
     std::vector<std::unique_ptr<LevelCache>> finalExtra_;
     bool finalBuilt_ = false;
-    // Per-constraint evaluation scratch.
+    // Per-constraint evaluations, each stamped with the surface version it was made at and its depth.
     std::vector<spline::SurfacePoint> current_;
-    std::vector<spline::DofStencil> chunk_;  // stencils of large sets, computed a chunk at a time
+    std::vector<std::uint64_t> evaluatedVersion_;
+    std::vector<Depth> evaluatedDepth_;
+    std::uint64_t version_ = 1;  // changes whenever surface_ moves
+    std::vector<int> dofs_;      // scratch of displace()
+    std::vector<Vec3> moves_;
 };
 
 // One-shot: fits `surface` in place and returns the result.

@@ -6,11 +6,15 @@
 
 namespace likeness::spline {
 
-CubicWeights cubicWeights(double s) {
+std::array<double, 4> cubicValues(double s) {
     const double s2 = s * s, s3 = s2 * s, r = 1.0 - s;
+    return {r * r * r / 6.0, (3.0 * s3 - 6.0 * s2 + 4.0) / 6.0, (-3.0 * s3 + 3.0 * s2 + 3.0 * s + 1.0) / 6.0, s3 / 6.0};
+}
+
+CubicWeights cubicWeights(double s) {
+    const double s2 = s * s, r = 1.0 - s;
     CubicWeights w;
-    w.value = {r * r * r / 6.0, (3.0 * s3 - 6.0 * s2 + 4.0) / 6.0, (-3.0 * s3 + 3.0 * s2 + 3.0 * s + 1.0) / 6.0,
-               s3 / 6.0};
+    w.value = cubicValues(s);
     w.d1 = {-r * r / 2.0, (3.0 * s2 - 4.0 * s) / 2.0, (-3.0 * s2 + 2.0 * s + 1.0) / 2.0, s2 / 2.0};
     w.d2 = {r, 3.0 * s - 2.0, -3.0 * s + 1.0, s};
     return w;

@@ -15,6 +15,8 @@ struct CubicWeights {
 };
 
 CubicWeights cubicWeights(double s);
+// The values alone (bitwise those of cubicWeights).
+std::array<double, 4> cubicValues(double s);
 
 // The centred basis function B(t) and its derivatives (zero outside [-2, 2]).
 double cubicBasis(double t);

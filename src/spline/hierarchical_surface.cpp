@@ -316,7 +316,8 @@ void HierarchicalSurface::markAllStale(int level) {
 }
 
 void HierarchicalSurface::refreshPoints(int level, const std::vector<int>& points) {
-    if (level == 0 || upToDate()) return;
+    // A stale point has stale dependents, so a level without stale points needs nothing coarser.
+    if (level == 0 || !overlays_[level].staleCount) return;
     RebuildScratch& scratch = rebuildScratch();
     std::vector<std::vector<int>>& needed = scratch.needed;
     needed.resize(levelCount());
@@ -403,13 +404,22 @@ void HierarchicalSurface::refreshFinest(const std::vector<int>& points) {
     refreshPoints(levelCount() - 1, points);
 }
 
-SurfacePoint HierarchicalSurface::evaluateFinest(const Stencil& stencil, bool withNormal) const {
-#ifndef NDEBUG
+bool HierarchicalSurface::finestUpToDate(const Stencil& stencil) const {
     const Overlay& ov = overlays_.back();
     if (ov.staleCount)
-        for (int k = 0; k < stencil.count; ++k) assert(!ov.stale[stencil.index[k]]);
-#endif
+        for (int k = 0; k < stencil.count; ++k)
+            if (ov.stale[stencil.index[k]]) return false;
+    return true;
+}
+
+SurfacePoint HierarchicalSurface::evaluateFinest(const Stencil& stencil, bool withNormal) const {
+    assert(finestUpToDate(stencil));
     return cumulative_.back().evaluate(stencil, withNormal);
+}
+
+Vec3 HierarchicalSurface::evaluateFinestPosition(const Stencil& stencil) const {
+    assert(finestUpToDate(stencil));
+    return cumulative_.back().evaluatePosition(stencil);
 }
 
 void HierarchicalSurface::updateLevel0() {
@@ -462,6 +472,14 @@ void HierarchicalSurface::updateActiveSlots(int level) {
     }
     next.slotOf = std::move(newSlotOf);
     next.stale.assign(fd.size(), 0);
+    next.fullCell.assign(static_cast<std::size_t>(fd.cellsU) * fd.cellsV, 0);
+    for (int cv = 0; cv < fd.cellsV; ++cv)
+        for (int cu = 0; cu < fd.cellsU; ++cu) {
+            bool full = true;
+            for (int b = -1; b <= 2 && full; ++b)
+                for (int a = -1; a <= 2 && full; ++a) full = next.slotOf[fd.storageIndex(cu + a, cv + b)] >= 0;
+            next.fullCell[static_cast<std::size_t>(cv) * fd.cellsU + cu] = full;
+        }
     ov = std::move(next);
 }
 
@@ -652,18 +670,34 @@ int HierarchicalSurface::dofCount(int level) const {
     return level == 0 ? static_cast<int>(dofs0_.size()) : static_cast<int>(overlays_[level].storage.size());
 }
 
-DofStencil HierarchicalSurface::dofStencil(int level, double u, double v) const {
+double HierarchicalSurface::coverage(int level, double u, double v) const {
+    if (level == 0) return 1.0;
     const SurfaceDomain& d = domain(level);
-    const Stencil st = makeStencil(d, u, v);
+    const StencilCell cell = stencilCell(d, u, v);
+    if (overlays_[level].fullCell[static_cast<std::size_t>(cell.cv) * d.cellsU + cell.cu]) return 1.0;
+    const DofStencil s = dofStencil(level, u, v, false);
+    double sum = 0.0;
+    for (int e = 0; e < s.count; ++e) sum += s.w[e];
+    return sum;
+}
+
+DofStencil HierarchicalSurface::dofStencil(int level, double u, double v, bool derivatives) const {
+    const SurfaceDomain& d = domain(level);
     DofStencil ds;
-    auto add = [&](int dof, double scale, int k) {
-        for (int m = 0; m < ds.count; ++m)
-            if (ds.dof[m] == dof) {
-                ds.w[m] += scale * st.w[k];
-                ds.wu[m] += scale * st.wu[k];
-                ds.wv[m] += scale * st.wv[k];
-                return;
+    if (level > 0 && !derivatives) {  // the common case of large fits, without an intermediate Stencil
+        const StencilCell cell = stencilCell(d, u, v);
+        const std::array<double, 4> bu = cubicValues(cell.su), bv = cubicValues(cell.sv);
+        const std::vector<int>& slotOf = overlays_[level].slotOf;
+        forStencilPoints(d, cell, [&](int, int index, int a, int b) {
+            if (const int s = slotOf[index]; s >= 0) {
+                ds.dof[ds.count] = s;
+                ds.w[ds.count++] = bu[a] * bv[b];
             }
+        });
+        return ds;
+    }
+    const Stencil st = makeStencil(d, u, v, derivatives);
+    auto append = [&](int dof, double scale, int k) {
         const int m = ds.count++;
         ds.dof[m] = dof;
         ds.w[m] = scale * st.w[k];
@@ -673,30 +707,37 @@ DofStencil HierarchicalSurface::dofStencil(int level, double u, double v) const 
     if (level > 0) {  // distinct storage points: no merging needed
         const Overlay& ov = overlays_[level];
         for (int k = 0; k < st.count; ++k)
-            if (const int s = ov.slotOf[st.index[k]]; s >= 0) {
-                const int m = ds.count++;
-                ds.dof[m] = s;
-                ds.w[m] = st.w[k];
-                ds.wu[m] = st.wu[k];
-                ds.wv[m] = st.wv[k];
-            }
+            if (const int s = ov.slotOf[st.index[k]]; s >= 0) append(s, 1.0, k);
         return ds;
     }
+    // Level 0: free points are distinct (the mirrored row reads the ring, a crown unknown); the crown
+    // unknowns C, M, A, B gather the weights of all the points they place.
     const int cols = d.columns();
+    const int base = d.cellsV * cols;
+    int firstCrown = -1;
+    auto merge = [&](int dof, double scale, int k) {
+        if (firstCrown >= 0)
+            for (int m = firstCrown; m < ds.count; ++m)
+                if (ds.dof[m] == dof) {
+                    ds.w[m] += scale * st.w[k];
+                    ds.wu[m] += scale * st.wu[k];
+                    ds.wv[m] += scale * st.wv[k];
+                    return;
+                }
+        if (firstCrown < 0) firstCrown = ds.count;
+        append(dof, scale, k);
+    };
     for (int k = 0; k < st.count; ++k) {
         const int row = st.index[k] / cols, col = st.index[k] % cols;
         if (!d.closedCrown || row < d.cellsV) {
-            add(st.index[k], 1.0, k);
-            continue;
-        }
-        const int base = d.cellsV * cols;
-        if (row == d.cellsV + 1) {
-            add(base, 1.0, k);
+            append(st.index[k], 1.0, k);
+        } else if (row == d.cellsV + 1) {
+            merge(base, 1.0, k);  // the pole
         } else {
             const double th = ringAngle(col, d.cellsU);
-            add(base + 1, 1.0, k);
-            add(base + 2, std::cos(th), k);
-            add(base + 3, std::sin(th), k);
+            merge(base + 1, 1.0, k);
+            merge(base + 2, std::cos(th), k);
+            merge(base + 3, std::sin(th), k);
         }
     }
     return ds;

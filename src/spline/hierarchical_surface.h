@@ -96,7 +96,11 @@ class HierarchicalSurface {
 
     // ===== Unknowns for fitting =====
     int dofCount(int level) const;
-    DofStencil dofStencil(int level, double u, double v) const;
+    // Share of the basis weight at (u, v) carried by unknowns of `level`: 1 on level 0 and where all
+    // 16 control points are active (exactly), less at a region's rim and beside the locked crown rows.
+    double coverage(int level, double u, double v) const;
+    // Without `derivatives` only the position weights w are filled.
+    DofStencil dofStencil(int level, double u, double v, bool derivatives = true) const;
     // Adds world-space displacements to unknowns of `level` and updates everything finer.
     void addDisplacements(int level, const std::vector<int>& dofs, const std::vector<Vec3>& deltas);
     // The same, but the finer control points that depend on the change are only marked stale: a fit
@@ -107,8 +111,10 @@ class HierarchicalSurface {
     // Brings the finest level's control points `points` (storage indices) and what they depend on up
     // to date; costs about as much as those points and their parents, a whole level where most is needed.
     void refreshFinest(const std::vector<int>& points);
-    // Evaluates the finest level with a stencil of its domain whose control points are up to date.
+    // Evaluates the finest level with a stencil of its domain whose control points are up to date
+    // (the position alone: evaluateFinestPosition).
     SurfacePoint evaluateFinest(const Stencil& stencil, bool withNormal = true) const;
+    Vec3 evaluateFinestPosition(const Stencil& stencil) const;
     // Brings every stale control point up to date; upToDate() tells whether any is stale.
     void refresh();
     bool upToDate() const;
@@ -132,7 +138,8 @@ class HierarchicalSurface {
         std::vector<Vec3> world;            // slot -> R * offset
         std::vector<Mat3> frame;            // slot -> R, where frameValid
         std::vector<std::uint8_t> frameValid;
-        std::vector<std::uint8_t> stale;  // storage index -> not yet recomputed after a deferred edit
+        std::vector<std::uint8_t> fullCell;  // cell cv * cellsU + cu -> its 4 x 4 control points all active
+        std::vector<std::uint8_t> stale;     // storage index -> not yet recomputed after a deferred edit
         std::size_t staleCount = 0;
     };
 
@@ -156,6 +163,7 @@ class HierarchicalSurface {
     // Brings the points `points` (storage indices) of `level` and what they read up to date.
     void refreshPoints(int level, const std::vector<int>& points);
     void refreshLevel(int level);
+    bool finestUpToDate(const Stencil& stencil) const;
     // Level 0's net from its unknowns; marks stale what depends on the points that moved.
     void updateLevel0();
     void updateActiveSlots(int level);

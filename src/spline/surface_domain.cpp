@@ -69,45 +69,39 @@ void SurfaceDomain::validate() const {
                     std::to_string(cellsU));
 }
 
-Stencil makeStencil(const SurfaceDomain& d, double u, double v) {
-    int cu, cv;
-    double su, sv;
-    locate(u * d.cellsU, d.cellsU, d.periodicU, cu, su);
-    locate(v * d.cellsV, d.cellsV, false, cv, sv);
-    const CubicWeights bu = cubicWeights(su);
-    const CubicWeights bv = cubicWeights(sv);
-    const int cols = d.columns();
-    // Stored columns of the four u neighbours, and of their mirror images across the crown.
-    int col[4], mirrored[4];
-    for (int a = 0; a < 4; ++a) {
-        const int i = cu - 1 + a;
-        col[a] = d.periodicU ? wrapIndex(i, d.cellsU) : i + 1;
-        mirrored[a] = d.periodicU ? wrapIndex(i + d.cellsU / 2, d.cellsU) : col[a];
+StencilCell stencilCell(const SurfaceDomain& d, double u, double v) {
+    StencilCell c;
+    locate(u * d.cellsU, d.cellsU, d.periodicU, c.cu, c.su);
+    locate(v * d.cellsV, d.cellsV, false, c.cv, c.sv);
+    return c;
+}
+
+Stencil makeStencil(const SurfaceDomain& d, double u, double v, bool derivatives) {
+    const StencilCell cell = stencilCell(d, u, v);
+    Stencil st;
+    st.count = 16;
+    if (!derivatives) {
+        const std::array<double, 4> bu = cubicValues(cell.su), bv = cubicValues(cell.sv);
+        forStencilPoints(d, cell, [&](int k, int index, int a, int b) {
+            st.index[k] = index;
+            st.w[k] = bu[a] * bv[b];
+        });
+        return st;
     }
+    const CubicWeights bu = cubicWeights(cell.su);
+    const CubicWeights bv = cubicWeights(cell.sv);
     double wu[4], wv[4];
     for (int a = 0; a < 4; ++a) {
         wu[a] = bu.d1[a] * d.cellsU;
         wv[a] = bv.d1[a] * d.cellsV;
     }
-    Stencil st;
-    st.count = 16;
-    for (int b = 0; b < 4; ++b) {
-        int j = cv - 1 + b;
-        const int* cs = col;
-        if (d.closedCrown && j == d.cellsV + 1) {
-            j = d.cellsV - 1;
-            cs = mirrored;
-        }
-        const int rowBase = (j + 1) * cols;
-        for (int a = 0; a < 4; ++a) {
-            const int k = 4 * b + a;
-            st.index[k] = rowBase + cs[a];
-            st.w[k] = bu.value[a] * bv.value[b];
-            st.wu[k] = wu[a] * bv.value[b];
-            st.wv[k] = bu.value[a] * wv[b];
-            st.wuv[k] = wu[a] * wv[b];
-        }
-    }
+    forStencilPoints(d, cell, [&](int k, int index, int a, int b) {
+        st.index[k] = index;
+        st.w[k] = bu.value[a] * bv.value[b];
+        st.wu[k] = wu[a] * bv.value[b];
+        st.wv[k] = bu.value[a] * wv[b];
+        st.wuv[k] = wu[a] * wv[b];
+    });
     return st;
 }
 

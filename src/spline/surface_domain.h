@@ -60,8 +60,43 @@ struct Stencil {
     std::array<double, 16> w{}, wu{}, wv{}, wuv{};
 };
 
+// The knot cell (cu, cv) whose polynomial makeStencil evaluates at (u, v), and the local coordinates
+// there; its stencil reads logical control points cu-1 .. cu+2 x cv-1 .. cv+2.
+struct StencilCell {
+    int cu = 0, cv = 0;
+    double su = 0.0, sv = 0.0;
+};
+StencilCell stencilCell(const SurfaceDomain& domain, double u, double v);
+
+// Calls visit(k, storage index, a, b) for the 16 control points (a, b in 0..3: logical cu-1+a, cv-1+b)
+// of a stencil cell, in stencil order k = 4 b + a, mapping the periodic wrap and the crown mirror.
+template <typename Visit>
+void forStencilPoints(const SurfaceDomain& domain, const StencilCell& cell, Visit visit);
+
 // Builds the stencil of `domain` at (u, v). u wraps when periodic; parameters outside the domain
-// extrapolate the nearest cell's polynomial (used for Greville points of boundary rows).
-Stencil makeStencil(const SurfaceDomain& domain, double u, double v);
+// extrapolate the nearest cell's polynomial (used for Greville points of boundary rows). Without
+// `derivatives` only the position weights w are filled (the others stay zero).
+Stencil makeStencil(const SurfaceDomain& domain, double u, double v, bool derivatives = true);
+
+template <typename Visit>
+void forStencilPoints(const SurfaceDomain& d, const StencilCell& cell, Visit visit) {
+    const int cols = d.columns();
+    int col[4], mirrored[4];
+    for (int a = 0; a < 4; ++a) {
+        const int i = cell.cu - 1 + a;
+        col[a] = d.periodicU ? wrapIndex(i, d.cellsU) : i + 1;
+        mirrored[a] = d.periodicU ? wrapIndex(i + d.cellsU / 2, d.cellsU) : col[a];
+    }
+    for (int b = 0; b < 4; ++b) {
+        int j = cell.cv - 1 + b;
+        const int* cs = col;
+        if (d.closedCrown && j == d.cellsV + 1) {
+            j = d.cellsV - 1;
+            cs = mirrored;
+        }
+        const int rowBase = (j + 1) * cols;
+        for (int a = 0; a < 4; ++a) visit(4 * b + a, rowBase + cs[a], a, b);
+    }
+}
 
 }  // namespace likeness::spline

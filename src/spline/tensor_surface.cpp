@@ -11,11 +11,23 @@
 
 namespace likeness::spline {
 
-Vec3 surfaceNormal(const Vec3& du, const Vec3& dv, const Vec3& duv) {
-    Vec3 n = du.cross(dv);
+namespace {
+
+// du x dv normalised; false where it vanishes (at the crown pole), whose normal needs duv.
+bool crossNormal(const Vec3& du, const Vec3& dv, Vec3& n) {
+    n = du.cross(dv);
     const double n2 = n.squaredNorm();
     const double s2 = du.squaredNorm() + dv.squaredNorm();
-    if (n2 > 1e-24 * s2 * s2) return n / std::sqrt(n2);
+    if (!(n2 > 1e-24 * s2 * s2)) return false;
+    n /= std::sqrt(n2);
+    return true;
+}
+
+}  // namespace
+
+Vec3 surfaceNormal(const Vec3& du, const Vec3& dv, const Vec3& duv) {
+    Vec3 n;
+    if (crossNormal(du, dv, n)) return n;
     // At the crown du = 0; for v = 1 - e, du ~ -e duv, so du x dv ~ e (dv x duv).
     n = dv.cross(duv);
     const double len = n.norm();
@@ -51,82 +63,122 @@ SurfacePoint TensorSurface::evaluate(double u, double v) const {
     return evaluate(makeStencil(domain_, u, v));
 }
 
-Vec3 TensorSurface::evaluatePosition(double u, double v) const {
-    const Stencil st = makeStencil(domain_, u, v);
+Vec3 TensorSurface::evaluatePosition(const Stencil& st) const {
     Vec3 p = Vec3::Zero();
     for (int k = 0; k < st.count; ++k) p += st.w[k] * points_[st.index[k]];
     return p;
 }
 
+Vec3 TensorSurface::evaluatePosition(double u, double v) const {
+    // As evaluatePosition(makeStencil(...)), term for term, without building the stencil.
+    const StencilCell cell = stencilCell(domain_, u, v);
+    const std::array<double, 4> bu = cubicValues(cell.su), bv = cubicValues(cell.sv);
+    Vec3 p = Vec3::Zero();
+    forStencilPoints(domain_, cell, [&](int, int index, int a, int b) { p += (bu[a] * bv[b]) * points_[index]; });
+    return p;
+}
+
 namespace {
 
-// Separable grid evaluation; sink(index, position, du, dv, normal) receives each point.
-template <typename Sink>
+// The cubic weights of one grid line at knot-unit parameter t (value and derivative per parameter
+// unit), without the taps that vanish (a sample on a knot reads three control lines, not four).
+struct GridTaps {
+    int first = 0;  // cell - 1 + the first tap kept
+    int count = 0;
+    std::array<double, 4> w{}, d{};
+};
+
+GridTaps gridTaps(double t, int cells, bool periodic) {
+    int cell;
+    double s;
+    if (periodic) {
+        const double f = std::floor(t);
+        cell = static_cast<int>(f);
+        s = t - f;
+    } else {
+        cell = std::clamp(static_cast<int>(std::floor(t)), 0, cells - 1);
+        s = t - cell;
+    }
+    const CubicWeights b = cubicWeights(s);
+    int lo = 0, hi = 4;
+    while (lo < hi && b.value[lo] == 0.0 && b.d1[lo] == 0.0) ++lo;
+    while (hi > lo && b.value[hi - 1] == 0.0 && b.d1[hi - 1] == 0.0) --hi;
+    GridTaps g;
+    g.first = cell - 1 + lo;
+    g.count = hi - lo;
+    for (int k = 0; k < g.count; ++k) {
+        g.w[k] = b.value[lo + k];
+        g.d[k] = b.d1[lo + k] * cells;
+    }
+    return g;
+}
+
+// Separable grid evaluation; sink(index, position, du, dv, normal) receives each point (normal zero
+// unless kNormals).
+template <bool kNormals, typename Sink>
 void evaluateGridInto(const SurfaceDomain& domain_, const std::vector<Vec3>& points_, const std::vector<double>& us,
                       const std::vector<double>& vs, Sink sink) {
     const int cols = domain_.columns();
-    // Per u sample: four stored columns and their weights (row-independent).
-    struct ColumnWeights {
+    // Per u sample: its stored columns and weights (row-independent).
+    struct ColumnTaps {
+        GridTaps taps;
         std::array<int, 4> col;
-        std::array<double, 4> w, d;
     };
-    std::vector<ColumnWeights> cw(us.size());
+    thread_local std::vector<ColumnTaps> cw;
+    cw.resize(us.size());
     for (std::size_t a = 0; a < us.size(); ++a) {
-        const double t = us[a] * domain_.cellsU;
-        int cell;
-        double s;
-        if (domain_.periodicU) {
-            const double f = std::floor(t);
-            cell = static_cast<int>(f);
-            s = t - f;
-        } else {
-            cell = std::clamp(static_cast<int>(std::floor(t)), 0, domain_.cellsU - 1);
-            s = t - cell;
-        }
-        const CubicWeights bu = cubicWeights(s);
-        for (int k = 0; k < 4; ++k) {
-            cw[a].col[k] = domain_.periodicU ? (((cell - 1 + k) % cols) + cols) % cols : cell + k;
-            cw[a].w[k] = bu.value[k];
-            cw[a].d[k] = bu.d1[k] * domain_.cellsU;
+        cw[a].taps = gridTaps(us[a] * domain_.cellsU, domain_.cellsU, domain_.periodicU);
+        for (int k = 0; k < cw[a].taps.count; ++k) {
+            const int i = cw[a].taps.first + k;
+            cw[a].col[k] = domain_.periodicU ? wrapIndex(i, cols) : i + 1;
         }
     }
-    thread_local std::vector<Vec3> q, qv;
-    q.resize(cols);
-    qv.resize(cols);
+    // Per v sample: the rows combined in v for every stored column (q: value, qv: v derivative).
+    thread_local std::vector<Vec3> qBuffer, qvBuffer;
+    qBuffer.resize(cols);
+    qvBuffer.resize(cols);
+    Vec3* const q = qBuffer.data();
+    Vec3* const qv = qvBuffer.data();
+    const ColumnTaps* const taps = cw.data();
     const int halfShift = domain_.cellsU / 2;
     for (std::size_t b = 0; b < vs.size(); ++b) {
-        const double t = vs[b] * domain_.cellsV;
-        const int cell = std::clamp(static_cast<int>(std::floor(t)), 0, domain_.cellsV - 1);
-        const CubicWeights bv = cubicWeights(t - cell);
+        const GridTaps bv = gridTaps(vs[b] * domain_.cellsV, domain_.cellsV, false);
         for (int c = 0; c < cols; ++c) {
             q[c].setZero();
             qv[c].setZero();
         }
-        for (int r = 0; r < 4; ++r) {
-            int j = cell - 1 + r;
-            int shift = 0;
-            if (domain_.closedCrown && j == domain_.cellsV + 1) {
-                j = domain_.cellsV - 1;
-                shift = halfShift;
-            }
+        for (int r = 0; r < bv.count; ++r) {
+            int j = bv.first + r;
+            const bool mirrored = domain_.closedCrown && j == domain_.cellsV + 1;
+            if (mirrored) j = domain_.cellsV - 1;
             const Vec3* row = &points_[static_cast<std::size_t>(j + 1) * cols];
-            const double w = bv.value[r], d = bv.d1[r] * domain_.cellsV;
-            for (int c = 0; c < cols; ++c) {
-                const Vec3& p = row[shift ? (c + shift) % cols : c];
+            const double w = bv.w[r], d = bv.d[r];
+            auto add = [&](int c, const Vec3& p) {
                 q[c] += w * p;
                 qv[c] += d * p;
-            }
+            };
+            if (mirrored)
+                for (int c = 0; c < cols; ++c) add(c, row[(c + halfShift) % cols]);
+            else
+                for (int c = 0; c < cols; ++c) add(c, row[c]);
         }
+        const std::size_t base = b * us.size();
         for (std::size_t a = 0; a < us.size(); ++a) {
-            Vec3 position = Vec3::Zero(), du = Vec3::Zero(), dv = Vec3::Zero(), duv = Vec3::Zero();
-            for (int k = 0; k < 4; ++k) {
-                const int c = cw[a].col[k];
-                position += cw[a].w[k] * q[c];
-                du += cw[a].d[k] * q[c];
-                dv += cw[a].w[k] * qv[c];
-                duv += cw[a].d[k] * qv[c];
+            const GridTaps& t = taps[a].taps;
+            const int* col = taps[a].col.data();
+            Vec3 position = Vec3::Zero(), du = Vec3::Zero(), dv = Vec3::Zero(), n = Vec3::Zero();
+            for (int k = 0; k < t.count; ++k) {
+                const Vec3& p = q[col[k]];
+                position += t.w[k] * p;
+                du += t.d[k] * p;
+                dv += t.w[k] * qv[col[k]];
             }
-            sink(b * us.size() + a, position, du, dv, surfaceNormal(du, dv, duv));
+            if (kNormals && !crossNormal(du, dv, n)) {
+                Vec3 duv = Vec3::Zero();
+                for (int k = 0; k < t.count; ++k) duv += t.d[k] * qv[col[k]];
+                n = surfaceNormal(du, dv, duv);
+            }
+            sink(base + a, position, du, dv, n);
         }
     }
 }
@@ -136,19 +188,25 @@ void evaluateGridInto(const SurfaceDomain& domain_, const std::vector<Vec3>& poi
 void TensorSurface::evaluateGrid(const std::vector<double>& us, const std::vector<double>& vs,
                                  std::vector<SurfacePoint>& out) const {
     out.resize(us.size() * vs.size());
-    evaluateGridInto(domain_, points_, us, vs,
-                     [&](std::size_t k, const Vec3& p, const Vec3& du, const Vec3& dv, const Vec3& n) {
-                         out[k] = SurfacePoint{p, du, dv, n};
-                     });
+    evaluateGridInto<true>(domain_, points_, us, vs,
+                           [&](std::size_t k, const Vec3& p, const Vec3& du, const Vec3& dv, const Vec3& n) {
+                               out[k] = SurfacePoint{p, du, dv, n};
+                           });
 }
 
 void TensorSurface::evaluateGrid(const std::vector<double>& us, const std::vector<double>& vs, Vec3* positions,
                                  Vec3* normals) const {
-    evaluateGridInto(domain_, points_, us, vs,
-                     [&](std::size_t k, const Vec3& p, const Vec3&, const Vec3&, const Vec3& n) {
-                         positions[k] = p;
-                         if (normals) normals[k] = n;
-                     });
+    if (!normals) {
+        evaluateGridInto<false>(
+            domain_, points_, us, vs,
+            [&](std::size_t k, const Vec3& p, const Vec3&, const Vec3&, const Vec3&) { positions[k] = p; });
+        return;
+    }
+    evaluateGridInto<true>(domain_, points_, us, vs,
+                           [&](std::size_t k, const Vec3& p, const Vec3&, const Vec3&, const Vec3& n) {
+                               positions[k] = p;
+                               normals[k] = n;
+                           });
 }
 
 namespace {

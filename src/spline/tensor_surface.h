@@ -36,6 +36,8 @@ class TensorSurface {
     // Evaluates with a precomputed stencil of this surface's domain; without the normal (left zero)
     // when only the position and partials are needed.
     SurfacePoint evaluate(const Stencil& stencil, bool withNormal = true) const;
+    // The position alone (the stencil's w; bitwise the position of evaluate()).
+    Vec3 evaluatePosition(const Stencil& stencil) const;
 
     // Evaluates on the grid us x vs (result index = iv * us.size() + iu), separably:
     // O(|vs| * columns + |us| * |vs|) per coordinate rather than 16 terms per point.
