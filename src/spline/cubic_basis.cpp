@@ -6,11 +6,6 @@
 
 namespace likeness::spline {
 
-std::array<double, 4> cubicValues(double s) {
-    const double s2 = s * s, s3 = s2 * s, r = 1.0 - s;
-    return {r * r * r / 6.0, (3.0 * s3 - 6.0 * s2 + 4.0) / 6.0, (-3.0 * s3 + 3.0 * s2 + 3.0 * s + 1.0) / 6.0, s3 / 6.0};
-}
-
 CubicWeights cubicWeights(double s) {
     const double s2 = s * s, r = 1.0 - s;
     CubicWeights w;

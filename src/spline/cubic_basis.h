@@ -15,8 +15,13 @@ struct CubicWeights {
 };
 
 CubicWeights cubicWeights(double s);
-// The values alone (bitwise those of cubicWeights).
-std::array<double, 4> cubicValues(double s);
+// The values alone (bitwise those of cubicWeights); inline, as every evaluation calls it twice.
+inline std::array<double, 4> cubicValues(double s) {
+    constexpr double kSixth = 1.0 / 6.0;
+    const double s2 = s * s, s3 = s2 * s, r = 1.0 - s;
+    return {r * r * r * kSixth, (3.0 * s3 - 6.0 * s2 + 4.0) * kSixth, (-3.0 * s3 + 3.0 * s2 + 3.0 * s + 1.0) * kSixth,
+            s3 * kSixth};
+}
 
 // The centred basis function B(t) and its derivatives (zero outside [-2, 2]).
 double cubicBasis(double t);

@@ -11,12 +11,17 @@
 namespace likeness::spline {
 namespace {
 
+// floor(t) for finite |t| < 2^31, without a library call.
+int floorToInt(double t) {
+    const int i = static_cast<int>(t);
+    return t < i ? i - 1 : i;
+}
+
 // Cell index and local coordinate of knot-unit parameter t on `cells` cells.
 void locate(double t, int cells, bool periodic, int& cell, double& s) {
     if (periodic) {
-        double f = std::floor(t);
-        cell = static_cast<int>(f);
-        s = t - f;
+        cell = floorToInt(t);
+        s = t - cell;
         if (s >= 1.0) {  // guard rounding of t just below an integer
             s -= 1.0;
             ++cell;
@@ -24,7 +29,7 @@ void locate(double t, int cells, bool periodic, int& cell, double& s) {
         cell = wrapIndex(cell, cells);
         return;
     }
-    cell = std::clamp(static_cast<int>(std::floor(t)), 0, cells - 1);
+    cell = std::clamp(floorToInt(t), 0, cells - 1);
     s = t - cell;
 }
 
