@@ -105,6 +105,60 @@ Mat3 grevilleFrame(const TensorSurface& parent, int i, int j) {
     return localFrame(du, dv);
 }
 
+// The frames of grevilleFrame() for many refined points at once, separably: every parent row is
+// combined along u once per refined column, then each wanted point combines its rows in v (the same
+// operations in the same order, so the same bits). want(st) selects storage indices of the refined
+// domain; got(st, frame) receives them.
+template <typename Want, typename Got>
+void grevilleFrames(const TensorSurface& parent, Want want, Got got) {
+    const SurfaceDomain& pd = parent.domain();
+    const SurfaceDomain fd = pd.refined();
+    const int cols = pd.columns(), fcols = fd.columns();
+    const int rows = pd.rows() + (pd.closedCrown ? 1 : 0);  // stored rows, plus the mirrored one
+    thread_local std::vector<Vec3> alongU, acrossU;
+    alongU.assign(static_cast<std::size_t>(rows) * fcols, Vec3::Zero());
+    acrossU.assign(static_cast<std::size_t>(rows) * fcols, Vec3::Zero());
+    const std::vector<Vec3>& net = parent.controlPoints();
+    for (int c = 0; c < fcols; ++c) {
+        const int i = fd.periodicU ? c : c - 1;
+        const GrevilleTaps tu = grevilleTaps(i, pd.cellsU, pd.periodicU);
+        std::array<int, 4> col{}, mirrored{};
+        for (int a = 0; a < tu.count; ++a) {
+            col[a] = pd.periodicU ? wrapIndex(tu.first + a, cols) : tu.first + a + 1;
+            mirrored[a] = pd.periodicU ? wrapIndex(tu.first + a + pd.cellsU / 2, cols) : col[a];
+        }
+        for (int r = 0; r < rows; ++r) {
+            const bool mirror = r == pd.rows();  // the row cellsV + 1 of a closed crown
+            const Vec3* p = &net[static_cast<std::size_t>(mirror ? pd.cellsV : r) * cols];
+            const int* cs = mirror ? mirrored.data() : col.data();
+            Vec3 along = Vec3::Zero(), across = Vec3::Zero();
+            for (int a = 0; a < tu.count; ++a) {
+                const Vec3& q = p[cs[a]];
+                along += tu.d1[a] * q;
+                across += tu.value[a] * q;
+            }
+            alongU[static_cast<std::size_t>(r) * fcols + c] = along;
+            acrossU[static_cast<std::size_t>(r) * fcols + c] = across;
+        }
+    }
+    for (int st = 0; st < static_cast<int>(fd.size()); ++st) {
+        if (!want(st)) continue;
+        const int c = st % fcols, j = st / fcols - 1;
+        const GrevilleTaps tv = grevilleTaps(j, pd.cellsV, false);
+        Vec3 du = Vec3::Zero(), dv = Vec3::Zero();
+        for (int b = 0; b < tv.count; ++b) {
+            const int row = tv.first + b;  // logical; the mirrored row cellsV + 1 is stored last
+            const int r = pd.closedCrown && row == pd.cellsV + 1 ? pd.rows() : row + 1;
+            du += tv.value[b] * alongU[static_cast<std::size_t>(r) * fcols + c];
+            dv += tv.d1[b] * acrossU[static_cast<std::size_t>(r) * fcols + c];
+        }
+        got(st, localFrame(du, dv));
+    }
+}
+
+// Above this share of a level's points wanting frames, they are computed separably, all at once.
+constexpr double kWholeFrameShare = 0.25;
+
 // Buffers of the local rebuilds, per thread: the surface keeps none, so copying it stays cheap.
 struct RebuildScratch {
     std::vector<std::uint8_t> mark;        // per storage index or parent cell, zero between uses
@@ -245,7 +299,7 @@ void HierarchicalSurface::rebuild() {
     rebuildFrom(0);
 }
 
-void HierarchicalSurface::setPoint(int level, int st, Vec3 value) {
+void HierarchicalSurface::setPoint(int level, int st, Vec3 value, bool frameReady) {
     // A point is its subdivided parent plus R * offset. Frames are needed for points that carry an
     // offset; the others get theirs when first moved (frameFor), which keeps a coarse edit or fit step
     // from evaluating every point.
@@ -255,8 +309,10 @@ void HierarchicalSurface::setPoint(int level, int st, Vec3 value) {
             ov.frameValid[s] = 0;
             ov.world[s].setZero();
         } else {
-            const auto [i, j] = domain(level).logicalIndex(st);
-            ov.frame[s] = grevilleFrame(cumulative_[level - 1], i, j);
+            if (!frameReady) {
+                const auto [i, j] = domain(level).logicalIndex(st);
+                ov.frame[s] = grevilleFrame(cumulative_[level - 1], i, j);
+            }
             ov.frameValid[s] = 1;
             ov.world[s] = ov.frame[s] * ov.offset[s];
             value += ov.world[s];
@@ -271,9 +327,17 @@ void HierarchicalSurface::recompute(int level, const std::vector<int>* region, b
         TensorSurface& whole = rebuildScratch().subdivided;
         parent.subdivideInto(whole);
         const std::vector<Vec3>& sub = whole.controlPoints();
-        const std::vector<std::uint8_t>& stale = overlays_[level].stale;
+        Overlay& ov = overlays_[level];
+        auto wanted = [&](int st) {
+            const int s = ov.slotOf[st];
+            return s >= 0 && (!staleOnly || ov.stale[st]) && ov.offset[s] != Vec3::Zero();
+        };
+        std::size_t frames = 0;
+        for (int s = 0; s < static_cast<int>(ov.storage.size()); ++s) frames += wanted(ov.storage[s]);
+        const bool ready = static_cast<double>(frames) > kWholeFrameShare * static_cast<double>(sub.size());
+        if (ready) grevilleFrames(parent, wanted, [&](int st, const Mat3& r) { ov.frame[ov.slotOf[st]] = r; });
         for (int st = 0; st < static_cast<int>(sub.size()); ++st)
-            if (!staleOnly || stale[st]) setPoint(level, st, sub[st]);
+            if (!staleOnly || ov.stale[st]) setPoint(level, st, sub[st], ready);
         return;
     }
     const SurfaceDomain& fd = domain(level);
@@ -762,6 +826,22 @@ void HierarchicalSurface::addDisplacementsDeferred(int level, const std::vector<
     changed.clear();
     for (int s : dofs) changed.push_back(ov.storage[s]);
     refreshPoints(level, changed);  // their values, and their parents for the frames
+    std::size_t missing = 0;
+    for (int s : dofs) missing += !ov.frameValid[s];
+    if (static_cast<double>(missing) > kWholeFrameShare * static_cast<double>(domain(level).size())) {
+        std::vector<std::uint8_t>& want = rebuildScratch().mark;
+        want.assign(domain(level).size(), 0);
+        for (int s : dofs)
+            if (!ov.frameValid[s]) want[ov.storage[s]] = 1;
+        grevilleFrames(
+            cumulative_[level - 1], [&](int st) { return want[st] != 0; },
+            [&](int st, const Mat3& r) {
+                const int s = ov.slotOf[st];
+                ov.frame[s] = r;
+                ov.frameValid[s] = 1;
+            });
+        std::fill(want.begin(), want.end(), 0);
+    }
     for (std::size_t k = 0; k < dofs.size(); ++k) {
         const int s = dofs[k];
         const int st = ov.storage[s];

@@ -151,8 +151,8 @@ class HierarchicalSurface {
     // Whole levels from `level` on (the coarser ones up to date).
     void rebuildFrom(int level);
     // Sets cumulative control point `st` of `level` >= 1 to `subdivided` (its subdivided parent) plus
-    // R * offset, recomputing the frame where the offset is not zero.
-    void setPoint(int level, int st, Vec3 subdivided);
+    // R * offset, recomputing the frame where the offset is not zero (unless `frameReady`).
+    void setPoint(int level, int st, Vec3 subdivided, bool frameReady = false);
     // Recomputes level >= 1 from its parent at the storage indices `region` (all when null; only the
     // stale ones with `staleOnly`).
     void recompute(int level, const std::vector<int>* region, bool staleOnly = false);
