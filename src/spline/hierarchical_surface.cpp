@@ -416,9 +416,10 @@ void HierarchicalSurface::refreshPoints(int level, const std::vector<int>& point
         for (int cell : cells) scratch.mark[cell] = 0;
         needed[l - 1].clear();
         for (int cell : cells) {
-            const int cu = cell % pd.cellsU, cv = cell / pd.cellsU;
-            for (int pj = cv - 1; pj <= cv + 2; ++pj)
-                for (int pi = cu - 1; pi <= cu + 2; ++pi) keepStale(l - 1, pd.storageIndex(pi, pj));
+            StencilCell sc;
+            sc.cu = cell % pd.cellsU;
+            sc.cv = cell / pd.cellsU;
+            forStencilPoints(pd, sc, [&](int, int index, int, int) { keepStale(l - 1, index); });
         }
         for (int st : needed[l - 1]) scratch.mark[st] = 0;
         lowest = l - 1;

@@ -19,7 +19,7 @@ bool crossNormal(const Vec3& du, const Vec3& dv, Vec3& n) {
     const double n2 = n.squaredNorm();
     const double s2 = du.squaredNorm() + dv.squaredNorm();
     if (!(n2 > 1e-24 * s2 * s2)) return false;
-    n /= std::sqrt(n2);
+    n *= 1.0 / std::sqrt(n2);
     return true;
 }
 
