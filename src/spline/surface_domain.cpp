@@ -11,25 +11,25 @@
 namespace likeness::spline {
 namespace {
 
-int wrap(int i, int n) {
-    const int r = i % n;
-    return r < 0 ? r + n : r;
+// floor(t) for finite |t| < 2^31, without a library call.
+int floorToInt(double t) {
+    const int i = static_cast<int>(t);
+    return t < i ? i - 1 : i;
 }
 
 // Cell index and local coordinate of knot-unit parameter t on `cells` cells.
 void locate(double t, int cells, bool periodic, int& cell, double& s) {
     if (periodic) {
-        double f = std::floor(t);
-        cell = static_cast<int>(f);
-        s = t - f;
+        cell = floorToInt(t);
+        s = t - cell;
         if (s >= 1.0) {  // guard rounding of t just below an integer
             s -= 1.0;
             ++cell;
         }
-        cell = wrap(cell, cells);
+        cell = wrapIndex(cell, cells);
         return;
     }
-    cell = std::clamp(static_cast<int>(std::floor(t)), 0, cells - 1);
+    cell = std::clamp(floorToInt(t), 0, cells - 1);
     s = t - cell;
 }
 
@@ -41,7 +41,7 @@ int SurfaceDomain::storageIndex(int i, int j) const {
         j = cellsV - 1;
         i += cellsU / 2;
     }
-    const int col = periodicU ? wrap(i, cellsU) : i + 1;
+    const int col = periodicU ? wrapIndex(i, cellsU) : i + 1;
     assert(col >= 0 && col < columns());
     return (j + 1) * columns() + col;
 }
@@ -74,45 +74,39 @@ void SurfaceDomain::validate() const {
                     std::to_string(cellsU));
 }
 
-Stencil makeStencil(const SurfaceDomain& d, double u, double v) {
-    int cu, cv;
-    double su, sv;
-    locate(u * d.cellsU, d.cellsU, d.periodicU, cu, su);
-    locate(v * d.cellsV, d.cellsV, false, cv, sv);
-    const CubicWeights bu = cubicWeights(su);
-    const CubicWeights bv = cubicWeights(sv);
-    const int cols = d.columns();
-    // Stored columns of the four u neighbours, and of their mirror images across the crown.
-    int col[4], mirrored[4];
-    for (int a = 0; a < 4; ++a) {
-        const int i = cu - 1 + a;
-        col[a] = d.periodicU ? wrap(i, d.cellsU) : i + 1;
-        mirrored[a] = d.periodicU ? wrap(i + d.cellsU / 2, d.cellsU) : col[a];
+StencilCell stencilCell(const SurfaceDomain& d, double u, double v) {
+    StencilCell c;
+    locate(u * d.cellsU, d.cellsU, d.periodicU, c.cu, c.su);
+    locate(v * d.cellsV, d.cellsV, false, c.cv, c.sv);
+    return c;
+}
+
+Stencil makeStencil(const SurfaceDomain& d, double u, double v, bool derivatives) {
+    const StencilCell cell = stencilCell(d, u, v);
+    Stencil st;
+    st.count = 16;
+    if (!derivatives) {
+        const std::array<double, 4> bu = cubicValues(cell.su), bv = cubicValues(cell.sv);
+        forStencilPoints(d, cell, [&](int k, int index, int a, int b) {
+            st.index[k] = index;
+            st.w[k] = bu[a] * bv[b];
+        });
+        return st;
     }
+    const CubicWeights bu = cubicWeights(cell.su);
+    const CubicWeights bv = cubicWeights(cell.sv);
     double wu[4], wv[4];
     for (int a = 0; a < 4; ++a) {
         wu[a] = bu.d1[a] * d.cellsU;
         wv[a] = bv.d1[a] * d.cellsV;
     }
-    Stencil st;
-    st.count = 16;
-    for (int b = 0; b < 4; ++b) {
-        int j = cv - 1 + b;
-        const int* cs = col;
-        if (d.closedCrown && j == d.cellsV + 1) {
-            j = d.cellsV - 1;
-            cs = mirrored;
-        }
-        const int rowBase = (j + 1) * cols;
-        for (int a = 0; a < 4; ++a) {
-            const int k = 4 * b + a;
-            st.index[k] = rowBase + cs[a];
-            st.w[k] = bu.value[a] * bv.value[b];
-            st.wu[k] = wu[a] * bv.value[b];
-            st.wv[k] = bu.value[a] * wv[b];
-            st.wuv[k] = wu[a] * wv[b];
-        }
-    }
+    forStencilPoints(d, cell, [&](int k, int index, int a, int b) {
+        st.index[k] = index;
+        st.w[k] = bu.value[a] * bv.value[b];
+        st.wu[k] = wu[a] * bv.value[b];
+        st.wv[k] = bu.value[a] * wv[b];
+        st.wuv[k] = wu[a] * wv[b];
+    });
     return st;
 }
 

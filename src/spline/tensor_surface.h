@@ -18,7 +18,7 @@ struct SurfacePoint {
 };
 
 class TensorSurface {
-public:
+  public:
     TensorSurface() = default;
     // A surface with all control points at the origin.
     explicit TensorSurface(const SurfaceDomain& domain);
@@ -36,6 +36,8 @@ public:
     // Evaluates with a precomputed stencil of this surface's domain; without the normal (left zero)
     // when only the position and partials are needed.
     SurfacePoint evaluate(const Stencil& stencil, bool withNormal = true) const;
+    // The position alone (the stencil's w; bitwise the position of evaluate()).
+    Vec3 evaluatePosition(const Stencil& stencil) const;
 
     // Evaluates on the grid us x vs (result index = iv * us.size() + iu), separably:
     // O(|vs| * columns + |us| * |vs|) per coordinate rather than 16 terms per point.
@@ -50,8 +52,11 @@ public:
     TensorSurface subdivided() const;
     // The same into `out`, reusing its storage (no allocation when `out` already has the size).
     void subdivideInto(TensorSurface& out) const;
+    // Control point (i,j) (logical, refined domain, a stored row) of subdivided(), computed alone from
+    // at most 3 x 3 control points; bitwise equal to the whole-net route.
+    Vec3 subdividedControlPoint(int i, int j) const;
 
-private:
+  private:
     SurfaceDomain domain_;
     std::vector<Vec3> points_;
 };
