@@ -13,6 +13,7 @@
 #include "forensic/face_region.h"
 #include "forensic/heatmap.h"
 #include "forensic/naive_offset.h"
+#include "forensic/outer_surface.h"
 #include "mesh/mesh_reader.h"
 #include "mesh/mesh_writer.h"
 #include "raycast/ray_scene.h"
@@ -29,6 +30,7 @@ struct EvalOptions {
     std::string heatmap;
     std::string baselineOut;
     double spacing = 1.0;
+    bool allTruth = false;
     bool json = false;
 };
 
@@ -79,6 +81,7 @@ int runEval(const EvalOptions& o) {
     eo.sampling.spacing = o.spacing;
     eo.truthName = o.truth;
     eo.reconstructionName = o.recon;
+    eo.outerTruthOnly = !o.allTruth;
     const forensic::Evaluation evaluation = forensic::evaluateReconstruction(recon, truth, regionPtr, eo);
 
     std::optional<forensic::Evaluation> baseline;
@@ -101,7 +104,8 @@ int runEval(const EvalOptions& o) {
     }
     if (!o.heatmap.empty()) {
         const raycast::RayScene reconScene(recon);
-        mesh::writeMesh(o.heatmap, forensic::heatmapMesh(truth, reconScene, regionPtr));
+        const mesh::TriangleMesh skin = o.allTruth ? truth : forensic::outerSurface(truth, eo.outer);
+        mesh::writeMesh(o.heatmap, forensic::heatmapMesh(skin, reconScene, regionPtr));
     }
 
     const std::string regionNote = region ? std::string("face, from the landmarks of ") + o.dowels + ": " + kRule
@@ -129,6 +133,11 @@ int runEval(const EvalOptions& o) {
     std::printf("truth: %s (%zu triangles)\nreconstruction: %s (%zu triangles)\n", o.truth.c_str(), truth.faceCount(),
                 o.recon.c_str(), recon.faceCount());
     std::printf("region: %s\n", regionNote.c_str());
+    if (const auto& t = evaluation.truthOuter)
+        std::printf(
+            "truth's outer skin: %d of %d triangles, %.1f of %.1f cm² (inner surfaces left out; --all-truth keeps "
+            "them)\n",
+            t->outerFaces, t->faces, t->outerArea / 100.0, t->area / 100.0);
     std::printf("sampling: %.3g mm; signed > 0 where the reconstruction lies outside the true skin\n\n", o.spacing);
     printRows(evaluation);
     std::printf("\nsymmetric mean (%s): %.3f mm\n", evaluation.regions[0].name.c_str(),
@@ -158,6 +167,8 @@ void addEvalCommand(CLI::App& app, Runner& run) {
     cmd->add_option("--heatmap", o->heatmap, "Write the truth coloured by signed distance (.ply)");
     cmd->add_option("--baseline-out", o->baselineOut, "With --skull: write the naive baseline mesh");
     cmd->add_option("--spacing", o->spacing, "Sample spacing on both surfaces, mm (default 1)");
+    cmd->add_flag("--all-truth", o->allTruth,
+                  "Compare with every surface of the truth mesh, inner ones too (default: its outer skin only)");
     cmd->add_flag("--json", o->json, "Print the figures as JSON");
     cmd->callback([o, &run] { run = [o] { return runEval(*o); }; });
 }

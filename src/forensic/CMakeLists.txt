@@ -18,6 +18,7 @@ add_library(likeness_forensic
   landmark_catalogue.cpp
   landmark_network.cpp
   naive_offset.cpp
+  outer_surface.cpp
   reconstructor.cpp
   skin_landmarks.cpp
   skull_model.cpp

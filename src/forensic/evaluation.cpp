@@ -57,7 +57,18 @@ Evaluation evaluateReconstruction(const mesh::TriangleMesh& reconstruction, cons
                                   const FaceRegion* region, const EvaluationOptions& options) {
     if (truth.faces.empty()) throw Error(options.truthName + ": the mesh has no triangles");
     if (reconstruction.faces.empty()) throw Error(options.reconstructionName + ": the mesh has no triangles");
-    const SurfaceSamples allTruth = sampleSurface(truth, options.sampling);
+    Evaluation e;
+    e.faceRegion = region != nullptr;
+    mesh::TriangleMesh outerTruth;
+    if (options.outerTruthOnly) {
+        OuterSurfaceReport outerReport;
+        outerTruth = outerSurface(truth, options.outer, &outerReport);
+        e.truthOuter = outerReport;
+        if (outerTruth.faces.empty())
+            throw Error(options.truthName + ": no triangle of the mesh can be seen from outside");
+    }
+    const mesh::TriangleMesh& truthSkin = options.outerTruthOnly ? outerTruth : truth;
+    const SurfaceSamples allTruth = sampleSurface(truthSkin, options.sampling);
     const SurfaceSamples allRecon = sampleSurface(reconstruction, options.sampling);
     const Labels truthLabels = label(allTruth, region);
     const Labels reconLabels = label(allRecon, region);
@@ -67,7 +78,7 @@ Evaluation evaluateReconstruction(const mesh::TriangleMesh& reconstruction, cons
     if (truthSamples.points.empty()) throw Error(options.truthName + ": no part of the surface" + where);
     if (reconSamples.points.empty()) throw Error(options.reconstructionName + ": no part of the surface" + where);
 
-    const raycast::RayScene truthScene(truth);
+    const raycast::RayScene truthScene(truthSkin);
     const raycast::RayScene reconScene(reconstruction);
     const std::vector<double> toRecon = signedDistances(truthSamples, reconScene, SignFrom::SampleNormal);
     const std::vector<double> toTruth = signedDistances(reconSamples, truthScene, SignFrom::TargetNormal);
@@ -78,8 +89,6 @@ Evaluation evaluateReconstruction(const mesh::TriangleMesh& reconstruction, cons
     for (std::size_t i = 0; i < reconLabels.inRegion.size(); ++i)
         if (reconLabels.inRegion[i]) reconSub.push_back(reconLabels.subRegion[i]);
 
-    Evaluation e;
-    e.faceRegion = region != nullptr;
     const auto row = [&](std::string name, DistanceStatistics a, DistanceStatistics b) {
         RegionEvaluation r{std::move(name), a, b, 0.5 * (a.meanAbsolute + b.meanAbsolute)};
         e.regions.push_back(std::move(r));
@@ -103,7 +112,13 @@ Json evaluationToJson(const Evaluation& evaluation) {
                                {"symmetric_mean_mm", r.symmetricMean},
                                {"truth_to_reconstruction", statisticsToJson(r.truthToReconstruction)},
                                {"reconstruction_to_truth", statisticsToJson(r.reconstructionToTruth)}});
-    return Json{{"region", evaluation.faceRegion ? "face" : "all"}, {"regions", regions}};
+    Json out{{"region", evaluation.faceRegion ? "face" : "all"}, {"regions", regions}};
+    if (const auto& o = evaluation.truthOuter)
+        out["truth_outer_skin"] = Json{{"faces", o->faces},
+                                       {"outer_faces", o->outerFaces},
+                                       {"area_mm2", o->area},
+                                       {"outer_area_mm2", o->outerArea}};
+    return out;
 }
 
 }  // namespace likeness::forensic

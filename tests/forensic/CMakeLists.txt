@@ -14,6 +14,7 @@ likeness_add_test_suite(likeness_forensic_tests
     landmark_catalogue_test.cpp
     landmark_network_test.cpp
     naive_offset_test.cpp
+    outer_surface_test.cpp
     reconstructor_test.cpp
     vault_dowels_test.cpp
     rhine_placement_test.cpp

@@ -134,9 +134,16 @@ TEST_CASE("mean skin against itself and against the mean skull (shared data)", "
     }
     const mesh::TriangleMesh skin = mesh::readMesh(dir + "/skin.obj");
     const mesh::TriangleMesh skull = mesh::readMesh(dir + "/skull.obj");
-    const Evaluation self = evaluateReconstruction(skin, skin, nullptr);
+    EvaluationOptions everything;
+    everything.outerTruthOnly = false;
+    const Evaluation self = evaluateReconstruction(skin, skin, nullptr, everything);
     CHECK(self.regions[0].symmetricMean < 1e-9);
     CHECK(self.regions[0].truthToReconstruction.max < 1e-9);
+    // Against its outer skin, the skin still covers all of it; only its own inner surfaces (behind the lips)
+    // lie off the outer skin.
+    const Evaluation outer = evaluateReconstruction(skin, skin, nullptr);
+    CHECK(outer.regions[0].truthToReconstruction.max < 1e-9);
+    CHECK(outer.regions[0].reconstructionToTruth.max > 1.0);
     // The skull as a "reconstruction" of the skin: the face is missing by the tissue depth, inside the skin
     // (README: skin-to-skull distances 3.5 / 10.5 / 24 mm at the 5th / 50th / 95th percentile, by vertex).
     EvaluationOptions coarse;
