@@ -20,6 +20,7 @@
 #include "forensic/dowel_placement.h"
 #include "forensic/landmark_catalogue.h"
 #include "forensic/reconstructor.h"
+#include "forensic/template_free.h"
 #include "forensic/template_head.h"
 #include "forensic/tissue_depth_library.h"
 #include "mesh/gltf_writer.h"
@@ -45,6 +46,9 @@ struct ReconstructArgs {
     bool noExtra = false;
     bool noVault = false;
     bool anisotropic = false;
+    std::string method = "hspline";  // hspline or template-free
+    std::string network;             // template-free: reference network (default: the catalogue's)
+    forensic::TemplateFreeOptions templateFree;
 };
 
 struct DepthSet {
@@ -58,6 +62,129 @@ struct DepthSet {
 
 Json vec(const Vec3& v) {
     return vec3ToJson(v);
+}
+
+// Writes the faces by the extension of a.out: one glTF scene (skull, a face per variant, dowels), one mesh,
+// or one mesh per variant. Returns the paths written.
+std::vector<std::string> writeFaces(const ReconstructArgs& a, const forensic::SkullModel& skull,
+                                    const std::vector<DepthSet>& sets,
+                                    const std::vector<const mesh::TriangleMesh*>& faces, const std::vector<Vec3>& bases,
+                                    const std::vector<Vec3>& tips) {
+    const std::string ext = fs::path(a.out).extension().string();
+    std::vector<std::string> written;
+    if (ext == ".glb" || ext == ".gltf") {
+        std::vector<mesh::NamedMesh> scene;
+        scene.push_back({"skull", skull.mesh()});
+        for (std::size_t k = 0; k < sets.size(); ++k) scene.push_back({"face-" + sets[k].name, *faces[k]});
+        scene.push_back({"dowels", forensic::dowelMesh(bases, tips)});
+        mesh::writeGltfScene(a.out, scene);
+        written.push_back(a.out);
+    } else if (sets.size() == 1) {
+        mesh::writeMesh(a.out, *faces[0]);
+        written.push_back(a.out);
+    } else {
+        const fs::path p(a.out);
+        for (std::size_t k = 0; k < sets.size(); ++k) {
+            const std::string path = (p.parent_path() / (p.stem().string() + "-" + sets[k].name + ext)).string();
+            mesh::writeMesh(path, *faces[k]);
+            written.push_back(path);
+        }
+    }
+    return written;
+}
+
+std::string reportPathOf(const ReconstructArgs& a) {
+    return a.report.empty() ? (fs::path(a.out).replace_extension("").string() + "-report.json") : a.report;
+}
+
+// The report's "inputs": each file with its checksum.
+Json inputsJson(const ReconstructArgs& a, bool withTemplate) {
+    Json inputs{{"skull", {{"path", a.skull}, {"sha256", sha256File(a.skull)}}},
+                {"dowels", {{"path", a.dowels}, {"sha256", sha256File(a.dowels)}}}};
+    if (withTemplate) inputs["template"] = {{"path", a.templatePath}, {"sha256", sha256File(a.templatePath)}};
+    Json csvs = Json::array();
+    for (const std::string& path : a.csv) csvs.push_back({{"path", path}, {"sha256", sha256File(path)}});
+    inputs["user_tables"] = csvs;
+    return inputs;
+}
+
+Json fillsJson(const DepthSet& set) {
+    Json fills = Json::array();
+    for (const forensic::DepthFill& f : set.lookup.fills)
+        fills.push_back(
+            {{"landmark", f.landmark}, {"from", f.fromTableId}, {"depth_mm", f.depthMm}, {"reason", f.reason}});
+    return fills;
+}
+
+// --method template-free (seed 000, section IV): the skin from the dowels and the reference network alone.
+int runTemplateFree(const ReconstructArgs& a, const forensic::SkullModel& skull, const forensic::DowelSet& dowels,
+                    const std::string& catalogueName, const std::vector<DepthSet>& sets, const Stopwatch& total) {
+    const forensic::ReferenceNetwork network =
+        a.network.empty() ? forensic::loadReferenceNetwork(forensic::assetsDirectory(), catalogueName)
+                          : forensic::readReferenceNetwork(a.network);
+    const forensic::TemplateFreeReconstructor recon(skull, dowels.dowels, network, a.templateFree);
+    const forensic::TemplateFreeReport& r = recon.report();
+    std::printf(
+        "reconstruct (template-free): %d network triangles (%zu dropped), LOD %d: %d edge + %d interior points, "
+        "%d projected, %d rejected by d_max %.1f mm (%d holes, %d filled); set-up %.1f ms\n",
+        r.networkTriangles, r.droppedTriangles.size(), a.templateFree.levelOfDetail, r.edgePoints, r.interiorPoints,
+        r.projected, r.rejected, a.templateFree.maxProjectionMm, r.holes, r.filled, r.setupMs);
+    std::vector<forensic::TemplateFreeVariant> variants;
+    for (const DepthSet& set : sets) {
+        variants.push_back(recon.reconstruct(set.depths));
+        std::printf("  %-12s %-42s %zu faces, %.1f ms\n", set.name.c_str(), set.tableId.c_str(),
+                    variants.back().mesh.faceCount(), variants.back().ms);
+    }
+    std::vector<const mesh::TriangleMesh*> faces;
+    for (const auto& v : variants) faces.push_back(&v.mesh);
+    std::vector<Vec3> bases;
+    for (const forensic::Dowel& d : dowels.dowels) bases.push_back(d.position);
+    const std::vector<std::string> written = writeFaces(a, skull, sets, faces, bases, variants[0].tips);
+
+    Json report{{"format", "likeness-reconstruction-report/1"}, {"units", "mm"}, {"method", "template-free"}};
+    report["inputs"] = inputsJson(a, false);
+    report["inputs"]["network"] = {{"path", network.file}, {"sha256", sha256File(network.file)}};
+    report["template_free"] = {{"level_of_detail", a.templateFree.levelOfDetail},
+                               {"d_max_mm", a.templateFree.maxProjectionMm},
+                               {"fill_holes", a.templateFree.fillHoles},
+                               {"network_triangles", r.networkTriangles},
+                               {"dropped_triangles", r.droppedTriangles},
+                               {"flipped_network", r.flippedNetwork},
+                               {"landmarks", r.landmarks},
+                               {"edge_points", r.edgePoints},
+                               {"interior_points", r.interiorPoints},
+                               {"projected", r.projected},
+                               {"rejected_d_max", r.rejected},
+                               {"holes", r.holes},
+                               {"filled", r.filled},
+                               {"max_accepted_mm", r.maxAcceptedMm}};
+    Json dowelList = Json::array();
+    for (std::size_t i = 0; i < dowels.dowels.size(); ++i) {
+        const forensic::Dowel& d = dowels.dowels[i];
+        Json e{{"name", d.name}, {"position", vec(d.position)}, {"direction", vec(d.direction)}};
+        Json per = Json::object();
+        for (const DepthSet& set : sets) per[set.name] = {{"depth_mm", set.depths[i]}, {"source", set.sources[i]}};
+        e["variants"] = per;
+        dowelList.push_back(e);
+    }
+    report["dowels"] = dowelList;
+    Json variantList = Json::array();
+    for (std::size_t k = 0; k < sets.size(); ++k)
+        variantList.push_back({{"name", sets[k].name},
+                               {"table", sets[k].tableId},
+                               {"fill_policy", a.fill},
+                               {"fills", fillsJson(sets[k])},
+                               {"reconstruct_ms", variants[k].ms},
+                               {"faces", variants[k].mesh.faceCount()}});
+    report["variants"] = variantList;
+    report["setup_ms"] = r.setupMs;
+    report["total_ms"] = total.elapsedMs();
+    report["outputs"] = written;
+    const std::string reportPath = reportPathOf(a);
+    writeJsonFile(reportPath, report);
+    for (const std::string& w : written) std::printf("wrote %s\n", w.c_str());
+    std::printf("wrote %s (%.0f ms in all)\n", reportPath.c_str(), total.elapsedMs());
+    return 0;
 }
 
 int runReconstruct(ReconstructArgs a) {
@@ -78,15 +205,16 @@ int runReconstruct(ReconstructArgs a) {
         for (const std::string& v : a.variants) ids.push_back(forensic::tableIdWithGroup(a.table, v));
     for (const std::string& id : ids) library.resolve(id);
     const forensic::FillPolicy fill = forensic::parseFillPolicy(a.fill);
-    for (const std::string& path : {a.skull, a.templatePath})
+    if (a.method != "hspline" && a.method != "template-free")
+        throw Error("--method: '" + a.method + "': expected hspline or template-free");
+    std::vector<std::string> needed{a.skull};
+    if (a.method == "hspline") needed.push_back(a.templatePath);  // the template-free method has no template
+    for (const std::string& path : needed)
         if (!fs::exists(path))
             throw Error(path +
                         ": not found (the sample case is prepared by tools/setup.sh; or pass --skull/--template)");
 
     // Inputs.
-    const forensic::TemplateHead head = forensic::readTemplate(a.templatePath);
-    std::map<std::string, Vec2> landmarkUv;
-    for (const forensic::TemplateLandmark& l : head.landmarks) landmarkUv[l.name] = l.uv;
     forensic::DowelSet dowels = forensic::readDowelFile(a.dowels);
     mesh::ReadOptions readOptions;
     readOptions.expectSkull = true;
@@ -138,6 +266,11 @@ int runReconstruct(ReconstructArgs a) {
             logWarning(a.dowels + ": " + issue.message);
     }
 
+    if (a.method == "template-free") return runTemplateFree(a, skull, dowels, catalogueName, sets, total);
+
+    const forensic::TemplateHead head = forensic::readTemplate(a.templatePath);
+    std::map<std::string, Vec2> landmarkUv;
+    for (const forensic::TemplateLandmark& l : head.landmarks) landmarkUv[l.name] = l.uv;
     forensic::ReconstructionOptions options;
     options.extraDowels = !a.noExtra;
     options.vaultDowels = !a.noVault;
@@ -175,41 +308,18 @@ int runReconstruct(ReconstructArgs a) {
     }
 
     // Output by extension.
-    const std::string ext = fs::path(a.out).extension().string();
-    std::vector<std::string> written;
-    if (ext == ".glb" || ext == ".gltf") {
-        std::vector<mesh::NamedMesh> scene;
-        scene.push_back({"skull", skull.mesh()});
-        for (std::size_t k = 0; k < sets.size(); ++k) scene.push_back({"face-" + sets[k].name, variants[k].mesh});
-        std::vector<Vec3> bases;
-        for (const forensic::Dowel& d : dowels.dowels) bases.push_back(d.position);
-        std::vector<Vec3> tips(variants[0].tips.begin(),
-                               variants[0].tips.begin() + static_cast<std::ptrdiff_t>(bases.size()));
-        scene.push_back({"dowels", forensic::dowelMesh(bases, tips)});
-        mesh::writeGltfScene(a.out, scene);
-        written.push_back(a.out);
-    } else if (sets.size() == 1) {
-        mesh::writeMesh(a.out, variants[0].mesh);
-        written.push_back(a.out);
-    } else {
-        const fs::path p(a.out);
-        for (std::size_t k = 0; k < sets.size(); ++k) {
-            const std::string path = (p.parent_path() / (p.stem().string() + "-" + sets[k].name + ext)).string();
-            mesh::writeMesh(path, variants[k].mesh);
-            written.push_back(path);
-        }
-    }
+    std::vector<const mesh::TriangleMesh*> faces;
+    for (const forensic::Variant& v : variants) faces.push_back(&v.mesh);
+    std::vector<Vec3> bases;
+    for (const forensic::Dowel& d : dowels.dowels) bases.push_back(d.position);
+    const std::vector<Vec3> tips(variants[0].tips.begin(),
+                                 variants[0].tips.begin() + static_cast<std::ptrdiff_t>(bases.size()));
+    const std::vector<std::string> written = writeFaces(a, skull, sets, faces, bases, tips);
 
     // Report.
-    const std::string reportPath =
-        a.report.empty() ? (fs::path(a.out).replace_extension("").string() + "-report.json") : a.report;
-    Json report{{"format", "likeness-reconstruction-report/1"}, {"units", "mm"}};
-    report["inputs"] = {{"skull", {{"path", a.skull}, {"sha256", sha256File(a.skull)}}},
-                        {"dowels", {{"path", a.dowels}, {"sha256", sha256File(a.dowels)}}},
-                        {"template", {{"path", a.templatePath}, {"sha256", sha256File(a.templatePath)}}}};
-    Json csvs = Json::array();
-    for (const std::string& path : a.csv) csvs.push_back({{"path", path}, {"sha256", sha256File(path)}});
-    report["inputs"]["user_tables"] = csvs;
+    const std::string reportPath = reportPathOf(a);
+    Json report{{"format", "likeness-reconstruction-report/1"}, {"units", "mm"}, {"method", "hspline"}};
+    report["inputs"] = inputsJson(a, true);
     report["plan"] = recon.plan().describe();
     report["extra_dowels"] = {{"count", recon.extraDowels().size()},
                               {"candidates", recon.extraReport().candidates},
@@ -254,15 +364,11 @@ int runReconstruct(ReconstructArgs a) {
     report["dowels"] = dowelList;
     Json variantList = Json::array();
     for (std::size_t k = 0; k < sets.size(); ++k) {
-        Json fills = Json::array();
-        for (const forensic::DepthFill& f : sets[k].lookup.fills)
-            fills.push_back(
-                {{"landmark", f.landmark}, {"from", f.fromTableId}, {"depth_mm", f.depthMm}, {"reason", f.reason}});
         const fitting::FitResult& r = variants[k].fit;
         variantList.push_back({{"name", sets[k].name},
                                {"table", sets[k].tableId},
                                {"fill_policy", a.fill},
-                               {"fills", fills},
+                               {"fills", fillsJson(sets[k])},
                                {"converged", r.converged},
                                {"iterations", r.iterations},
                                {"fit_ms", variants[k].fitMs},
@@ -300,6 +406,18 @@ void addReconstructCommand(CLI::App& app, Runner& run) {
     cmd->add_flag("--no-extra", a->noExtra, "No extra dowels between the standard ones");
     cmd->add_flag("--no-vault", a->noVault, "No scalp dowels over the vault");
     cmd->add_flag("--anisotropic", a->anisotropic, "Per-axis scale when aligning the template");
+    cmd->add_option("--method", a->method, "hspline (fit the template head) or template-free (seed 000)")
+        ->capture_default_str();
+    cmd->add_option("--network", a->network, "template-free: reference network JSON (default: the catalogue's)");
+    cmd->add_option("--lod", a->templateFree.levelOfDetail, "template-free: segments per network edge")
+        ->check(CLI::Range(1, 256))
+        ->capture_default_str();
+    cmd->add_option("--d-max", a->templateFree.maxProjectionMm, "template-free: projection distance limit, mm")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    cmd->add_flag(
+        "--no-fill", [a](std::int64_t) { a->templateFree.fillHoles = false; },
+        "template-free: leave the points beyond --d-max out (holes) instead of filling them");
     cmd->callback([&run, a] { run = [a] { return runReconstruct(*a); }; });
 }
 

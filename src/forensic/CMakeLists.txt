@@ -19,9 +19,11 @@ add_library(likeness_forensic
   landmark_network.cpp
   naive_offset.cpp
   reconstructor.cpp
+  reference_network.cpp
   skin_landmarks.cpp
   skull_model.cpp
   surface_distance.cpp
+  template_free.cpp
   template_head.cpp
   tissue_depth_library.cpp
   tissue_depth_table.cpp

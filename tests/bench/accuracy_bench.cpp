@@ -7,7 +7,8 @@
 // skin along each dowel (first hit of the ray from the base); (b) Rhine American Caucasian male normal.
 // Each is reconstructed with the default template (build/sample/template.json) with and without extra
 // dowels, and compared with the naive baseline (the skull offset along its normals by the inverse-distance
-// interpolated depths). Figures: `likeness eval` on the face region of the dowels.
+// interpolated depths) and with the template-free method of seed 000 (assets/networks/rhine.json, default
+// options). Figures: `likeness eval` on the face region of the dowels.
 // Targets: oracle on mean-skull-skin — symmetric mean <= 1.5 mm and >= 85 % of the face within 2.5 mm in
 // both directions; the H-spline better than the baseline in both cases.
 //
@@ -27,7 +28,9 @@
 #include "forensic/evaluation.h"
 #include "forensic/naive_offset.h"
 #include "forensic/reconstructor.h"
+#include "forensic/reference_network.h"
 #include "forensic/rhine_placement.h"
+#include "forensic/template_free.h"
 #include "forensic/template_head.h"
 #include "forensic/tissue_depth_library.h"
 #include "mesh/mesh_reader.h"
@@ -90,6 +93,7 @@ int main(int argc, char** argv) {
         const std::string assets = assetsDirectory();
         const TissueDepthLibrary library = TissueDepthLibrary::loadDirectory(assets + "/tissue-depth");
         const LandmarkCatalogue catalogue = loadLandmarkCatalogue(assets, "rhine");
+        const ReferenceNetwork network = loadReferenceNetwork(assets, "rhine");
 
         std::vector<Case> cases;
         {
@@ -157,6 +161,16 @@ int main(int argc, char** argv) {
                 Row row{c.name, sourceName, "naive offset", {}, clock.elapsedMs()};
                 row.eval = evaluateReconstruction(naive.mesh, c.skin, &region);
                 printRow(row);
+                clock.restart();
+                const TemplateFreeReconstructor templateFree(skull, dowels.dowels, network);
+                const TemplateFreeVariant tf = templateFree.reconstruct(depths);
+                Row tfRow{c.name, sourceName, "template-free", {}, clock.elapsedMs()};
+                tfRow.eval = evaluateReconstruction(tf.mesh, c.skin, &region);
+                printRow(tfRow);
+                if (!meshDir.empty())
+                    mesh::writeMesh(meshDir + "/" + c.name + "-" + (sourceName == "oracle" ? "oracle" : "rhine") +
+                                        "-template-free.ply",
+                                    tf.mesh);
             }
             std::fflush(stdout);
             if (c.name != "mean-skull-skin") continue;

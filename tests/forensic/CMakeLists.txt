@@ -15,9 +15,11 @@ likeness_add_test_suite(likeness_forensic_tests
     landmark_network_test.cpp
     naive_offset_test.cpp
     reconstructor_test.cpp
+    reference_network_test.cpp
     vault_dowels_test.cpp
     rhine_placement_test.cpp
     surface_distance_test.cpp
+    template_free_test.cpp
     template_head_test.cpp
     tissue_depth_table_test.cpp
   LIBS likeness::forensic

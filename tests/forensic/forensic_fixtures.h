@@ -39,7 +39,7 @@ inline std::string cgalHead() {
 }
 
 }  // namespace likeness::testing
-// Shared fixtures of the forensic tests: a synthetic, anatomically plausible landmark set in the frame
+// Shared fixtures of the forensic tests: synthetic, anatomically plausible landmark sets (Rhine, Helmer) in the frame
 // +X subject's left, +Y up, +Z anterior (mm).
 
 #include <vector>
@@ -60,6 +60,53 @@ inline std::vector<FaceLandmark> syntheticLandmarks() {
         {"lateral-orbit", {45, 35, 70}},    {"inferior-malar", {35, 10, 75}}, {"zygomatic-arch", {65, 15, 20}},
         {"supraglenoid", {65, 25, -10}},    {"gonion", {50, -40, 0}},         {"supra-m2", {30, -15, 70}},
         {"occlusal-line", {35, -20, 70}},   {"sub-m2", {30, -35, 65}},
+    };
+    for (const FaceLandmark& p : left) {
+        l.push_back({p.name + "-l", p.position});
+        l.push_back({p.name + "-r", Vec3(-p.position.x(), p.position.y(), p.position.z())});
+    }
+    return l;
+}
+
+// Helmer's 53 landmarks (assets/landmarks/helmer.json) at plausible adult positions in the same frame.
+inline std::vector<FaceLandmark> syntheticHelmerLandmarks() {
+    std::vector<FaceLandmark> l = {
+        {"vertex", {0, 120, -5}},
+        {"trichion", {0, 95, 80}},
+        {"metopion", {0, 78, 88}},
+        {"ophryon", {0, 62, 92}},
+        {"glabella", {0, 50, 95}},
+        {"nasion", {0, 40, 92}},
+        {"nasal-bone", {0, 30, 97}},
+        {"end-of-nasal", {0, 20, 100}},
+        {"subnasale", {0, -2, 92}},
+        {"upper-lip", {0, -12, 95}},
+        {"lower-lip", {0, -27, 94}},
+        {"labiomental", {0, -35, 92}},
+        {"pogonion", {0, -45, 93}},
+        {"gnathion", {0, -55, 88}},
+        {"opisthocranion", {0, 50, -95}},
+    };
+    const std::vector<FaceLandmark> left = {
+        {"lateral-nasal", {8, 25, 92}},
+        {"alare", {12, 5, 88}},
+        {"lateral-forehead", {30, 60, 80}},
+        {"medial-supraorbital", {12, 46, 90}},
+        {"orbitale", {22, 24, 85}},
+        {"canine-fossa", {20, 3, 85}},
+        {"upper-first-molar", {28, -15, 75}},
+        {"lower-first-molar", {30, -33, 70}},
+        {"mandibular", {20, -40, 82}},
+        {"frontotemporale", {38, 65, 65}},
+        {"lateral-orbit", {45, 38, 70}},
+        {"lateral-zygomatic", {55, 20, 55}},
+        {"zygomaxillare", {35, 5, 75}},
+        {"midmandible", {40, -45, 45}},
+        {"euryon", {72, 65, -20}},
+        {"temporalis", {60, 45, 30}},
+        {"zygomatic-arch", {65, 15, 20}},
+        {"midmasseter", {55, -15, 15}},
+        {"gonion", {50, -40, 0}},
     };
     for (const FaceLandmark& p : left) {
         l.push_back({p.name + "-l", p.position});
