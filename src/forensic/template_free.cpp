@@ -23,6 +23,7 @@
 
 #include <Eigen/SparseCholesky>
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "core/error.h"
@@ -133,6 +134,7 @@ TemplateFreeReconstructor::TemplateFreeReconstructor(const SkullModel& skull, st
             Point p;
             p.reference = (1 - s) * base(edge.first) + s * base(edge.second);
             p.from = {edge.first, edge.second, edge.first};
+            p.weights = {1 - s, s, 0.0};  // kept where the edge is degenerate
             points_.push_back(p);
             axes.push_back(axis.norm() > 0 ? Vec3(axis.normalized()) : Vec3::Zero());
         }
@@ -166,6 +168,7 @@ TemplateFreeReconstructor::TemplateFreeReconstructor(const SkullModel& skull, st
                 Point p;
                 p.reference = (double(n - a - b) * base(t[0]) + double(a) * base(t[1]) + double(b) * base(t[2])) / n;
                 p.from = t;
+                p.weights = {double(n - a - b) / n, double(a) / n, double(b) / n};  // kept where degenerate
                 points_.push_back(p);
                 axes.push_back(normals[k]);
             }
@@ -248,11 +251,16 @@ TemplateFreeReconstructor::TemplateFreeReconstructor(const SkullModel& skull, st
     for (std::size_t i = first; i < points_.size(); ++i) {
         Point& p = points_[i];
         const Vec3& at = p.accepted || options_.fillHoles ? p.skull : p.reference;
+        // Two landmarks on one spot make the edge or triangle degenerate: the subdivision's own weights stay.
+        const Vec3 &p1 = base(p.from[0]), &p2 = base(p.from[1]), &p3 = base(p.from[2]);
         if (i < firstInterior) {
-            const auto w = distanceWeights(at, base(p.from[0]), base(p.from[1]));
-            p.weights = {w[0], w[1], 0.0};
-        } else {
-            p.weights = areaWeights(at, base(p.from[0]), base(p.from[1]), base(p.from[2]));
+            if ((p2 - p1).squaredNorm() > 1e-12) {
+                const auto w = distanceWeights(at, p1, p2);
+                p.weights = {w[0], w[1], 0.0};
+            }
+        } else if (areaVector(p1, p2, p3).squaredNorm() >
+                   1e-12 * std::pow((p2 - p1).squaredNorm() + (p3 - p1).squaredNorm(), 2)) {
+            p.weights = areaWeights(at, p1, p2, p3);
         }
         Vec3 normal = Vec3::Zero();
         for (int k = 0; k < 3; ++k) normal += p.weights[k] * dowels_[p.from[k]].direction;

@@ -77,6 +77,17 @@ if(LIKENESS_CLI)
   set_tests_properties(likeness_cli_reconstruct_missing_depth PROPERTIES LABELS cli
                        PASS_REGULAR_EXPRESSION "error: helmer:white-european:male:20-29: no depth for 1 of 1 landmarks: supraglabella"
                        SKIP_REGULAR_EXPRESSION "sample case is prepared by")
+  # The template-free method (seed 000) on the sample case: the Rhine network, three faces and the report.
+  add_test(NAME likeness_cli_reconstruct_template_free
+           COMMAND likeness reconstruct --method template-free --skull ${sample}/skull.ply
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/template-free.glb)
+  set_tests_properties(likeness_cli_reconstruct_template_free PROPERTIES LABELS cli
+                       PASS_REGULAR_EXPRESSION "template-free\\): 51 network triangles .*obese .*wrote .*template-free-report.json"
+                       SKIP_REGULAR_EXPRESSION "sample case is prepared by")
+  add_test(NAME likeness_cli_reconstruct_unknown_method
+           COMMAND likeness reconstruct --method bogus --dowels ${cases}/off-skull.json)
+  set_tests_properties(likeness_cli_reconstruct_unknown_method PROPERTIES LABELS cli
+                       PASS_REGULAR_EXPRESSION "error: --method: 'bogus': expected hspline")
 endif()
 if(LIKENESS_CLI)
   # A studio project for the sample case, written and refitted from the command line.
