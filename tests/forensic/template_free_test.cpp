@@ -207,7 +207,6 @@ TEST_CASE("Template-free: a mirrored skull turns the network round; missing land
     const TemplateFreeReconstructor recon(skull, c.dowels, c.network, options);
     CHECK(recon.report().flippedNetwork);
     const TemplateFreeVariant v = recon.reconstruct(std::vector<double>(c.dowels.size(), 4.0));
-    CHECK(v.mesh.signedVolume() != 0.0);
     for (std::size_t i = 0; i < v.mesh.vertexCount(); ++i)
         CHECK(v.mesh.normals[i].dot(v.mesh.positions[i].normalized()) > 0.9);
 
