@@ -146,6 +146,7 @@ int runTemplateFree(const ReconstructArgs& a, const forensic::SkullModel& skull,
     report["inputs"]["network"] = {{"path", network.file}, {"sha256", sha256File(network.file)}};
     report["template_free"] = {{"level_of_detail", a.templateFree.levelOfDetail},
                                {"d_max_mm", a.templateFree.maxProjectionMm},
+                               {"d_max_out_mm", std::max(a.templateFree.maxProjectionMm, a.templateFree.maxOutwardMm)},
                                {"fill_holes", a.templateFree.fillHoles},
                                {"network_triangles", r.networkTriangles},
                                {"dropped_triangles", r.droppedTriangles},
@@ -415,6 +416,8 @@ void addReconstructCommand(CLI::App& app, Runner& run) {
     cmd->add_option("--d-max", a->templateFree.maxProjectionMm, "template-free: projection distance limit, mm")
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
+    cmd->add_option("--d-max-out", a->templateFree.maxOutwardMm,
+                    "template-free: limit for bone outside the network, mm (default: --d-max)");
     cmd->add_flag(
         "--no-fill", [a](std::int64_t) { a->templateFree.fillHoles = false; },
         "template-free: leave the points beyond --d-max out (holes) instead of filling them");

@@ -63,6 +63,7 @@ TemplateFreeReconstructor::TemplateFreeReconstructor(const SkullModel& skull, st
     Stopwatch clock;
     const int n = std::max(options.levelOfDetail, 1);
     const double dMax = options.maxProjectionMm;
+    const double dOut = std::max(dMax, options.maxOutwardMm);  // the limit for bone outside the network
 
     // The network over the dowels present.
     std::map<std::string, int> byName;
@@ -182,9 +183,9 @@ TemplateFreeReconstructor::TemplateFreeReconstructor(const SkullModel& skull, st
     for (std::size_t i = first; i < points_.size(); ++i) {
         if (axes[i].squaredNorm() == 0 || !(dMax > 0)) continue;
         raycast::Ray ray;
-        ray.origin = points_[i].reference + dMax * axes[i];
+        ray.origin = points_[i].reference + dOut * axes[i];
         ray.direction = -axes[i];
-        ray.tFar = 2 * dMax;
+        ray.tFar = dOut + dMax;
         rays.push_back(ray);
         cast.push_back(i);
     }
@@ -197,7 +198,8 @@ TemplateFreeReconstructor::TemplateFreeReconstructor(const SkullModel& skull, st
         Point& p = points_[i];
         const raycast::Hit& h = hits[i];
         const double d = h.hit ? (h.point - p.reference).norm() : dMax;
-        if (!h.hit || !(d < dMax)) {
+        const bool outside = h.hit && (h.point - p.reference).dot(axes[i]) > 0;
+        if (!h.hit || !(d < (outside ? dOut : dMax))) {
             ++report_.rejected;
             continue;
         }

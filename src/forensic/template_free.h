@@ -24,6 +24,9 @@ struct TemplateFreeOptions {
     int levelOfDetail = 16;
     // d_max, mm: a point whose skull projection lies this far or farther is rejected (seed 000 IV.B).
     double maxProjectionMm = 10.0;
+    // Bone outside the network (a long chord cutting under the vault) is accepted up to this distance
+    // instead; 0 (the paper): d_max both ways. Bone behind the network (orbit floors) always obeys d_max.
+    double maxOutwardMm = 0.0;
     // Rejected points get a skull point from their neighbours (bi-Laplacian fill of the projection distance),
     // then skin as everywhere; off: they are left out with their triangles, leaving holes.
     bool fillHoles = true;

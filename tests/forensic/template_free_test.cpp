@@ -216,3 +216,21 @@ TEST_CASE("Template-free: a mirrored skull turns the network round; missing land
     CHECK(partial.report().networkTriangles + static_cast<int>(partial.report().droppedTriangles.size()) == 32);
     CHECK_THROWS_WITH(TemplateFreeReconstructor(skull, {}, c.network, options), Catch::Contains("sphere network"));
 }
+
+TEST_CASE("Template-free: maxOutwardMm accepts bone outside the network beyond d_max, not bone behind it",
+          "[template-free]") {
+    // The network's chords sag up to ~1.8 mm under the sphere: d_max 1 mm rejects the deepest points.
+    const SkullModel skull(mesh::test::icosphere(5, kRadius));
+    const SphereCase c = sphereCase();
+    TemplateFreeOptions options;
+    options.maxProjectionMm = 1.0;
+    const TemplateFreeReconstructor strict(skull, c.dowels, c.network, options);
+    REQUIRE(strict.report().rejected > 0);
+    options.maxOutwardMm = 5.0;
+    const TemplateFreeReconstructor outward(skull, c.dowels, c.network, options);
+    CHECK(outward.report().rejected == 0);
+    CHECK(outward.report().maxAcceptedMm > 1.0);
+    // A sphere inside the network (every chord point outside the bone) gains nothing from it.
+    const SkullModel small(mesh::test::icosphere(5, kRadius - 3.0));
+    CHECK(TemplateFreeReconstructor(small, c.dowels, c.network, options).report().projected == 0);
+}
