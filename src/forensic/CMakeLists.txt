@@ -1,6 +1,8 @@
 add_library(likeness_forensic
   anatomical_frame.cpp
   assets_directory.cpp
+  cylinder_frame.cpp
+  cylinder_method.cpp
   depth_lookup.cpp
   distance_statistics.cpp
   dowel_association.cpp
@@ -15,6 +17,7 @@ add_library(likeness_forensic
   head_alignment.cpp
   head_mesh_fit.cpp
   heatmap.cpp
+  inverse_square_interpolation.cpp
   landmark_catalogue.cpp
   landmark_network.cpp
   naive_offset.cpp

@@ -2,6 +2,7 @@ likeness_add_test_suite(likeness_forensic_tests
   SOURCES
     anatomical_frame_test.cpp
     cgal_template_test.cpp
+    cylinder_method_test.cpp
     depth_lookup_test.cpp
     distance_statistics_test.cpp
     dowel_file_test.cpp
@@ -11,6 +12,7 @@ likeness_add_test_suite(likeness_forensic_tests
     face_region_test.cpp
     head_mesh_fit_test.cpp
     heatmap_test.cpp
+    inverse_square_interpolation_test.cpp
     landmark_catalogue_test.cpp
     landmark_network_test.cpp
     naive_offset_test.cpp
