@@ -1,6 +1,7 @@
 // `likeness reconstruct`: a skull and its dowels in, one face per depth set out (seed 002, "Facial
-// Reconstruction"). With no arguments it reconstructs the sample case: the CGAL sample skull with
-// Rhine's 32 dowels, the three Rhine American Caucasian male builds, one glTF scene and a report.
+// Reconstruction"; --method cylinder: seed 001's cylinder projection). With no arguments it reconstructs
+// the sample case: the CGAL sample skull with Rhine's 32 dowels, the three Rhine American Caucasian male
+// builds, one glTF scene and a report.
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -14,6 +15,7 @@
 #include "core/sha256.h"
 #include "core/stopwatch.h"
 #include "forensic/assets_directory.h"
+#include "forensic/cylinder_method.h"
 #include "forensic/depth_lookup.h"
 #include "forensic/dowel_file.h"
 #include "forensic/dowel_mesh.h"
@@ -40,6 +42,7 @@ struct ReconstructArgs {
     std::vector<std::string> csv;
     std::string templatePath;
     std::string fill = "none";
+    std::string method = "hspline";
     std::string out;
     std::string report;
     bool noExtra = false;
@@ -60,6 +63,147 @@ Json vec(const Vec3& v) {
     return vec3ToJson(v);
 }
 
+// Writes the faces by the extension of `out`: a glTF scene (skull, a face per variant, the first variant's
+// dowels), one mesh, or one mesh per variant named <out>-<variant>. Returns the paths written.
+std::vector<std::string> writeFaces(const std::string& out, const forensic::SkullModel& skull,
+                                    const std::vector<DepthSet>& sets,
+                                    const std::vector<const mesh::TriangleMesh*>& faces,
+                                    const std::vector<forensic::Dowel>& dowels, const std::vector<Vec3>& firstTips) {
+    const std::string ext = fs::path(out).extension().string();
+    std::vector<std::string> written;
+    if (ext == ".glb" || ext == ".gltf") {
+        std::vector<mesh::NamedMesh> scene;
+        scene.push_back({"skull", skull.mesh()});
+        for (std::size_t k = 0; k < sets.size(); ++k) scene.push_back({"face-" + sets[k].name, *faces[k]});
+        std::vector<Vec3> bases;
+        for (const forensic::Dowel& d : dowels) bases.push_back(d.position);
+        std::vector<Vec3> tips(firstTips.begin(), firstTips.begin() + static_cast<std::ptrdiff_t>(bases.size()));
+        scene.push_back({"dowels", forensic::dowelMesh(bases, tips)});
+        mesh::writeGltfScene(out, scene);
+        written.push_back(out);
+    } else if (sets.size() == 1) {
+        mesh::writeMesh(out, *faces[0]);
+        written.push_back(out);
+    } else {
+        const fs::path p(out);
+        for (std::size_t k = 0; k < sets.size(); ++k) {
+            const std::string path = (p.parent_path() / (p.stem().string() + "-" + sets[k].name + ext)).string();
+            mesh::writeMesh(path, *faces[k]);
+            written.push_back(path);
+        }
+    }
+    return written;
+}
+
+std::string reportPathFor(const ReconstructArgs& a) {
+    return a.report.empty() ? (fs::path(a.out).replace_extension("").string() + "-report.json") : a.report;
+}
+
+// The report's opening: format, method and the inputs with their digests.
+Json reportHead(const ReconstructArgs& a) {
+    Json report{{"format", "likeness-reconstruction-report/1"}, {"units", "mm"}, {"method", a.method}};
+    report["inputs"] = {{"skull", {{"path", a.skull}, {"sha256", sha256File(a.skull)}}},
+                        {"dowels", {{"path", a.dowels}, {"sha256", sha256File(a.dowels)}}}};
+    if (a.method == "hspline")
+        report["inputs"]["template"] = {{"path", a.templatePath}, {"sha256", sha256File(a.templatePath)}};
+    Json csvs = Json::array();
+    for (const std::string& path : a.csv) csvs.push_back({{"path", path}, {"sha256", sha256File(path)}});
+    report["inputs"]["user_tables"] = csvs;
+    return report;
+}
+
+// Dowel i's depth in one set: depth, where it came from and the table cell's N.
+Json depthJson(const DepthSet& set, std::size_t i) {
+    Json v{{"depth_mm", set.depths[i]}, {"source", set.sources[i]}};
+    if (set.n[i]) v["n"] = *set.n[i];
+    return v;
+}
+
+// A dowel as placed: name, base, direction and how far its base was snapped onto the skull.
+Json dowelJson(const forensic::Dowel& d, double snapMm) {
+    return {{"name", d.name}, {"position", vec(d.position)}, {"direction", vec(d.direction)}, {"snap_mm", snapMm}};
+}
+
+Json fillsJson(const DepthSet& set) {
+    Json fills = Json::array();
+    for (const forensic::DepthFill& f : set.lookup.fills)
+        fills.push_back(
+            {{"landmark", f.landmark}, {"from", f.fromTableId}, {"depth_mm", f.depthMm}, {"reason", f.reason}});
+    return fills;
+}
+
+// Seed 001's cylinder projection (forensic/cylinder_method.h) for every depth set: no template; the
+// cylinder's axis stands in the skull's mid-sagittal plane, oriented by the named dowels.
+int runCylinder(const ReconstructArgs& a, const forensic::SkullModel& skull, const forensic::DowelSet& dowels,
+                const std::vector<DepthSet>& sets, const forensic::PlacementReport& placed, const Stopwatch& total) {
+    const forensic::CylinderMethod method(skull, forensic::cylinderFrameFromDowels(skull.mesh(), dowels),
+                                          dowels.dowels);
+    const forensic::CylinderReport& r = method.report();
+    std::printf(
+        "reconstruct (cylinder): %zu dowels (%d left, %d right, %d midline); %d columns x %d rows (%d neck) + "
+        "%d cap rings, radius %.0f mm; %d of %d rays met bone, %d holes filled; projection %.1f ms, fill %.1f ms\n",
+        dowels.dowels.size(), r.leftDowels, r.rightDowels, r.midlineDowels, r.columns, r.rows, r.neckRows, r.capRings,
+        r.radiusMm, r.hits, r.headVertices, r.holesFilled, r.projectMs, r.fillMs);
+    std::vector<forensic::CylinderVariant> variants;
+    std::vector<const mesh::TriangleMesh*> faces;
+    for (const DepthSet& set : sets) {
+        variants.push_back(method.reconstruct(set.depths));
+        std::printf("  %-12s %-42s interpolate %.1f ms%s\n", set.name.c_str(), set.tableId.c_str(),
+                    variants.back().interpolateMs,
+                    set.lookup.fills.empty()
+                        ? ""
+                        : (", " + std::to_string(set.lookup.fills.size()) + " depths filled").c_str());
+    }
+    for (const forensic::CylinderVariant& v : variants) faces.push_back(&v.mesh);
+    const std::vector<std::string> written = writeFaces(a.out, skull, sets, faces, dowels.dowels, variants[0].tips);
+
+    Json report = reportHead(a);
+    const forensic::CylinderFrame& f = method.frame();
+    report["cylinder"] = {{"axis_origin", vec(f.origin)},
+                          {"up", vec(f.up)},
+                          {"anterior", vec(f.anterior)},
+                          {"radius_mm", r.radiusMm},
+                          {"columns", r.columns},
+                          {"rows", r.rows},
+                          {"neck_rows", r.neckRows},
+                          {"cap_rings", r.capRings},
+                          {"head_vertices", r.headVertices},
+                          {"hits", r.hits},
+                          {"holes_filled", r.holesFilled},
+                          {"outline_filled", r.outlineFilled},
+                          {"dowels_left", r.leftDowels},
+                          {"dowels_right", r.rightDowels},
+                          {"dowels_midline", r.midlineDowels},
+                          {"projection_ms", r.projectMs},
+                          {"fill_ms", r.fillMs}};
+    Json dowelList = Json::array();
+    for (std::size_t i = 0; i < dowels.dowels.size(); ++i) {
+        const forensic::Dowel& d = dowels.dowels[i];
+        Json per = Json::object();
+        for (const DepthSet& set : sets) per[set.name] = depthJson(set, i);
+        Json e = dowelJson(d, placed.snapDistanceMm[i]);
+        e["variants"] = per;
+        dowelList.push_back(e);
+    }
+    report["dowels"] = dowelList;
+    Json variantList = Json::array();
+    for (std::size_t k = 0; k < sets.size(); ++k)
+        variantList.push_back({{"name", sets[k].name},
+                               {"table", sets[k].tableId},
+                               {"fill_policy", a.fill},
+                               {"fills", fillsJson(sets[k])},
+                               {"interpolate_ms", variants[k].interpolateMs},
+                               {"faces", variants[k].mesh.faceCount()}});
+    report["variants"] = variantList;
+    report["total_ms"] = total.elapsedMs();
+    report["outputs"] = written;
+    const std::string reportPath = reportPathFor(a);
+    writeJsonFile(reportPath, report);
+    for (const std::string& w : written) std::printf("wrote %s\n", w.c_str());
+    std::printf("wrote %s (%.0f ms in all)\n", reportPath.c_str(), total.elapsedMs());
+    return 0;
+}
+
 int runReconstruct(ReconstructArgs a) {
     Stopwatch total;
     const std::string sample = sampleDirectory();
@@ -78,15 +222,14 @@ int runReconstruct(ReconstructArgs a) {
         for (const std::string& v : a.variants) ids.push_back(forensic::tableIdWithGroup(a.table, v));
     for (const std::string& id : ids) library.resolve(id);
     const forensic::FillPolicy fill = forensic::parseFillPolicy(a.fill);
-    for (const std::string& path : {a.skull, a.templatePath})
+    std::vector<std::string> needed{a.skull};
+    if (a.method == "hspline") needed.push_back(a.templatePath);
+    for (const std::string& path : needed)
         if (!fs::exists(path))
             throw Error(path +
                         ": not found (the sample case is prepared by tools/setup.sh; or pass --skull/--template)");
 
     // Inputs.
-    const forensic::TemplateHead head = forensic::readTemplate(a.templatePath);
-    std::map<std::string, Vec2> landmarkUv;
-    for (const forensic::TemplateLandmark& l : head.landmarks) landmarkUv[l.name] = l.uv;
     forensic::DowelSet dowels = forensic::readDowelFile(a.dowels);
     mesh::ReadOptions readOptions;
     readOptions.expectSkull = true;
@@ -137,7 +280,11 @@ int runReconstruct(ReconstructArgs a) {
         for (const forensic::PlacementIssue& issue : forensic::validateDowels(skull, withDepths, placement))
             logWarning(a.dowels + ": " + issue.message);
     }
+    if (a.method == "cylinder") return runCylinder(a, skull, dowels, sets, placed, total);
 
+    const forensic::TemplateHead head = forensic::readTemplate(a.templatePath);
+    std::map<std::string, Vec2> landmarkUv;
+    for (const forensic::TemplateLandmark& l : head.landmarks) landmarkUv[l.name] = l.uv;
     forensic::ReconstructionOptions options;
     options.extraDowels = !a.noExtra;
     options.vaultDowels = !a.noVault;
@@ -175,41 +322,13 @@ int runReconstruct(ReconstructArgs a) {
     }
 
     // Output by extension.
-    const std::string ext = fs::path(a.out).extension().string();
-    std::vector<std::string> written;
-    if (ext == ".glb" || ext == ".gltf") {
-        std::vector<mesh::NamedMesh> scene;
-        scene.push_back({"skull", skull.mesh()});
-        for (std::size_t k = 0; k < sets.size(); ++k) scene.push_back({"face-" + sets[k].name, variants[k].mesh});
-        std::vector<Vec3> bases;
-        for (const forensic::Dowel& d : dowels.dowels) bases.push_back(d.position);
-        std::vector<Vec3> tips(variants[0].tips.begin(),
-                               variants[0].tips.begin() + static_cast<std::ptrdiff_t>(bases.size()));
-        scene.push_back({"dowels", forensic::dowelMesh(bases, tips)});
-        mesh::writeGltfScene(a.out, scene);
-        written.push_back(a.out);
-    } else if (sets.size() == 1) {
-        mesh::writeMesh(a.out, variants[0].mesh);
-        written.push_back(a.out);
-    } else {
-        const fs::path p(a.out);
-        for (std::size_t k = 0; k < sets.size(); ++k) {
-            const std::string path = (p.parent_path() / (p.stem().string() + "-" + sets[k].name + ext)).string();
-            mesh::writeMesh(path, variants[k].mesh);
-            written.push_back(path);
-        }
-    }
+    std::vector<const mesh::TriangleMesh*> faces;
+    for (const forensic::Variant& v : variants) faces.push_back(&v.mesh);
+    const std::vector<std::string> written = writeFaces(a.out, skull, sets, faces, dowels.dowels, variants[0].tips);
 
     // Report.
-    const std::string reportPath =
-        a.report.empty() ? (fs::path(a.out).replace_extension("").string() + "-report.json") : a.report;
-    Json report{{"format", "likeness-reconstruction-report/1"}, {"units", "mm"}};
-    report["inputs"] = {{"skull", {{"path", a.skull}, {"sha256", sha256File(a.skull)}}},
-                        {"dowels", {{"path", a.dowels}, {"sha256", sha256File(a.dowels)}}},
-                        {"template", {{"path", a.templatePath}, {"sha256", sha256File(a.templatePath)}}}};
-    Json csvs = Json::array();
-    for (const std::string& path : a.csv) csvs.push_back({{"path", path}, {"sha256", sha256File(path)}});
-    report["inputs"]["user_tables"] = csvs;
+    const std::string reportPath = reportPathFor(a);
+    Json report = reportHead(a);
     report["plan"] = recon.plan().describe();
     report["extra_dowels"] = {{"count", recon.extraDowels().size()},
                               {"candidates", recon.extraReport().candidates},
@@ -234,18 +353,13 @@ int runReconstruct(ReconstructArgs a) {
     Json dowelList = Json::array();
     for (std::size_t i = 0; i < dowels.dowels.size(); ++i) {
         const forensic::Dowel& d = dowels.dowels[i];
-        Json e{{"name", d.name},
-               {"position", vec(d.position)},
-               {"direction", vec(d.direction)},
-               {"snap_mm", placed.snapDistanceMm[i]},
-               {"uv", {recon.parameters()[i].x(), recon.parameters()[i].y()}}};
+        Json e = dowelJson(d, placed.snapDistanceMm[i]);
+        e["uv"] = {recon.parameters()[i].x(), recon.parameters()[i].y()};
         Json per = Json::object();
         for (std::size_t k = 0; k < sets.size(); ++k) {
-            Json v{{"depth_mm", sets[k].depths[i]},
-                   {"source", sets[k].sources[i]},
-                   {"residual_mm", variants[k].fit.residuals[i].distance},
-                   {"normal_angle_deg", variants[k].fit.residuals[i].normalAngleDeg}};
-            if (sets[k].n[i]) v["n"] = *sets[k].n[i];
+            Json v = depthJson(sets[k], i);
+            v["residual_mm"] = variants[k].fit.residuals[i].distance;
+            v["normal_angle_deg"] = variants[k].fit.residuals[i].normalAngleDeg;
             per[sets[k].name] = v;
         }
         e["variants"] = per;
@@ -254,15 +368,11 @@ int runReconstruct(ReconstructArgs a) {
     report["dowels"] = dowelList;
     Json variantList = Json::array();
     for (std::size_t k = 0; k < sets.size(); ++k) {
-        Json fills = Json::array();
-        for (const forensic::DepthFill& f : sets[k].lookup.fills)
-            fills.push_back(
-                {{"landmark", f.landmark}, {"from", f.fromTableId}, {"depth_mm", f.depthMm}, {"reason", f.reason}});
         const fitting::FitResult& r = variants[k].fit;
         variantList.push_back({{"name", sets[k].name},
                                {"table", sets[k].tableId},
                                {"fill_policy", a.fill},
-                               {"fills", fills},
+                               {"fills", fillsJson(sets[k])},
                                {"converged", r.converged},
                                {"iterations", r.iterations},
                                {"fit_ms", variants[k].fitMs},
@@ -284,7 +394,9 @@ int runReconstruct(ReconstructArgs a) {
 void addReconstructCommand(CLI::App& app, Runner& run) {
     auto a = std::make_shared<ReconstructArgs>();
     CLI::App* cmd = app.add_subcommand(
-        "reconstruct", "Fit the template head to a skull's dowels, one face per depth set (default: the sample case)");
+        "reconstruct",
+        "Reconstruct the face over a skull's dowels (template fit or cylinder projection), one face per depth set "
+        "(default: the sample case)");
     cmd->add_option("--skull", a->skull, "Skull mesh, mm (default: the sample skull)");
     cmd->add_option("--dowels", a->dowels, "Dowel file, likeness-dowels/1 (default: the sample case's)");
     cmd->add_option("--table", a->table, "Depth table id; --variants replaces its last part")->capture_default_str();
@@ -294,6 +406,9 @@ void addReconstructCommand(CLI::App& app, Runner& run) {
     cmd->add_option("--tables", a->tables, "Explicit table ids, one face each")->delimiter(',')->excludes(variants);
     cmd->add_option("--csv", a->csv, "Extra depth table CSV (same columns); repeatable")->check(CLI::ExistingFile);
     cmd->add_option("--template", a->templatePath, "Template head, likeness-template/1 (default: the sample's)");
+    cmd->add_option("--method", a->method, "hspline (fit the template head) or cylinder (seed 001's projection)")
+        ->check(CLI::IsMember({"hspline", "cylinder"}))
+        ->capture_default_str();
     cmd->add_option("--fill", a->fill, "Missing depths: none, nearest-build, nearest-age-group")->capture_default_str();
     cmd->add_option("--out", a->out, "Output: .glb/.gltf scene, or .ply/.obj/.stl face(s)");
     cmd->add_option("--report", a->report, "Report JSON (default: <out>-report.json)");

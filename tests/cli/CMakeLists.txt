@@ -77,6 +77,16 @@ if(LIKENESS_CLI)
   set_tests_properties(likeness_cli_reconstruct_missing_depth PROPERTIES LABELS cli
                        PASS_REGULAR_EXPRESSION "error: helmer:white-european:male:20-29: no depth for 1 of 1 landmarks: supraglabella"
                        SKIP_REGULAR_EXPRESSION "sample case is prepared by")
+  # Seed 001's cylinder projection on the sample case: no template, one face per build.
+  add_test(NAME likeness_cli_reconstruct_cylinder
+           COMMAND likeness reconstruct --method cylinder --skull ${sample}/skull.ply
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/cylinder.ply)
+  set_tests_properties(likeness_cli_reconstruct_cylinder PROPERTIES LABELS cli
+                       PASS_REGULAR_EXPRESSION "reconstruct \\(cylinder\\): 32 dowels \\(11 left, 11 right, 10 midline\\).*obese.*wrote [^\n]*cylinder-obese.ply"
+                       SKIP_REGULAR_EXPRESSION "sample case is prepared by")
+  add_test(NAME likeness_cli_reconstruct_unknown_method COMMAND likeness reconstruct --method sphere)
+  set_tests_properties(likeness_cli_reconstruct_unknown_method PROPERTIES LABELS cli
+                       PASS_REGULAR_EXPRESSION "--method: sphere not in")
 endif()
 if(LIKENESS_CLI)
   # A studio project for the sample case, written and refitted from the command line.
