@@ -269,3 +269,43 @@ TEST_CASE("a dowel on the left never moves a vertex on the right", "[forensic][c
     std::vector<Dowel> leftOnly{radialDowel("gonion-l", R, 2.5, 30)};
     CHECK_THROWS_AS(CylinderMethod(skull, yFrame(), leftOnly), Error);
 }
+
+TEST_CASE("the cylinder stands in the mid-sagittal plane, oriented by the named dowels", "[forensic][cylinder]") {
+    // A cylinder skull 10 mm to the left and 5 mm forward of the origin; its front at z = 55, back at -45.
+    mesh::TriangleMesh skull = cappedCylinder(50.0, 120.0, 36, 4);
+    for (Vec3& p : skull.positions) p += Vec3(10, 0, 5);
+    DowelSet dowels;
+    const auto add = [&](const std::string& name, const Vec3& p) {
+        Dowel d;
+        d.name = name;
+        d.position = p;
+        dowels.dowels.push_back(d);
+    };
+    add("glabella", {10, 100, 55});
+    add("mental-eminence", {10, 10, 55});
+    add("zygomatic-arch-l", {60, 60, 5});
+    add("zygomatic-arch-r", {-40, 60, 5});
+    // The same case turned and moved: the frame follows it.
+    const Mat3 Q = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+    const Vec3 shift(30, -20, 7);
+    for (const bool moved : {false, true}) {
+        mesh::TriangleMesh m = skull;
+        DowelSet ds = dowels;
+        if (moved) {
+            for (Vec3& p : m.positions) p = Q * p + shift;
+            for (Dowel& d : ds.dowels) d.position = Q * d.position + shift;
+        }
+        const CylinderFrame f = cylinderFrameFromDowels(m, ds);
+        const Mat3 R = moved ? Q : Mat3::Identity();
+        CHECK((f.up - R * Vec3::UnitY()).norm() < 1e-12);
+        CHECK((f.anterior - R * Vec3::UnitZ()).norm() < 1e-12);
+        CHECK((f.left() - R * Vec3::UnitX()).norm() < 1e-12);
+        CHECK((f.origin - (moved ? Vec3(Q * Vec3(10, 0, 5) + shift) : Vec3(10, 0, 5))).norm() < 1e-9);
+        CHECK(f.angle(ds.dowels[0].position) == Approx(0.0).margin(1e-12));
+        CHECK(f.angle(ds.dowels[2].position) == Approx(kPi / 2));
+        CHECK(f.angle(ds.dowels[3].position) == Approx(-kPi / 2));
+        CHECK(f.height(ds.dowels[0].position) == Approx(100.0));
+    }
+    dowels.dowels.pop_back();  // no bilateral pair: no orientation
+    CHECK_THROWS_AS(cylinderFrameFromDowels(skull, dowels), Error);
+}
