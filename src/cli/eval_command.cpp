@@ -30,7 +30,7 @@ struct EvalOptions {
     std::string heatmap;
     std::string baselineOut;
     double spacing = 1.0;
-    bool allTruth = false;
+    bool allSurfaces = false;
     bool json = false;
 };
 
@@ -81,7 +81,7 @@ int runEval(const EvalOptions& o) {
     eo.sampling.spacing = o.spacing;
     eo.truthName = o.truth;
     eo.reconstructionName = o.recon;
-    eo.outerTruthOnly = !o.allTruth;
+    eo.outerSurfacesOnly = !o.allSurfaces;
     const forensic::Evaluation evaluation = forensic::evaluateReconstruction(recon, truth, regionPtr, eo);
 
     std::optional<forensic::Evaluation> baseline;
@@ -103,8 +103,8 @@ int runEval(const EvalOptions& o) {
         baseline = forensic::evaluateReconstruction(naive.mesh, truth, regionPtr, bo);
     }
     if (!o.heatmap.empty()) {
-        const raycast::RayScene reconScene(recon);
-        const mesh::TriangleMesh skin = o.allTruth ? truth : forensic::outerSurface(truth, eo.outer);
+        const raycast::RayScene reconScene(o.allSurfaces ? recon : forensic::outerSurface(recon, eo.outer));
+        const mesh::TriangleMesh skin = o.allSurfaces ? truth : forensic::outerSurface(truth, eo.outer);
         mesh::writeMesh(o.heatmap, forensic::heatmapMesh(skin, reconScene, regionPtr));
     }
 
@@ -133,11 +133,14 @@ int runEval(const EvalOptions& o) {
     std::printf("truth: %s (%zu triangles)\nreconstruction: %s (%zu triangles)\n", o.truth.c_str(), truth.faceCount(),
                 o.recon.c_str(), recon.faceCount());
     std::printf("region: %s\n", regionNote.c_str());
-    if (const auto& t = evaluation.truthOuter)
+    if (evaluation.truthOuter && evaluation.reconstructionOuter) {
+        const forensic::OuterSurfaceReport &t = *evaluation.truthOuter, &r = *evaluation.reconstructionOuter;
         std::printf(
-            "truth's outer skin: %d of %d triangles, %.1f of %.1f cm² (inner surfaces left out; --all-truth keeps "
-            "them)\n",
-            t->outerFaces, t->faces, t->outerArea / 100.0, t->area / 100.0);
+            "outer surfaces (inner ones left out; --all-surfaces keeps them): truth %d of %d triangles, %.1f "
+            "of %.1f cm²; reconstruction %d of %d triangles, %.1f of %.1f cm²\n",
+            t.outerFaces, t.faces, t.outerArea / 100.0, t.area / 100.0, r.outerFaces, r.faces, r.outerArea / 100.0,
+            r.area / 100.0);
+    }
     std::printf("sampling: %.3g mm; signed > 0 where the reconstruction lies outside the true skin\n\n", o.spacing);
     printRows(evaluation);
     std::printf("\nsymmetric mean (%s): %.3f mm\n", evaluation.regions[0].name.c_str(),
@@ -167,8 +170,8 @@ void addEvalCommand(CLI::App& app, Runner& run) {
     cmd->add_option("--heatmap", o->heatmap, "Write the truth coloured by signed distance (.ply)");
     cmd->add_option("--baseline-out", o->baselineOut, "With --skull: write the naive baseline mesh");
     cmd->add_option("--spacing", o->spacing, "Sample spacing on both surfaces, mm (default 1)");
-    cmd->add_flag("--all-truth", o->allTruth,
-                  "Compare with every surface of the truth mesh, inner ones too (default: its outer skin only)");
+    cmd->add_flag("--all-surfaces", o->allSurfaces,
+                  "Compare every surface of both meshes, inner ones too (default: what one sees of each)");
     cmd->add_flag("--json", o->json, "Print the figures as JSON");
     cmd->callback([o, &run] { run = [o] { return runEval(*o); }; });
 }

@@ -59,17 +59,22 @@ Evaluation evaluateReconstruction(const mesh::TriangleMesh& reconstruction, cons
     if (reconstruction.faces.empty()) throw Error(options.reconstructionName + ": the mesh has no triangles");
     Evaluation e;
     e.faceRegion = region != nullptr;
-    mesh::TriangleMesh outerTruth;
-    if (options.outerTruthOnly) {
-        OuterSurfaceReport outerReport;
-        outerTruth = outerSurface(truth, options.outer, &outerReport);
-        e.truthOuter = outerReport;
+    mesh::TriangleMesh outerTruth, outerRecon;
+    if (options.outerSurfacesOnly) {
+        OuterSurfaceReport truthReport, reconReport;
+        outerTruth = outerSurface(truth, options.outer, &truthReport);
+        outerRecon = outerSurface(reconstruction, options.outer, &reconReport);
+        e.truthOuter = truthReport;
+        e.reconstructionOuter = reconReport;
         if (outerTruth.faces.empty())
             throw Error(options.truthName + ": no triangle of the mesh can be seen from outside");
     }
-    const mesh::TriangleMesh& truthSkin = options.outerTruthOnly ? outerTruth : truth;
+    if (options.outerSurfacesOnly && outerRecon.faces.empty())
+        throw Error(options.reconstructionName + ": no triangle of the mesh can be seen from outside");
+    const mesh::TriangleMesh& truthSkin = options.outerSurfacesOnly ? outerTruth : truth;
+    const mesh::TriangleMesh& reconSkin = options.outerSurfacesOnly ? outerRecon : reconstruction;
     const SurfaceSamples allTruth = sampleSurface(truthSkin, options.sampling);
-    const SurfaceSamples allRecon = sampleSurface(reconstruction, options.sampling);
+    const SurfaceSamples allRecon = sampleSurface(reconSkin, options.sampling);
     const Labels truthLabels = label(allTruth, region);
     const Labels reconLabels = label(allRecon, region);
     const SurfaceSamples truthSamples = selectSamples(allTruth, truthLabels.inRegion);
@@ -79,7 +84,7 @@ Evaluation evaluateReconstruction(const mesh::TriangleMesh& reconstruction, cons
     if (reconSamples.points.empty()) throw Error(options.reconstructionName + ": no part of the surface" + where);
 
     const raycast::RayScene truthScene(truthSkin);
-    const raycast::RayScene reconScene(reconstruction);
+    const raycast::RayScene reconScene(reconSkin);
     const std::vector<double> toRecon = signedDistances(truthSamples, reconScene, SignFrom::SampleNormal);
     const std::vector<double> toTruth = signedDistances(reconSamples, truthScene, SignFrom::TargetNormal);
 
@@ -113,11 +118,13 @@ Json evaluationToJson(const Evaluation& evaluation) {
                                {"truth_to_reconstruction", statisticsToJson(r.truthToReconstruction)},
                                {"reconstruction_to_truth", statisticsToJson(r.reconstructionToTruth)}});
     Json out{{"region", evaluation.faceRegion ? "face" : "all"}, {"regions", regions}};
-    if (const auto& o = evaluation.truthOuter)
-        out["truth_outer_skin"] = Json{{"faces", o->faces},
-                                       {"outer_faces", o->outerFaces},
-                                       {"area_mm2", o->area},
-                                       {"outer_area_mm2", o->outerArea}};
+    const auto outerJson = [](const OuterSurfaceReport& o) {
+        return Json{
+            {"faces", o.faces}, {"outer_faces", o.outerFaces}, {"area_mm2", o.area}, {"outer_area_mm2", o.outerArea}};
+    };
+    if (evaluation.truthOuter) out["truth_outer_surface"] = outerJson(*evaluation.truthOuter);
+    if (evaluation.reconstructionOuter)
+        out["reconstruction_outer_surface"] = outerJson(*evaluation.reconstructionOuter);
     return out;
 }
 

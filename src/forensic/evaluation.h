@@ -7,8 +7,9 @@
 //   reconstruction -> truth  samples of the reconstruction (inside the region) to the truth: does it add
 //                            surfaces that are not skin (sheets inside the head, skull showing through)?
 //
-// By default only the truth's outer skin counts (outer_surface.h): surfaces inside the head that the true
-// mesh carries (inner lips, oral cavity, airways) are left out of both directions.
+// By default only what one sees of each surface counts (outer_surface.h): surfaces inside the head that the
+// true mesh carries (inner lips, oral cavity, airways) or a reconstruction carries (a skull offset keeps its
+// orbits, nasal cavity and teeth) are left out of both directions.
 //
 // Signs follow the truth normal in both directions: positive where the reconstruction lies outside the true
 // skin. The headline figure is the symmetric mean, the average of the two directions' mean absolute distances.
@@ -30,7 +31,7 @@ struct EvaluationOptions {
     SurfaceSampleOptions sampling;            // both surfaces are sampled this densely (default 1 mm)
     std::string truthName = "truth surface";  // names used in error messages (e.g. the file paths)
     std::string reconstructionName = "reconstruction";
-    bool outerTruthOnly = true;  // compare with the truth's outer skin only
+    bool outerSurfacesOnly = true;  // compare the outer surfaces only (what one sees of either)
     OuterSurfaceOptions outer;
 };
 
@@ -45,7 +46,8 @@ struct RegionEvaluation {
 struct Evaluation {
     bool faceRegion = false;                       // false: the whole surfaces were compared
     std::vector<RegionEvaluation> regions;         // [0] "face" or "all"; then each sub-region sampled on both sides
-    std::optional<OuterSurfaceReport> truthOuter;  // with outerTruthOnly: how much of the truth is outer skin
+    std::optional<OuterSurfaceReport> truthOuter;  // with outerSurfacesOnly: how much of each is outer
+    std::optional<OuterSurfaceReport> reconstructionOuter;
 };
 
 // Evaluates `reconstruction` against `truth`. With a region, each surface is restricted to it (the truth's

@@ -135,15 +135,15 @@ TEST_CASE("mean skin against itself and against the mean skull (shared data)", "
     const mesh::TriangleMesh skin = mesh::readMesh(dir + "/skin.obj");
     const mesh::TriangleMesh skull = mesh::readMesh(dir + "/skull.obj");
     EvaluationOptions everything;
-    everything.outerTruthOnly = false;
+    everything.outerSurfacesOnly = false;
     const Evaluation self = evaluateReconstruction(skin, skin, nullptr, everything);
     CHECK(self.regions[0].symmetricMean < 1e-9);
     CHECK(self.regions[0].truthToReconstruction.max < 1e-9);
-    // Against its outer skin, the skin still covers all of it; only its own inner surfaces (behind the lips)
-    // lie off the outer skin.
+    // Outer surfaces only: the same on both sides, so still zero.
     const Evaluation outer = evaluateReconstruction(skin, skin, nullptr);
-    CHECK(outer.regions[0].truthToReconstruction.max < 1e-9);
-    CHECK(outer.regions[0].reconstructionToTruth.max > 1.0);
+    CHECK(outer.regions[0].symmetricMean < 1e-9);
+    REQUIRE(outer.truthOuter);
+    CHECK(outer.truthOuter->outerFaces < outer.truthOuter->faces);
     // The skull as a "reconstruction" of the skin: the face is missing by the tissue depth, inside the skin
     // (README: skin-to-skull distances 3.5 / 10.5 / 24 mm at the 5th / 50th / 95th percentile, by vertex).
     EvaluationOptions coarse;

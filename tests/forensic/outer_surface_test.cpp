@@ -55,7 +55,7 @@ TEST_CASE("an enclosed surface is not outer skin; a closed or open outer surface
     CHECK(r.outerFaces == static_cast<int>(open.faceCount()));
 }
 
-TEST_CASE("the evaluation scores the truth's outer skin only, unless told otherwise", "[forensic][outer]") {
+TEST_CASE("the evaluation scores the outer surfaces only, unless told otherwise", "[forensic][outer]") {
     const mesh::TriangleMesh truth = withInside(testing::icosphere(5, 50.0), testing::icosphere(3, 20.0));
     const mesh::TriangleMesh recon = testing::icosphere(5, 52.0);
     const Evaluation outerOnly = evaluateReconstruction(recon, truth, nullptr);
@@ -64,9 +64,14 @@ TEST_CASE("the evaluation scores the truth's outer skin only, unless told otherw
     CHECK(outerOnly.regions[0].truthToReconstruction.meanAbsolute == Approx(2.0).margin(2e-3));
     CHECK(outerOnly.regions[0].reconstructionToTruth.meanAbsolute == Approx(2.0).margin(2e-3));
     EvaluationOptions all;
-    all.outerTruthOnly = false;
+    all.outerSurfacesOnly = false;
     const Evaluation everything = evaluateReconstruction(recon, truth, nullptr, all);
     CHECK_FALSE(everything.truthOuter);
+    // The same inner sphere inside the reconstruction is left out of recon -> truth too.
+    const Evaluation both = evaluateReconstruction(truth, recon, nullptr);
+    REQUIRE(both.reconstructionOuter);
+    CHECK(both.reconstructionOuter->outerFaces == outerOnly.truthOuter->outerFaces);
+    CHECK(both.regions[0].reconstructionToTruth.meanAbsolute == Approx(2.0).margin(2e-3));
     // The inner sphere's 32 mm gap enters truth -> recon with its share of the area (4/25 · 32 / (1 + 4/25)).
     const double share = 400.0 / (2500.0 + 400.0);
     CHECK(everything.regions[0].truthToReconstruction.meanAbsolute ==
