@@ -6,12 +6,14 @@ add_library(likeness_studio_document
   command_stack.cpp
   document.cpp
   dowel_commands.cpp
+  growth_colours.cpp
+  growth_commands.cpp
   project_file.cpp
   sculpt.cpp
   sculpt_commands.cpp
 )
 add_library(likeness::studio_document ALIAS likeness_studio_document)
-target_link_libraries(likeness_studio_document PUBLIC likeness::forensic likeness::fitting likeness::spline likeness::raycast
+target_link_libraries(likeness_studio_document PUBLIC likeness::forensic likeness::growth likeness::fitting likeness::spline likeness::raycast
                                                       likeness::mesh likeness::core)
 
 # The studio application; the document layer (likeness::studio_document) comes first in this file.
@@ -37,6 +39,8 @@ if(LIKENESS_STUDIO AND TARGET likeness::studio_document)
     dowels_panel.cpp
     export_panel.cpp
     fit_panel.cpp
+    growth_panel.cpp
+    growth_scene.cpp
     headless_render.cpp
     sculpt_panel.cpp
     skull_panel.cpp

@@ -12,6 +12,7 @@
 #include "forensic/depth_lookup.h"
 #include "forensic/dowel_file.h"
 #include "forensic/dowel_placement.h"
+#include "growth/growth_model.h"
 #include "mesh/mesh_reader.h"
 #include "spline/tessellate.h"
 #include "studio/project_file.h"
@@ -87,6 +88,14 @@ struct Document::Cache {
         Face face;
     };
     std::map<std::string, FaceEntry> faces;
+
+    // Growth
+    Keyed<forensic::SkullModel> growthSkull;  // when GrowthPart::mesh names its own mesh
+    const mesh::TriangleMesh* brushMesh = nullptr;
+    std::unique_ptr<growth::WeightBrush> brush;
+    Keyed<GrownSkull> grown;
+    Keyed<raycast::RayScene> grownScene;
+    Keyed<growth::InterpenetrationReport> interpenetration;
 };
 
 Document::Document() : Document(Project{}) {}
@@ -105,7 +114,14 @@ Document Document::open(const std::string& path) {
 }
 
 void Document::save(const std::string& path) {
-    writeProject(path, project_);
+    // Growth files not named yet go next to the project.
+    Project saved = project_;
+    if (saved.growth) {
+        if (saved.growth->landmarksFile.empty()) saved.growth->landmarksFile = defaultGrowthFile(path, "landmarks");
+        if (saved.growth->weightsFile.empty()) saved.growth->weightsFile = defaultGrowthFile(path, "weights");
+    }
+    writeProject(path, saved);
+    project_ = std::move(saved);
     path_ = fs::absolute(path).lexically_normal().string();
 }
 
@@ -166,6 +182,82 @@ const mesh::TriangleMesh& Document::truthMesh() const {
     if (!project_.truth) throw Error("no ground-truth skin loaded (step 6, Compare)");
     loadTruth(*project_.truth);
     return *cache_->truth.value;
+}
+
+const forensic::SkullModel& Document::loadGrowthMesh(const MeshSource& source) const {
+    if (project_.skull && project_.skull->mesh == source) return skull();
+    return cache_->growthSkull.get(meshKey(source), [&] {
+        mesh::ReadOptions options;
+        options.scale = source.scale;
+        options.expectSkull = true;
+        return std::make_unique<forensic::SkullModel>(mesh::readMesh(source.path, options));
+    });
+}
+
+const forensic::SkullModel& Document::growthSkull() const {
+    if (!project_.growth) throw Error("the Growth workspace has no skull yet (start it in the Growth tab)");
+    const std::optional<MeshSource>& own = project_.growth->mesh;
+    return own ? loadGrowthMesh(*own) : skull();
+}
+
+const growth::WeightBrush& Document::weightBrush() const {
+    const mesh::TriangleMesh& m = growthSkull().mesh();
+    if (!cache_->brush || cache_->brushMesh != &m) {
+        cache_->brush = std::make_unique<growth::WeightBrush>(m);
+        cache_->brushMesh = &m;
+    }
+    return *cache_->brush;
+}
+
+std::string Document::grownKey() const {
+    const GrowthPart& g = *project_.growth;
+    Json key = Json::array({g.mesh ? meshKey(*g.mesh) : meshKey(project_.skull ? project_.skull->mesh : MeshSource{}),
+                            g.layers.revision, g.ages.from, g.ages.to,
+                            growth::interpolationName(g.landmarks.interpolation)});
+    for (const growth::GrowthLandmark& l : g.landmarks.landmarks) {
+        Json keys = Json::array();
+        for (const growth::Keyframe& k : l.keyframes) keys.push_back({k.age, vec3ToJson(k.position)});
+        key.push_back({l.name, l.vertex, keys});
+    }
+    return key.dump();
+}
+
+const GrownSkull& Document::grownSkull() const {
+    const forensic::SkullModel& model = growthSkull();
+    const GrowthPart& g = *project_.growth;
+    return cache_->grown.get(grownKey(), [&] {
+        Stopwatch clock;
+        auto grown = std::make_unique<GrownSkull>();
+        for (const growth::GrowthLandmark& l : g.landmarks.landmarks)
+            grown->deltas.push_back(growth::growthVector(l, g.ages.from, g.ages.to, g.landmarks.interpolation));
+        if (g.layers.weights.vertexCount == model.mesh().vertexCount()) {
+            grown->mesh = growth::growMesh(model.mesh(), g.landmarks.landmarks, grown->deltas, g.layers.weights).mesh;
+        } else if (g.layers.weights.vertexCount == 0) {
+            grown->mesh = model.mesh();  // nothing painted yet: nothing moves
+        } else {
+            throw Error("growth weights for " + std::to_string(g.layers.weights.vertexCount) +
+                        " vertices, the skull to grow has " + std::to_string(model.mesh().vertexCount()));
+        }
+        grown->growMs = clock.elapsedMs();
+        return grown;
+    });
+}
+
+const raycast::RayScene& Document::grownScene() const {
+    const GrownSkull& grown = grownSkull();
+    return cache_->grownScene.get(grownKey(), [&] { return std::make_unique<raycast::RayScene>(grown.mesh); });
+}
+
+const growth::InterpenetrationReport& Document::growthInterpenetration() const {
+    const GrownSkull& grown = grownSkull();
+    return cache_->interpenetration.get(grownKey(), [&] {
+        return std::make_unique<growth::InterpenetrationReport>(
+            growth::checkInterpenetration(growthSkull().mesh(), grown.mesh));
+    });
+}
+
+bool Document::interpenetrationCurrent() const {
+    return project_.growth && cache_->interpenetration.value && cache_->interpenetration.key == grownKey();
 }
 
 const std::vector<forensic::Dowel>& Document::placedDowels() const {

@@ -14,12 +14,15 @@
 #include <vector>
 
 #include "forensic/dowel.h"
+#include "growth/interpenetration.h"
+#include "growth/weight_brush.h"
 #include "forensic/landmark_catalogue.h"
 #include "forensic/reconstructor.h"
 #include "forensic/skull_model.h"
 #include "forensic/template_head.h"
 #include "forensic/tissue_depth_library.h"
 #include "mesh/triangle_mesh.h"
+#include "raycast/ray_scene.h"
 #include "spline/hierarchical_surface.h"
 #include "studio/project.h"
 
@@ -32,6 +35,13 @@ struct Face {
     spline::HierarchicalSurface surface;  // the fitted surface with the sculpt edits
     mesh::TriangleMesh mesh;              // `surface` tessellated, (u,v) per vertex
     double sculptMs = 0;                  // applying the edits and tessellating
+};
+
+// The skull of the Growth workspace grown from GrowthAges::from to ::to (seed 002 eq. 1-3).
+struct GrownSkull {
+    mesh::TriangleMesh mesh;   // the mesh to grow with the grown positions (same vertices and faces)
+    std::vector<Vec3> deltas;  // Δl per growth landmark (mm), from its keyframes; zero with one keyframe
+    double growMs = 0;         // growing (normals, equation 3)
 };
 
 class Document {
@@ -75,11 +85,29 @@ class Document {
     const Face& face(const std::string& variant) const;
     const Face& activeFace() const;
 
+    // ===== Growth (Project::growth; each throws Error when the Growth workspace was not started) =====
+    // The skull to grow (GrowthPart::mesh, else the project's skull), with its ray scene for picking.
+    const forensic::SkullModel& growthSkull() const;
+    // The Krayola brush over growthSkull()'s vertices.
+    const growth::WeightBrush& weightBrush() const;
+    // growthSkull() grown by the landmarks and weights from the from-age to the to-age; cached until
+    // the mesh, the landmarks, the layers' revision or the ages change. Milliseconds for 10^5 vertices.
+    const GrownSkull& grownSkull() const;
+    // A ray scene of grownSkull() (picking on the grown mesh), built on demand.
+    const raycast::RayScene& grownScene() const;
+    // What growing added in interpenetration (growth::checkInterpenetration): slow (about a second for
+    // 10^5 faces), for a background job; cached like grownSkull().
+    const growth::InterpenetrationReport& growthInterpenetration() const;
+    // Whether growthInterpenetration() is computed for the grown skull as it is now.
+    bool interpenetrationCurrent() const;
+
     // Reads and caches a skull, template or truth before a command records it, so a bad file fails the
     // command (Error) with the project unchanged.
     void loadSkull(const SkullSource& source) const;
     void loadTemplate(const std::string& path) const;
     void loadTruth(const MeshSource& source) const;
+    // The same for the mesh of the Growth workspace; returns it.
+    const forensic::SkullModel& loadGrowthMesh(const MeshSource& source) const;
 
     // How often the Reconstructor was built and faces were fitted (to check reuse).
     int reconstructorBuilds() const;
@@ -87,6 +115,7 @@ class Document {
 
   private:
     struct Cache;
+    std::string grownKey() const;
     Project project_;
     std::string path_;
     std::unique_ptr<Cache> cache_;

@@ -4,6 +4,7 @@
 // mm; paths are absolute in memory (the project file stores them relative to its own folder).
 
 #include <array>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <set>
@@ -13,6 +14,8 @@
 #include "core/types.h"
 #include "fitting/fit_plan.h"
 #include "forensic/dowel.h"
+#include "growth/growth_landmark_file.h"
+#include "growth/growth_weights.h"
 
 namespace likeness::studio {
 
@@ -104,6 +107,35 @@ struct ExportSettings {
     bool operator==(const ExportSettings&) const = default;
 };
 
+// The ages of the Growth workspace (years): the age of the mesh to grow and the age shown (the age slider).
+// `to` below `from` grows backwards.
+struct GrowthAges {
+    double from = 6.0;
+    double to = 12.0;
+    bool operator==(const GrowthAges&) const = default;
+};
+
+// The weight layers being painted, with a revision that names their content: every edit gives them a new
+// revision (never reused), and an undo restores the old pair, so derived state keyed by it stays valid.
+struct GrowthLayers {
+    growth::GrowthWeights weights;
+    std::uint64_t revision = 0;
+};
+
+// The Growth workspace (seed 002, "Craniofacial Growth"): the skull to grow, its growth landmarks and their
+// weight layers, the ages. The landmarks and weights live in their own files next to the project
+// (likeness-growth-landmarks/1 and the likeness-growth-weights/1 sidecar) and are saved with it.
+struct GrowthPart {
+    std::optional<MeshSource> mesh;  // the skull to grow; empty: the project's skull
+    std::string landmarksFile;       // empty until the first save (then <project>.growth-landmarks.json)
+    std::string weightsFile;         // empty until the first save (then <project>.growth-weights.json)
+    GrowthAges ages;
+    // The project's skull before "use the grown skull for the reconstruction" replaced it; empty otherwise.
+    std::optional<SkullSource> originalSkull;
+    growth::GrowthLandmarkSet landmarks;  // vertices index the mesh to grow
+    GrowthLayers layers;                  // one layer pair per landmark, in the landmarks' order
+};
+
 struct Project {
     std::optional<SkullSource> skull;
     std::optional<SkullOrientation> orientation;  // empty: not oriented yet
@@ -116,6 +148,7 @@ struct Project {
     StepState steps;
     std::optional<MeshSource> truth;  // ground-truth skin for Compare
     ExportSettings exports;
+    std::optional<GrowthPart> growth;  // the Growth workspace, once it was started
 };
 
 }  // namespace likeness::studio

@@ -1,5 +1,6 @@
 #include "studio/project_file.h"
 
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -8,6 +9,8 @@
 #include "core/error.h"
 #include "forensic/depth_lookup.h"
 #include "forensic/dowel_file.h"
+#include "growth/growth_landmark_file.h"
+#include "growth/growth_weights_file.h"
 
 namespace likeness::studio {
 namespace {
@@ -109,6 +112,57 @@ MeshSource meshFromJson(const Reader& r, const std::string& folder) {
     return m;
 }
 
+Json skullToJson(const SkullSource& source, const std::string& folder) {
+    Json skull = meshToJson(source.mesh, folder);
+    skull["ct"] = nullptr;
+    if (source.ct) {
+        const CtSource& ct = *source.ct;
+        skull["ct"] = {{"volume", relativePath(ct.volume, folder)}, {"bone_threshold", ct.boneThreshold}};
+        if (ct.skinThreshold) skull["ct"]["skin_threshold"] = *ct.skinThreshold;
+    }
+    return skull;
+}
+
+SkullSource skullFromJson(const Reader& s, const std::string& folder) {
+    SkullSource skull;
+    skull.mesh = meshFromJson(s, folder);
+    if (s.has("ct")) {
+        const Reader c = s.object("ct");
+        CtSource ct;
+        ct.volume = c.pathIn("volume", folder);
+        ct.boneThreshold = c.number("bone_threshold");
+        if (c.has("skin_threshold")) ct.skinThreshold = c.number("skin_threshold");
+        skull.ct = ct;
+    }
+    return skull;
+}
+
+Json growthToJson(const GrowthPart& g, const std::string& folder) {
+    return {{"mesh", g.mesh ? meshToJson(*g.mesh, folder) : Json(nullptr)},
+            {"landmarks", relativePath(g.landmarksFile, folder)},
+            {"weights", relativePath(g.weightsFile, folder)},
+            {"age", {{"from", g.ages.from}, {"to", g.ages.to}}},
+            {"original_skull", g.originalSkull ? skullToJson(*g.originalSkull, folder) : Json(nullptr)}};
+}
+
+GrowthPart growthFromJson(const Reader& r, const std::string& folder) {
+    GrowthPart g;
+    if (r.has("mesh"))
+        g.mesh = meshFromJson(r.object("mesh"), folder);
+    else
+        r.at("mesh");
+    g.landmarksFile = r.pathIn("landmarks", folder);
+    g.weightsFile = r.pathIn("weights", folder);
+    const Reader age = r.object("age");
+    g.ages.from = age.number("from");
+    g.ages.to = age.number("to");
+    if (r.has("original_skull"))
+        g.originalSkull = skullFromJson(r.object("original_skull"), folder);
+    else
+        r.at("original_skull");
+    return g;
+}
+
 Json index2(const std::array<int, 2>& a) {
     return Json::array({a[0], a[1]});
 }
@@ -157,18 +211,7 @@ Json planToJson(const PlanSpec& plan) {
 
 Json projectToJson(const Project& p, const std::string& folder) {
     Json doc{{"format", kProjectFormat}, {"units", "mm"}};
-    if (p.skull) {
-        Json skull = meshToJson(p.skull->mesh, folder);
-        skull["ct"] = nullptr;
-        if (p.skull->ct) {
-            const CtSource& ct = *p.skull->ct;
-            skull["ct"] = {{"volume", relativePath(ct.volume, folder)}, {"bone_threshold", ct.boneThreshold}};
-            if (ct.skinThreshold) skull["ct"]["skin_threshold"] = *ct.skinThreshold;
-        }
-        doc["skull"] = std::move(skull);
-    } else {
-        doc["skull"] = nullptr;
-    }
+    doc["skull"] = p.skull ? skullToJson(*p.skull, folder) : Json(nullptr);
     doc["orientation"] = nullptr;
     if (p.orientation)
         doc["orientation"] = {{"front", vec3ToJson(p.orientation->front)}, {"up", vec3ToJson(p.orientation->up)}};
@@ -203,6 +246,7 @@ Json projectToJson(const Project& p, const std::string& folder) {
     doc["export"] = {{"mesh", relativePath(p.exports.mesh, folder)},
                      {"turntable_angles", p.exports.turntableAngles},
                      {"image_size", {p.exports.imageWidth, p.exports.imageHeight}}};
+    if (p.growth) doc["growth"] = growthToJson(*p.growth, folder);  // optional: older projects have none
     return doc;
 }
 
@@ -217,18 +261,7 @@ Project projectFromJson(const Json& doc, const std::string& folder, const std::s
     Project p;
 
     if (r.has("skull")) {
-        const Reader s = r.object("skull");
-        SkullSource skull;
-        skull.mesh = meshFromJson(s, folder);
-        if (s.has("ct")) {
-            const Reader c = s.object("ct");
-            CtSource ct;
-            ct.volume = c.pathIn("volume", folder);
-            ct.boneThreshold = c.number("bone_threshold");
-            if (c.has("skin_threshold")) ct.skinThreshold = c.number("skin_threshold");
-            skull.ct = ct;
-        }
-        p.skull = skull;
+        p.skull = skullFromJson(r.object("skull"), folder);
     } else {
         r.at("skull");
     }
@@ -345,15 +378,54 @@ Project projectFromJson(const Json& doc, const std::string& folder, const std::s
         p.exports.imageHeight = r.integerOf(size[1], e.field("image_size"));
         if (p.exports.imageWidth < 1 || p.exports.imageHeight < 1) e.failField("image_size", "must be positive");
     }
+    if (r.has("growth")) p.growth = growthFromJson(r.object("growth"), folder);
     return p;
 }
 
+std::uint64_t nextGrowthRevision() {
+    static std::atomic<std::uint64_t> counter{0};
+    return ++counter;
+}
+
+void writeGrowthFiles(const GrowthPart& growth, const std::string& context) {
+    if (growth.landmarksFile.empty() || growth.weightsFile.empty())
+        throw Error(context + ": growth: the landmarks and weights files are not named");
+    const std::string meshName = growth.mesh ? fs::path(growth.mesh->path).filename().string() : std::string();
+    growth::GrowthLandmarkSet landmarks = growth.landmarks;
+    landmarks.mesh = meshName;
+    growth::writeGrowthLandmarks(growth.landmarksFile, landmarks);
+    if (growth.layers.weights.vertexCount > 0)
+        growth::writeGrowthWeights(growth.weightsFile, growth.layers.weights, meshName);
+}
+
+void readGrowthFiles(GrowthPart& growth) {
+    if (!growth.landmarksFile.empty()) growth.landmarks = growth::readGrowthLandmarks(growth.landmarksFile);
+    if (!growth.weightsFile.empty() && fs::exists(growth.weightsFile))
+        growth.layers.weights = growth::readGrowthWeights(growth.weightsFile);
+    growth.layers.revision = nextGrowthRevision();
+}
+
+std::string defaultGrowthFile(const std::string& projectPath, const std::string& kind) {
+    fs::path p = fs::absolute(fs::path(projectPath)).lexically_normal();
+    std::string stem = p.filename().string();
+    for (const char* suffix : {".likeness.json", ".json"})
+        if (stem.size() > std::string(suffix).size() && stem.ends_with(suffix)) {
+            stem.resize(stem.size() - std::string(suffix).size());
+            break;
+        }
+    return (p.parent_path() / (stem + ".growth-" + kind + ".json")).string();
+}
+
 void writeProject(const std::string& path, const Project& project) {
+    // The sidecars first: a project file never names growth files that were not written.
+    if (project.growth) writeGrowthFiles(*project.growth, path);
     writeFileAtomic(path, projectText(project, projectFolder(path)));
 }
 
 Project readProject(const std::string& path) {
-    return projectFromJson(readJsonFile(path), projectFolder(path), path);
+    Project p = projectFromJson(readJsonFile(path), projectFolder(path), path);
+    if (p.growth) readGrowthFiles(*p.growth);
+    return p;
 }
 
 }  // namespace likeness::studio

@@ -23,6 +23,12 @@ void StepPanels::draw(StudioApp& app, int step) {
         app.viewOptions().selectedPoints.clear();
     }
     if (step != 2) app.viewOptions().selectedDowel.reset();
+    if (app.growthWorkspace()) {
+        app.viewOptions().netLevel.reset();
+        app.viewOptions().selectedDowel.reset();
+        drawGrowth(app);
+        return;
+    }
     switch (step) {
         case 1:
             drawSkull(app);
@@ -58,6 +64,10 @@ void StepPanels::draw(StudioApp& app, int step) {
     ImGui::SameLine();
     ImGui::Checkbox("Wireframe", &view.wireframe);
     ImGui::SliderFloat("Face opacity", &view.faceOpacity, 0.1f, 1.0f, "%.2f");
+    viewButtons(app);
+}
+
+void StepPanels::viewButtons(StudioApp& app) {
     for (render::StandardView v : {render::StandardView::Front, render::StandardView::Left, render::StandardView::Right,
                                    render::StandardView::ThreeQuarter, render::StandardView::Top}) {
         if (ImGui::Button(std::string(render::standardViewName(v)).c_str())) app.lookFrom(v);
@@ -83,6 +93,10 @@ void StepPanels::section(const char* title) {
 }
 
 void StepPanels::viewMouse(StudioApp& app, const Vec2& pixel) {
+    if (app.growthWorkspace()) {
+        growthMouse(app, pixel);
+        return;
+    }
     switch (app.document().project().steps.current) {
         case 2:
             dowelsMouse(app, pixel);

@@ -43,6 +43,26 @@ struct StudioApp::PanelState {
     std::uint64_t evaluationRevision = 0;
     // Export
     std::string exportPath, reportPath, turntableFolder, sheetPath;
+    // Growth
+    std::string growthMeshPath, growthLandmarksPath, growthWeightsPath;
+    float growthMeshScale = 1;
+    bool growthOwnMesh = false;       // grow another mesh than the project's skull
+    int growthTool = 0;               // 0 Landmark Picker, 1 Krayola
+    std::string growthLandmark;       // the active landmark
+    std::string newLandmark;          // the name the next pick gets (empty: landmark-N)
+    std::string renameTo;
+    float keyPosition[3] = {0, 0, 0};  // the active landmark at the age shown, as typed
+    bool draggingTip = false;
+    int growthLayer = 1;  // WeightLayer: 0 expansion, 1 shift
+    int brushMode = 0;    // add, subtract, smooth, erase, flood
+    int brushFalloff = 2;  // constant, linear, smooth
+    float brushRadius = 12, brushStrength = 0.3f;
+    GrowthColouring colouring = GrowthColouring::Influence;
+    bool showInterpenetration = true;
+    float autoRadius = 40, expansionShare = 0;
+    int autoFalloff = 0;  // growth::Falloff
+    bool linearPrecision = false;
+    float ageFrom = 6, ageTo = 12;
 };
 
 class StepPanels {
@@ -72,6 +92,14 @@ class StepPanels {
     static void drawVariants(StudioApp& app);
     static void drawCompare(StudioApp& app);
     static void drawExport(StudioApp& app);
+    static void drawGrowth(StudioApp& app);
+    static void growthMouse(StudioApp& app, const Vec2& pixel);
+    // The Growth workspace's meshes (initial, grown, their colours) for the view.
+    static void growthMeshes(StudioApp& app, ViewMeshes& meshes);
+    // Runs the interpenetration check of the grown skull on the background job.
+    static void checkInterpenetration(StudioApp& app);
+    // The standard-view buttons and the orthographic toggle.
+    static void viewButtons(StudioApp& app);
     static void dowelsMouse(StudioApp& app, const Vec2& pixel);
     static void sculptMouse(StudioApp& app, const Vec2& pixel);
 

@@ -14,6 +14,7 @@
 #include "core/stopwatch.h"
 #include "render/offscreen_target.h"
 #include "studio/case_commands.h"
+#include "studio/growth_scene.h"
 #include "studio/step_panels.h"
 
 namespace likeness::studio {
@@ -105,6 +106,12 @@ void StudioApp::redo() {
     stack_->redo();
     documentChanged();
     stack_->autosaveOnStepChange();
+}
+
+void StudioApp::setGrowthWorkspace(bool on) {
+    if (view_.growth == on) return;
+    view_.growth = on;
+    documentChanged();
 }
 
 bool StudioApp::goToStep(int step, bool complete) {
@@ -206,7 +213,8 @@ void StudioApp::refreshView() {
     }
     if (!viewStale_ && !jobEnded) return;
     const Project& p = document_->project();
-    const bool wantFace = p.steps.current >= 3 && p.skull && !p.variants.active.empty() && !p.dowels.empty();
+    const bool wantFace =
+        !view_.growth && p.steps.current >= 3 && p.skull && !p.variants.active.empty() && !p.dowels.empty();
     if (wantFace && !faceAttempted_) {
         // Fit off the UI thread (interactive) and come back here when the job ends.
         faceAttempted_ = true;
@@ -222,6 +230,8 @@ void StudioApp::refreshView() {
     meshes_.face.reset();
     meshes_.second.reset();
     meshes_.faceHeatMap = false;
+    meshes_.initial.reset();
+    meshes_.grown.reset();
     faceShown_ = false;
     try {
         // The skull is copied (and uploaded) again only when it changes.
@@ -235,6 +245,7 @@ void StudioApp::refreshView() {
             meshes_.skull = std::make_shared<const mesh::TriangleMesh>(document_->skull().mesh());
             skullSource_ = p.skull;
         }
+        if (view_.growth && p.growth) StepPanels::growthMeshes(*this, meshes_);
         if (wantFace && !faceFailed) {
             meshes_.face = StepPanels::faceMesh(*this, meshes_.faceHeatMap);
             meshes_.second = StepPanels::secondFace(*this);
@@ -247,7 +258,7 @@ void StudioApp::refreshView() {
     faceAttempted_ = false;
     ++meshes_.revision;
     lastRefreshMs_ = clock.elapsedMs();
-    if (!aimed_ && (meshes_.skull || meshes_.face)) {
+    if (!aimed_ && (meshes_.skull || meshes_.face || meshes_.initial)) {
         lookFrom(render::StandardView::Front);
         aimed_ = true;
     }
@@ -266,7 +277,10 @@ render::Scene StudioApp::buildScene() {
     sceneRevision_ = meshes_.revision;
     sceneView_ = view_;
     try {
-        lastScene_ = documentScene(*document_, meshes_, view_, faceShown_);
+        if (view_.growth && meshes_.initial)
+            lastScene_ = growthScene(*document_, meshes_, view_);
+        else
+            lastScene_ = documentScene(*document_, meshes_, view_, faceShown_);
     } catch (const Error& e) {
         showMessage(e.what(), true);
         lastScene_ = documentScene(*document_, meshes_, view_, false);
@@ -357,8 +371,11 @@ float StudioApp::drawToolBar(float width, float scale) {
     ImGui::EndDisabled();
     ImGui::SameLine();
     const Project& p = document_->project();
-    ImGui::Text("  Step %d of %d: %s%s", p.steps.current, kStepCount, stepName(p.steps.current),
-                stack_->dirty() ? "   (unsaved changes)" : "");
+    if (view_.growth)
+        ImGui::Text("  Growth workspace%s", stack_->dirty() ? "   (unsaved changes)" : "");
+    else
+        ImGui::Text("  Step %d of %d: %s%s", p.steps.current, kStepCount, stepName(p.steps.current),
+                    stack_->dirty() ? "   (unsaved changes)" : "");
 
     // The steps as tabs: a step opens once every step before it is complete.
     if (ImGui::BeginTabBar("steps", ImGuiTabBarFlags_NoTooltip)) {
@@ -369,13 +386,24 @@ float StudioApp::drawToolBar(float width, float scale) {
                                       (stepComplete(*document_, step) ? " (done)" : "") + "###step" +
                                       std::to_string(step);
             ImGui::BeginDisabled(!unlocked || busy);
-            const ImGuiTabItemFlags flags = step == p.steps.current ? ImGuiTabItemFlags_SetSelected : 0;
+            const ImGuiTabItemFlags flags =
+                step == p.steps.current && !view_.growth ? ImGuiTabItemFlags_SetSelected : 0;
             const bool open = ImGui::BeginTabItem(label.c_str(), nullptr, flags);
             // Only a click changes the step: ImGui's selected tab follows SetSelected a frame late.
-            if (ImGui::IsItemClicked() && step != p.steps.current && unlocked) goToStep(step, false);
+            if (ImGui::IsItemClicked() && unlocked) {
+                setGrowthWorkspace(false);
+                if (step != p.steps.current) goToStep(step, false);
+            }
             if (open) ImGui::EndTabItem();
             ImGui::EndDisabled();
         }
+        // The Growth workspace: beside the steps, not one of them (open whenever there is a skull).
+        ImGui::BeginDisabled(busy || (!p.skull && !p.growth));
+        const bool growthOpen = ImGui::BeginTabItem("Growth###growth", nullptr,
+                                                    view_.growth ? ImGuiTabItemFlags_SetSelected : 0);
+        if (ImGui::IsItemClicked()) setGrowthWorkspace(true);
+        if (growthOpen) ImGui::EndTabItem();
+        ImGui::EndDisabled();
         ImGui::EndTabBar();
     }
     const float height = ImGui::GetWindowHeight();
@@ -388,7 +416,7 @@ void StudioApp::drawStepPanel(float top, float height, float scale) {
     ImGui::SetNextWindowPos(ImVec2(0, top));
     ImGui::SetNextWindowSize(ImVec2(panelWidth_, height));
     const Project& p = document_->project();
-    const std::string title = std::string(stepName(p.steps.current)) + "###panel";
+    const std::string title = std::string(view_.growth ? "Growth" : stepName(p.steps.current)) + "###panel";
     ImGui::Begin(title.c_str(), nullptr,
                  ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
                      ImGuiWindowFlags_NoSavedSettings);

@@ -47,6 +47,9 @@ class StudioApp {
     bool execute(std::unique_ptr<Command> command);
     void undo();
     void redo();
+    // Shows the Growth workspace (a tab beside the seven steps) or the steps again; the view only, not saved.
+    void setGrowthWorkspace(bool on);
+    bool growthWorkspace() const { return view_.growth; }
     // Goes to `step`, completing the current one when `complete` (steps unlock in order); autosaves.
     bool goToStep(int step, bool complete);
     void open(const std::string& path);

@@ -21,7 +21,8 @@ using namespace likeness;
 
 struct Args {
     std::string project, render, view = "front", size = "1280x800", script;
-    int step = 0, benchFrames = 0;
+    std::string step;  // 1..7 or "growth"
+    int benchFrames = 0;
 };
 
 void parseSize(const std::string& text, int& width, int& height) {
@@ -64,7 +65,11 @@ int run(const Args& a) {
         std::fputs(studio::formatBench(figures, width, height).c_str(), stdout);
     }
     if (!a.render.empty()) {
-        if (a.step) app.document().edit().steps.current = a.step;  // shown only, not saved
+        // Shown only, not saved.
+        if (a.step == "growth")
+            app.setGrowthWorkspace(true);
+        else if (!a.step.empty())
+            app.document().edit().steps.current = std::stoi(a.step);
         app.invalidateView();
         app.refreshView();
         app.lookFrom(render::standardViewNamed(a.view));
@@ -72,8 +77,10 @@ int run(const Args& a) {
         options.width = width;
         options.height = height;
         writePng(a.render, studio::renderStudioFrame(window, app, options));
-        std::printf("likeness-studio: wrote %s (%dx%d, step %d, %s view)\n", a.render.c_str(), width, height,
-                    app.document().project().steps.current, a.view.c_str());
+        std::printf("likeness-studio: wrote %s (%dx%d, %s, %s view)\n", a.render.c_str(), width, height,
+                    app.growthWorkspace() ? "Growth workspace"
+                                          : ("step " + std::to_string(app.document().project().steps.current)).c_str(),
+                    a.view.c_str());
     }
     if (headless) return 0;
 
@@ -103,7 +110,8 @@ int main(int argc, char** argv) {
     cli.add_option("--render", a.render, "Render the studio window (3D view and panels) to this PNG and exit");
     cli.add_option("--view", a.view, "With --render: front, back, left, right, top or three-quarter");
     cli.add_option("--size", a.size, "Window / image size WxH in pixels");
-    cli.add_option("--step", a.step, "With --render: show the panels of this step (1..7)")->check(CLI::Range(1, 7));
+    cli.add_option("--step", a.step, "With --render: show the panels of this step (1..7) or the Growth workspace (growth)")
+        ->check(CLI::IsMember({"1", "2", "3", "4", "5", "6", "7", "growth"}));
     cli.add_option("--bench-frames", a.benchFrames, "Time this many frames and the interactive edits, print a table");
     cli.add_option("--script", a.script, "Apply a likeness-studio-script/1 file (commands, renders, saves) and exit");
     CLI11_PARSE(cli, argc, argv);

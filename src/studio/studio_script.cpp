@@ -9,6 +9,8 @@
 #include "spline/control_net.h"
 #include "studio/case_commands.h"
 #include "studio/dowel_commands.h"
+#include "studio/growth_commands.h"
+#include "studio/step_panels.h"
 #include "studio/sculpt_commands.h"
 #include "studio/studio_export.h"
 
@@ -122,9 +124,67 @@ void runScript(StudioWindow& window, StudioApp& app, const std::string& path, co
                                    e.imageHeight);
                 if (c.contains("sheet"))
                     writePng(resolve(c["sheet"]), variantSheet(app, e.imageWidth / 2, e.imageHeight / 2));
+            } else if (op == "growth") {
+                std::optional<MeshSource> mesh;
+                if (c.contains("mesh")) mesh = MeshSource{resolve(c["mesh"]), c.value("scale", 1.0)};
+                std::optional<GrowthAges> ages;
+                if (c.contains("from")) ages = GrowthAges{c["from"].get<double>(), c.value("to", 12.0)};
+                run(startGrowth(mesh, c.contains("landmarks") ? resolve(c["landmarks"]) : std::string(),
+                                c.contains("weights") ? resolve(c["weights"]) : std::string(), ages));
+            } else if (op == "auto_weights") {
+                growth::AutoWeightOptions o;
+                o.radiusMm = c.at("radius").get<double>();
+                o.falloff = growth::parseFalloff(c.value("falloff", "wendland"), context + ": falloff");
+                o.linearPrecision = c.value("linear_precision", false);
+                o.expansionShare = c.value("expansion_share", 0.0);
+                run(automaticGrowthWeights(o));
+            } else if (op == "age") {
+                const GrowthAges now = document.project().growth.value_or(GrowthPart{}).ages;
+                run(setGrowthAges({c.value("from", now.from), c.at("to").get<double>()}));
+            } else if (op == "paint") {
+                const GrowthPart& g = document.project().growth.value();
+                const std::string landmark = c.at("landmark").get<std::string>();
+                const growth::GrowthLandmark* l = g.landmarks.find(landmark);
+                if (!l) throw Error("no growth landmark '" + landmark + "'");
+                growth::BrushDab dab;
+                dab.center = c.contains("at") ? vec3Of(c["at"], context + ": at")
+                                              : document.growthSkull().mesh().positions[static_cast<std::size_t>(l->vertex)];
+                dab.radiusMm = c.value("radius", 10.0);
+                dab.strength = c.value("strength", 0.5);
+                const std::string mode = c.value("mode", "add");
+                dab.mode = mode == "subtract" ? growth::BrushMode::Subtract
+                           : mode == "smooth" ? growth::BrushMode::Smooth
+                           : mode == "erase"  ? growth::BrushMode::Erase
+                                              : growth::BrushMode::Add;
+                run(paintWeights(landmark, c.value("layer", "shift") == "expansion" ? WeightLayer::Expansion : WeightLayer::Shift,
+                                 dab));
+            } else if (op == "growth_view") {
+                auto& s = StepPanels::state(app);  // StudioApp::PanelState
+                const std::string colouring = c.value("colouring", "influence");
+                s.colouring = colouring == "bone"    ? GrowthColouring::Bone
+                              : colouring == "layer" ? GrowthColouring::ActiveLayer
+                                                     : GrowthColouring::Influence;
+                if (c.contains("landmark")) s.growthLandmark = c["landmark"].get<std::string>();
+                s.growthLayer = c.value("layer", "shift") == "expansion" ? 0 : 1;
+                s.growthTool = c.value("tool", "picker") == "krayola" ? 1 : 0;
+                s.showInterpenetration = c.value("interpenetration", true);
+                app.viewOptions().growthOverlay = c.value("overlay", true);
+                app.viewOptions().growthVectors = c.value("vectors", true);
+                app.invalidateView();
+            } else if (op == "check_interpenetration") {
+                StepPanels::checkInterpenetration(app);
+                const growth::InterpenetrationReport& r = document.growthInterpenetration();
+                if (options.verbose)
+                    std::printf("  interpenetration: %zu crossing face pairs, %zu crossed vertices\n",
+                                r.facePairs.size(), r.crossedVertices.size());
+            } else if (op == "use_grown_skull") {
+                run(useGrownSkull());
             } else if (op == "render") {
-                const int step = c.value("step", 0);
+                const bool growthView = c.contains("step") && c["step"].is_string() && c["step"] == "growth";
+                const int step = growthView ? 0 : c.value("step", 0);
                 const int current = document.project().steps.current;
+                const bool wasGrowth = app.growthWorkspace();
+                if (c.contains("step")) app.setGrowthWorkspace(growthView);  // shown only, like the step
                 if (step) document.edit().steps.current = step;  // shown only: not recorded, restored below
                 if (c.contains("view")) app.lookFrom(render::standardViewNamed(c["view"].get<std::string>()));
                 app.invalidateView();
@@ -136,13 +196,15 @@ void runScript(StudioWindow& window, StudioApp& app, const std::string& path, co
                     document.edit().steps.current = current;
                     app.invalidateView();
                 }
+                if (c.contains("step")) app.setGrowthWorkspace(wasGrowth);
             } else if (op == "save") {
                 app.save(resolve(c.at("path").get<std::string>()));
                 if (app.history().dirty()) throw Error(context + ": " + app.message());
             } else {
                 throw Error(context +
                             ": unknown op (clear_dowels, place_from_case, place, step, fit, sculpt, variant, "
-                            "undo, redo, export, render, save)");
+                            "undo, redo, export, growth, auto_weights, age, paint, growth_view, "
+                            "check_interpenetration, use_grown_skull, render, save)");
             }
         } catch (const Json::exception& e) {
             throw Error(context + ": " + e.what());

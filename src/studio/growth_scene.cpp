@@ -1,0 +1,67 @@
+#include "studio/growth_scene.h"
+
+#include "growth/growth_landmark.h"
+#include "studio/growth_colours.h"
+
+namespace likeness::studio {
+
+render::Scene growthScene(const Document& document, const ViewMeshes& meshes, const ViewOptions& options) {
+    render::Scene scene;
+    const bool showGrown = meshes.grown && options.growthGrown;
+    if (meshes.initial && (options.growthOverlay || !showGrown)) {
+        render::SceneMesh initial;
+        initial.name = "growth-initial";
+        initial.mesh = meshes.initial;
+        initial.revision = meshes.revision;
+        initial.material = render::Material::Bone;
+        initial.vertexColours = meshes.initialColours;
+        initial.wireframe = options.wireframe;
+        scene.meshes.push_back(std::move(initial));
+    }
+    if (showGrown) {
+        render::SceneMesh grown;
+        grown.name = "growth-grown";
+        grown.mesh = meshes.grown;
+        grown.revision = meshes.revision;
+        grown.vertexColours = meshes.grownColours;
+        grown.wireframe = options.wireframe;
+        if (options.growthOverlay) {  // translucent in a second colour over the initial skull
+            grown.material = render::Material::Plain;
+            grown.colour = render::Colour(kGrownOverlayColour[0] / 255.0f, kGrownOverlayColour[1] / 255.0f,
+                                          kGrownOverlayColour[2] / 255.0f);
+            grown.opacity = 0.45f;
+        } else {
+            grown.material = render::Material::Bone;
+        }
+        scene.meshes.push_back(std::move(grown));
+    }
+
+    const GrowthPart& g = *document.project().growth;
+    const mesh::TriangleMesh& initial = document.growthSkull().mesh();
+    for (std::size_t i = 0; i < g.landmarks.landmarks.size(); ++i) {
+        const growth::GrowthLandmark& l = g.landmarks.landmarks[i];
+        if (l.vertex < 0 || static_cast<std::size_t>(l.vertex) >= initial.vertexCount()) continue;
+        const bool active = l.name == options.growthLandmark;
+        const Vec3 from = growth::positionAt(l, g.ages.from, g.landmarks.interpolation);
+        const Vec3 to = growth::positionAt(l, g.ages.to, g.landmarks.interpolation);
+        render::SceneNet dot;
+        dot.points = {initial.positions[static_cast<std::size_t>(l.vertex)]};
+        const mesh::Rgb8 c = landmarkColour(i);
+        dot.colour = render::Colour(c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f);
+        dot.pointSizePx = active ? 14.0f : 9.0f;
+        scene.nets.push_back(std::move(dot));
+        if (options.growthVectors && (to - from).norm() > 1e-9) {
+            render::SceneDowel arrow;
+            arrow.base = from;
+            arrow.tip = to;
+            arrow.highlighted = active;
+            scene.dowels.push_back(arrow);
+        }
+    }
+    scene.dowelStyle.radiusMm = 0.35;
+    scene.dowelStyle.tipRadiusMm = 1.0;
+    scene.dowelStyle.unfitted = render::Colour(0.25f, 0.85f, 0.95f);
+    return scene;
+}
+
+}  // namespace likeness::studio
