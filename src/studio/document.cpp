@@ -211,9 +211,9 @@ const growth::WeightBrush& Document::weightBrush() const {
 
 std::string Document::grownKey() const {
     const GrowthPart& g = *project_.growth;
-    Json key = Json::array({g.mesh ? meshKey(*g.mesh) : meshKey(project_.skull ? project_.skull->mesh : MeshSource{}),
-                            g.layers.revision, g.ages.from, g.ages.to,
-                            growth::interpolationName(g.landmarks.interpolation)});
+    Json key =
+        Json::array({g.mesh ? meshKey(*g.mesh) : meshKey(project_.skull ? project_.skull->mesh : MeshSource{}),
+                     g.layers.revision, g.ages.from, g.ages.to, growth::interpolationName(g.landmarks.interpolation)});
     for (const growth::GrowthLandmark& l : g.landmarks.landmarks) {
         Json keys = Json::array();
         for (const growth::Keyframe& k : l.keyframes) keys.push_back({k.age, vec3ToJson(k.position)});

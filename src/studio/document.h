@@ -14,13 +14,13 @@
 #include <vector>
 
 #include "forensic/dowel.h"
-#include "growth/interpenetration.h"
-#include "growth/weight_brush.h"
 #include "forensic/landmark_catalogue.h"
 #include "forensic/reconstructor.h"
 #include "forensic/skull_model.h"
 #include "forensic/template_head.h"
 #include "forensic/tissue_depth_library.h"
+#include "growth/interpenetration.h"
+#include "growth/weight_brush.h"
 #include "mesh/triangle_mesh.h"
 #include "raycast/ray_scene.h"
 #include "spline/hierarchical_surface.h"

@@ -27,9 +27,9 @@ struct ViewOptions {
     std::vector<int> selectedPoints;           // indices into the shown net's points, drawn highlighted
     // The Growth workspace (growth_scene.h) instead of the reconstruction.
     bool growth = false;
-    bool growthGrown = true;    // the grown skull (off: the initial skull alone)
-    bool growthOverlay = true;  // the grown skull translucent over the initial one (seed 002 Figure 4c)
-    bool growthVectors = true;  // each landmark's growth vector as an arrow
+    bool growthGrown = true;     // the grown skull (off: the initial skull alone)
+    bool growthOverlay = true;   // the grown skull translucent over the initial one (seed 002 Figure 4c)
+    bool growthVectors = true;   // each landmark's growth vector as an arrow
     std::string growthLandmark;  // the active landmark, drawn highlighted
     bool operator==(const ViewOptions&) const = default;
 };
@@ -38,7 +38,7 @@ struct ViewOptions {
 struct ViewMeshes {
     std::shared_ptr<const mesh::TriangleMesh> skull, face;
     std::shared_ptr<const mesh::TriangleMesh> second;  // another variant's face beside it (side by side)
-    bool faceHeatMap = false;    // the face carries per-vertex heat-map colours (Compare), drawn opaque
+    bool faceHeatMap = false;  // the face carries per-vertex heat-map colours (Compare), drawn opaque
     // The Growth workspace: the mesh to grow and the grown mesh, each with vertex colours when
     // `initialColours` / `grownColours` (weights, interpenetration).
     std::shared_ptr<const mesh::TriangleMesh> initial, grown;

@@ -16,12 +16,8 @@ mesh::Rgb8 mix(const mesh::Rgb8& a, const mesh::Rgb8& b, double t) {
 }  // namespace
 
 mesh::Rgb8 weightColour(float weight) {
-    static const std::array<mesh::Rgb8, 6> stops{{kUnweightedColour,
-                                                  {40, 80, 220},
-                                                  {30, 190, 230},
-                                                  {60, 200, 80},
-                                                  {240, 220, 40},
-                                                  {225, 40, 30}}};
+    static const std::array<mesh::Rgb8, 6> stops{
+        {kUnweightedColour, {40, 80, 220}, {30, 190, 230}, {60, 200, 80}, {240, 220, 40}, {225, 40, 30}}};
     const double w = std::clamp(static_cast<double>(weight), 0.0, 1.0) * (stops.size() - 1);
     const std::size_t i = std::min(static_cast<std::size_t>(w), stops.size() - 2);
     return mix(stops[i], stops[i + 1], w - static_cast<double>(i));
@@ -34,12 +30,24 @@ mesh::Rgb8 landmarkColour(std::size_t index) {
     const double x = c * (1 - std::abs(std::fmod(h, 2.0) - 1));
     std::array<double, 3> rgb{};
     switch (static_cast<int>(h)) {
-        case 0: rgb = {c, x, 0}; break;
-        case 1: rgb = {x, c, 0}; break;
-        case 2: rgb = {0, c, x}; break;
-        case 3: rgb = {0, x, c}; break;
-        case 4: rgb = {x, 0, c}; break;
-        default: rgb = {c, 0, x}; break;
+        case 0:
+            rgb = {c, x, 0};
+            break;
+        case 1:
+            rgb = {x, c, 0};
+            break;
+        case 2:
+            rgb = {0, c, x};
+            break;
+        case 3:
+            rgb = {0, x, c};
+            break;
+        case 4:
+            rgb = {x, 0, c};
+            break;
+        default:
+            rgb = {c, 0, x};
+            break;
     }
     mesh::Rgb8 out;
     for (int k = 0; k < 3; ++k) out[k] = static_cast<std::uint8_t>(std::lround(255.0 * (rgb[k] + v - c)));

@@ -118,7 +118,10 @@ class StrokeCommand final : public Command {
   public:
     using Apply = std::function<std::vector<growth::WeightChange>(const Document&, growth::SparseWeights&)>;
     StrokeCommand(std::string name, std::string landmark, WeightLayer layer, Apply apply, std::uint64_t stroke)
-        : name_(std::move(name)), landmark_(std::move(landmark)), layer_(layer), apply_(std::move(apply)),
+        : name_(std::move(name)),
+          landmark_(std::move(landmark)),
+          layer_(layer),
+          apply_(std::move(apply)),
           stroke_(stroke) {}
 
     std::string name() const override { return name_; }
@@ -205,8 +208,8 @@ std::unique_ptr<Command> startGrowth(const std::optional<MeshSource>& mesh, cons
         if (!weightsFile.empty()) {
             weights = growth::readGrowthWeights(weightsFile);
             if (weights.vertexCount != m.vertexCount())
-                throw Error(weightsFile + ": weights for " + std::to_string(weights.vertexCount) + " vertices, the mesh has " +
-                            std::to_string(m.vertexCount()));
+                throw Error(weightsFile + ": weights for " + std::to_string(weights.vertexCount) +
+                            " vertices, the mesh has " + std::to_string(m.vertexCount()));
             g.weightsFile = fs::absolute(weightsFile).lexically_normal().string();
         }
         g.layers.weights = alignedWeights(weights, g.landmarks.landmarks, m.vertexCount());
@@ -356,11 +359,11 @@ std::unique_ptr<Command> useGrownSkull() {
         Project p = document.project();
         const MeshSource grownFrom = g.mesh ? *g.mesh : p.skull.value().mesh;
 
-        const fs::path folder = document.path().empty() ? fs::temp_directory_path() : fs::path(document.path()).parent_path();
-        const std::string file =
-            (folder / (fs::path(grownFrom.path).stem().string() + ".grown-" + ageText(g.ages.from) + "-" +
-                       ageText(g.ages.to) + "y.ply"))
-                .string();
+        const fs::path folder =
+            document.path().empty() ? fs::temp_directory_path() : fs::path(document.path()).parent_path();
+        const std::string file = (folder / (fs::path(grownFrom.path).stem().string() + ".grown-" +
+                                            ageText(g.ages.from) + "-" + ageText(g.ages.to) + "y.ply"))
+                                     .string();
         mesh::writeMesh(file, grown.mesh);
 
         // Dowels on the skull that grew ride along: each base moves with its closest point of it.

@@ -38,8 +38,8 @@ std::string freeName(const GrowthPart& g) {
 Vec3 pointOn(const mesh::TriangleMesh& m, const raycast::Hit& hit) {
     const Vec3i& f = m.faces[static_cast<std::size_t>(hit.face)];
     const double u = hit.barycentric.x(), v = hit.barycentric.y();
-    return (1 - u - v) * m.positions[static_cast<std::size_t>(f[0])] +
-           u * m.positions[static_cast<std::size_t>(f[1])] + v * m.positions[static_cast<std::size_t>(f[2])];
+    return (1 - u - v) * m.positions[static_cast<std::size_t>(f[0])] + u * m.positions[static_cast<std::size_t>(f[1])] +
+           v * m.positions[static_cast<std::size_t>(f[2])];
 }
 
 // `s`: the app's panel state (StudioApp::PanelState, which only StepPanels may name).
@@ -125,11 +125,13 @@ void StepPanels::drawGrowth(StudioApp& app) {
     }
     ImGui::EndChild();
     if (s.growthTool == 0) {
-        ImGui::TextWrapped("Click on the skull to add a landmark at the nearest vertex; drag an arrow's tip to "
-                           "move the landmark at the age shown.");
+        ImGui::TextWrapped(
+            "Click on the skull to add a landmark at the nearest vertex; drag an arrow's tip to "
+            "move the landmark at the age shown.");
         ImGui::InputTextWithHint("Next name", freeName(g).c_str(), &s.newLandmark);
     }
     if (const growth::GrowthLandmark* l = activeLandmark(g, s.growthLandmark)) {
+        if (s.renameFor != l->name) s.renameTo = s.renameFor = l->name;
         ImGui::InputText("Name", &s.renameTo);
         ImGui::SameLine();
         if (ImGui::Button("Rename") && app.execute(renameGrowthLandmark(l->name, s.renameTo)))
@@ -139,11 +141,13 @@ void StepPanels::drawGrowth(StudioApp& app) {
             for (int k = 0; k < 3; ++k) s.keyPosition[k] = static_cast<float>(at[k]);
         ImGui::InputFloat3("At the age shown (mm)", s.keyPosition, "%.2f");
         if (ImGui::Button("Set the position at this age"))
-            app.execute(setLandmarkPosition(l->name, g.ages.to, Vec3(s.keyPosition[0], s.keyPosition[1], s.keyPosition[2])));
+            app.execute(
+                setLandmarkPosition(l->name, g.ages.to, Vec3(s.keyPosition[0], s.keyPosition[1], s.keyPosition[2])));
         ImGui::SameLine();
         if (ImGui::Button("Remove landmark")) app.execute(removeGrowthLandmark(l->name));
         std::string keys;
-        for (const growth::Keyframe& k : l->keyframes) keys += (keys.empty() ? "" : ", ") + std::to_string(k.age).substr(0, 4);
+        for (const growth::Keyframe& k : l->keyframes)
+            keys += (keys.empty() ? "" : ", ") + std::to_string(k.age).substr(0, 4);
         ImGui::TextDisabled("Keyframes at %s years", keys.c_str());
     }
 

@@ -29,7 +29,7 @@ render::Scene growthScene(const Document& document, const ViewMeshes& meshes, co
             grown.material = render::Material::Plain;
             grown.colour = render::Colour(kGrownOverlayColour[0] / 255.0f, kGrownOverlayColour[1] / 255.0f,
                                           kGrownOverlayColour[2] / 255.0f);
-            grown.opacity = 0.45f;
+            grown.opacity = 0.4f;
         } else {
             grown.material = render::Material::Bone;
         }
@@ -37,15 +37,22 @@ render::Scene growthScene(const Document& document, const ViewMeshes& meshes, co
     }
 
     const GrowthPart& g = *document.project().growth;
-    const mesh::TriangleMesh& initial = document.growthSkull().mesh();
+    const forensic::SkullModel& model = document.growthSkull();
+    const mesh::TriangleMesh& initial = model.mesh();
     for (std::size_t i = 0; i < g.landmarks.landmarks.size(); ++i) {
         const growth::GrowthLandmark& l = g.landmarks.landmarks[i];
         if (l.vertex < 0 || static_cast<std::size_t>(l.vertex) >= initial.vertexCount()) continue;
         const bool active = l.name == options.growthLandmark;
         const Vec3 from = growth::positionAt(l, g.ages.from, g.landmarks.interpolation);
         const Vec3 to = growth::positionAt(l, g.ages.to, g.landmarks.interpolation);
+        // The dot sits on the grown skull (the grown mesh's vertex), 1.5 mm out along the bone's normal, so the
+        // translucent overlay does not hide it.
         render::SceneNet dot;
-        dot.points = {initial.positions[static_cast<std::size_t>(l.vertex)]};
+        const std::size_t v = static_cast<std::size_t>(l.vertex);
+        const Vec3 on = meshes.grown && v < meshes.grown->vertexCount() && options.growthGrown
+                            ? meshes.grown->positions[v]
+                            : initial.positions[v];
+        dot.points = {on + 1.5 * model.stableNormal(initial.positions[v], 3.0)};
         const mesh::Rgb8 c = landmarkColour(i);
         dot.colour = render::Colour(c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f);
         dot.pointSizePx = active ? 14.0f : 9.0f;
@@ -58,8 +65,8 @@ render::Scene growthScene(const Document& document, const ViewMeshes& meshes, co
             scene.dowels.push_back(arrow);
         }
     }
-    scene.dowelStyle.radiusMm = 0.35;
-    scene.dowelStyle.tipRadiusMm = 1.0;
+    scene.dowelStyle.radiusMm = 0.7;
+    scene.dowelStyle.tipRadiusMm = 1.8;
     scene.dowelStyle.unfitted = render::Colour(0.25f, 0.85f, 0.95f);
     return scene;
 }

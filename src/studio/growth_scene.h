@@ -1,8 +1,9 @@
 #pragma once
 // The Growth workspace's 3D view as plain data: the grown skull, with the initial one overlapped (the grown
 // one translucent over it, seed 002 Figure 4c) or alone; weight colours and interpenetrations (red) as the
-// meshes carry them (the initial skull alone when the grown one is hidden); every growth landmark as a dot in its colour and its growth vector as an arrow from
-// its position at the from-age to its position at the age shown. No GL here.
+// meshes carry them (the initial skull alone when the grown one is hidden); every growth landmark as a dot in its
+// colour and its growth vector as an arrow from its position at the from-age to its position at the age shown. No GL
+// here.
 
 #include "render/scene.h"
 #include "studio/document.h"

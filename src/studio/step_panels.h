@@ -46,15 +46,15 @@ struct StudioApp::PanelState {
     // Growth
     std::string growthMeshPath, growthLandmarksPath, growthWeightsPath;
     float growthMeshScale = 1;
-    bool growthOwnMesh = false;       // grow another mesh than the project's skull
-    int growthTool = 0;               // 0 Landmark Picker, 1 Krayola
-    std::string growthLandmark;       // the active landmark
-    std::string newLandmark;          // the name the next pick gets (empty: landmark-N)
-    std::string renameTo;
+    bool growthOwnMesh = false;        // grow another mesh than the project's skull
+    int growthTool = 0;                // 0 Landmark Picker, 1 Krayola
+    std::string growthLandmark;        // the active landmark
+    std::string newLandmark;           // the name the next pick gets (empty: landmark-N)
+    std::string renameTo, renameFor;   // the name being typed, for the landmark named renameFor
     float keyPosition[3] = {0, 0, 0};  // the active landmark at the age shown, as typed
     bool draggingTip = false;
-    int growthLayer = 1;  // WeightLayer: 0 expansion, 1 shift
-    int brushMode = 0;    // add, subtract, smooth, erase, flood
+    int growthLayer = 1;   // WeightLayer: 0 expansion, 1 shift
+    int brushMode = 0;     // add, subtract, smooth, erase, flood
     int brushFalloff = 2;  // constant, linear, smooth
     float brushRadius = 12, brushStrength = 0.3f;
     GrowthColouring colouring = GrowthColouring::Influence;

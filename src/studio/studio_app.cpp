@@ -399,8 +399,8 @@ float StudioApp::drawToolBar(float width, float scale) {
         }
         // The Growth workspace: beside the steps, not one of them (open whenever there is a skull).
         ImGui::BeginDisabled(busy || (!p.skull && !p.growth));
-        const bool growthOpen = ImGui::BeginTabItem("Growth###growth", nullptr,
-                                                    view_.growth ? ImGuiTabItemFlags_SetSelected : 0);
+        const bool growthOpen =
+            ImGui::BeginTabItem("Growth###growth", nullptr, view_.growth ? ImGuiTabItemFlags_SetSelected : 0);
         if (ImGui::IsItemClicked()) setGrowthWorkspace(true);
         if (growthOpen) ImGui::EndTabItem();
         ImGui::EndDisabled();

@@ -110,7 +110,8 @@ int main(int argc, char** argv) {
     cli.add_option("--render", a.render, "Render the studio window (3D view and panels) to this PNG and exit");
     cli.add_option("--view", a.view, "With --render: front, back, left, right, top or three-quarter");
     cli.add_option("--size", a.size, "Window / image size WxH in pixels");
-    cli.add_option("--step", a.step, "With --render: show the panels of this step (1..7) or the Growth workspace (growth)")
+    cli.add_option("--step", a.step,
+                   "With --render: show the panels of this step (1..7) or the Growth workspace (growth)")
         ->check(CLI::IsMember({"1", "2", "3", "4", "5", "6", "7", "growth"}));
     cli.add_option("--bench-frames", a.benchFrames, "Time this many frames and the interactive edits, print a table");
     cli.add_option("--script", a.script, "Apply a likeness-studio-script/1 file (commands, renders, saves) and exit");

@@ -10,8 +10,8 @@
 #include "studio/case_commands.h"
 #include "studio/dowel_commands.h"
 #include "studio/growth_commands.h"
-#include "studio/step_panels.h"
 #include "studio/sculpt_commands.h"
+#include "studio/step_panels.h"
 #include "studio/studio_export.h"
 
 namespace likeness::studio {
@@ -147,8 +147,9 @@ void runScript(StudioWindow& window, StudioApp& app, const std::string& path, co
                 const growth::GrowthLandmark* l = g.landmarks.find(landmark);
                 if (!l) throw Error("no growth landmark '" + landmark + "'");
                 growth::BrushDab dab;
-                dab.center = c.contains("at") ? vec3Of(c["at"], context + ": at")
-                                              : document.growthSkull().mesh().positions[static_cast<std::size_t>(l->vertex)];
+                dab.center = c.contains("at")
+                                 ? vec3Of(c["at"], context + ": at")
+                                 : document.growthSkull().mesh().positions[static_cast<std::size_t>(l->vertex)];
                 dab.radiusMm = c.value("radius", 10.0);
                 dab.strength = c.value("strength", 0.5);
                 const std::string mode = c.value("mode", "add");
@@ -156,7 +157,8 @@ void runScript(StudioWindow& window, StudioApp& app, const std::string& path, co
                            : mode == "smooth" ? growth::BrushMode::Smooth
                            : mode == "erase"  ? growth::BrushMode::Erase
                                               : growth::BrushMode::Add;
-                run(paintWeights(landmark, c.value("layer", "shift") == "expansion" ? WeightLayer::Expansion : WeightLayer::Shift,
+                run(paintWeights(landmark,
+                                 c.value("layer", "shift") == "expansion" ? WeightLayer::Expansion : WeightLayer::Shift,
                                  dab));
             } else if (op == "growth_view") {
                 auto& s = StepPanels::state(app);  // StudioApp::PanelState
@@ -177,6 +179,15 @@ void runScript(StudioWindow& window, StudioApp& app, const std::string& path, co
                 if (options.verbose)
                     std::printf("  interpenetration: %zu crossing face pairs, %zu crossed vertices\n",
                                 r.facePairs.size(), r.crossedVertices.size());
+            } else if (op == "move_landmark") {
+                const GrowthPart& g = document.project().growth.value();
+                const std::string name = c.at("name").get<std::string>();
+                const growth::GrowthLandmark* l = g.landmarks.find(name);
+                if (!l) throw Error("no growth landmark '" + name + "'");
+                const double age = c.value("age", g.ages.to);
+                run(setLandmarkPosition(name, age,
+                                        growth::positionAt(*l, age, g.landmarks.interpolation) +
+                                            vec3Of(c.at("offset"), context + ": offset")));
             } else if (op == "use_grown_skull") {
                 run(useGrownSkull());
             } else if (op == "render") {
@@ -185,7 +196,7 @@ void runScript(StudioWindow& window, StudioApp& app, const std::string& path, co
                 const int current = document.project().steps.current;
                 const bool wasGrowth = app.growthWorkspace();
                 if (c.contains("step")) app.setGrowthWorkspace(growthView);  // shown only, like the step
-                if (step) document.edit().steps.current = step;  // shown only: not recorded, restored below
+                if (step) document.edit().steps.current = step;              // shown only: not recorded, restored below
                 if (c.contains("view")) app.lookFrom(render::standardViewNamed(c["view"].get<std::string>()));
                 app.invalidateView();
                 HeadlessFrameOptions frame;
@@ -204,7 +215,7 @@ void runScript(StudioWindow& window, StudioApp& app, const std::string& path, co
                 throw Error(context +
                             ": unknown op (clear_dowels, place_from_case, place, step, fit, sculpt, variant, "
                             "undo, redo, export, growth, auto_weights, age, paint, growth_view, "
-                            "check_interpenetration, use_grown_skull, render, save)");
+                            "move_landmark, check_interpenetration, use_grown_skull, render, save)");
             }
         } catch (const Json::exception& e) {
             throw Error(context + ": " + e.what());

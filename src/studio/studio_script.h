@@ -11,8 +11,10 @@
 //     {"op": "auto_weights", "radius", "falloff"?, "linear_precision"?, "expansion_share"?},
 //     {"op": "age", "to", "from"?}, {"op": "paint", "landmark", "layer"?, "at"?: [x,y,z], "radius"?, "strength"?,
 //      "mode"?}, {"op": "growth_view", "colouring"?: "bone"|"layer"|"influence", "landmark"?, "layer"?, "tool"?,
-//      "overlay"?, "vectors"?, "interpenetration"?}, {"op": "check_interpenetration"}, {"op": "use_grown_skull"},
-//     {"op": "render", "path": "out.png", "view"?: "front", "step"?: N | "growth"}, {"op": "save", "path": "p.likeness.json"}]}
+//      "overlay"?, "vectors"?, "interpenetration"?}, {"op": "move_landmark", "name", "offset": [x,y,z], "age"?},
+//     {"op": "check_interpenetration"}, {"op": "use_grown_skull"},
+//     {"op": "render", "path": "out.png", "view"?: "front", "step"?: N | "growth"}, {"op": "save", "path":
+//     "p.likeness.json"}]}
 // Relative paths are taken from the script's folder. Level -1 is the finest; "offset_mm" moves along the
 // skull's front direction. The growth ops drive the Growth workspace (growth_commands.h); "paint" dabs at the
 // landmark's vertex unless "at" is given.

@@ -41,7 +41,8 @@ std::vector<float> allWeights(const growth::GrowthWeights& w) {
 int vertexNear(const mesh::TriangleMesh& mesh, const Vec3& p) {
     int best = 0;
     for (std::size_t v = 1; v < mesh.vertexCount(); ++v)
-        if ((mesh.positions[v] - p).squaredNorm() < (mesh.positions[best] - p).squaredNorm()) best = static_cast<int>(v);
+        if ((mesh.positions[v] - p).squaredNorm() < (mesh.positions[best] - p).squaredNorm())
+            best = static_cast<int>(v);
     return best;
 }
 
