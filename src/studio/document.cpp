@@ -14,6 +14,7 @@
 #include "forensic/dowel_placement.h"
 #include "growth/growth_model.h"
 #include "mesh/mesh_reader.h"
+#include "mesh/vertex_normals.h"
 #include "spline/tessellate.h"
 #include "studio/project_file.h"
 #include "studio/sculpt.h"
@@ -93,6 +94,12 @@ struct Document::Cache {
     Keyed<forensic::SkullModel> growthSkull;  // when GrowthPart::mesh names its own mesh
     const mesh::TriangleMesh* brushMesh = nullptr;
     std::unique_ptr<growth::WeightBrush> brush;
+    // The age slider's fast path: the mesh's normals and the compiled weights, kept while only ages or
+    // keyframes change (growth::Grower is one parallel pass over the vertices then).
+    std::string growerKey;
+    const mesh::TriangleMesh* growerMesh = nullptr;
+    std::vector<Vec3> normals;
+    std::unique_ptr<growth::Grower> grower;
     Keyed<GrownSkull> grown;
     Keyed<raycast::RayScene> grownScene;
     Keyed<growth::InterpenetrationReport> interpenetration;
@@ -231,7 +238,33 @@ const GrownSkull& Document::grownSkull() const {
         for (const growth::GrowthLandmark& l : g.landmarks.landmarks)
             grown->deltas.push_back(growth::growthVector(l, g.ages.from, g.ages.to, g.landmarks.interpolation));
         if (g.layers.weights.vertexCount == model.mesh().vertexCount()) {
-            grown->mesh = growth::growMesh(model.mesh(), g.landmarks.landmarks, grown->deltas, g.layers.weights).mesh;
+            // Equation 3 as growth::growMesh computes it, with the normals and the compiled weights reused.
+            const std::string compiled =
+                Json::array({g.layers.revision, g.mesh ? meshKey(*g.mesh) : meshKey(project_.skull->mesh)}).dump();
+            if (!cache_->grower || cache_->growerMesh != &model.mesh() || cache_->growerKey != compiled) {
+                mesh::TriangleMesh withNormals;
+                withNormals.positions = model.mesh().positions;
+                withNormals.faces = model.mesh().faces;
+                mesh::computeAngleWeightedNormals(withNormals);
+                cache_->grower.reset();
+                cache_->normals = std::move(withNormals.normals);
+                cache_->grower =
+                    std::make_unique<growth::Grower>(model.mesh().positions, cache_->normals, g.layers.weights);
+                cache_->growerMesh = &model.mesh();
+                cache_->growerKey = compiled;
+            }
+            std::vector<growth::LandmarkGrowth> perLayer;
+            for (const growth::LandmarkWeights& layer : g.layers.weights.layers) {
+                std::size_t k = 0;
+                while (k < g.landmarks.landmarks.size() && g.landmarks.landmarks[k].name != layer.landmark) ++k;
+                if (k == g.landmarks.landmarks.size())
+                    throw Error("weights layer '" + layer.landmark + "' has no growth landmark of that name");
+                const auto v = static_cast<std::size_t>(g.landmarks.landmarks[k].vertex);
+                perLayer.push_back(growth::landmarkGrowth(grown->deltas[k], cache_->normals.at(v)));
+            }
+            grown->mesh = model.mesh();
+            cache_->grower->grow(perLayer, grown->mesh.positions);
+            if (!grown->mesh.normals.empty()) mesh::computeAngleWeightedNormals(grown->mesh);
         } else if (g.layers.weights.vertexCount == 0) {
             grown->mesh = model.mesh();  // nothing painted yet: nothing moves
         } else {
