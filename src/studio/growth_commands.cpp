@@ -203,14 +203,12 @@ std::unique_ptr<Command> startGrowth(const std::optional<MeshSource>& mesh, cons
         if (!landmarksFile.empty()) {
             g.landmarks = growth::readGrowthLandmarks(landmarksFile);
             growth::checkLandmarksOnMesh(g.landmarks, m, landmarksFile);
-            g.landmarksFile = fs::absolute(landmarksFile).lexically_normal().string();
         }
         if (!weightsFile.empty()) {
             weights = growth::readGrowthWeights(weightsFile);
             if (weights.vertexCount != m.vertexCount())
                 throw Error(weightsFile + ": weights for " + std::to_string(weights.vertexCount) +
                             " vertices, the mesh has " + std::to_string(m.vertexCount()));
-            g.weightsFile = fs::absolute(weightsFile).lexically_normal().string();
         }
         g.layers.weights = alignedWeights(weights, g.landmarks.landmarks, m.vertexCount());
         g.layers.revision = nextGrowthRevision();

@@ -23,8 +23,9 @@ enum class WeightLayer { Expansion, Shift };
 const char* weightLayerName(WeightLayer layer);
 
 // Starts the Growth workspace on `mesh` (nullopt: the project's skull), replacing what it held: the landmarks
-// of `landmarksFile` and the weights of `weightsFile` when named (checked against the mesh), else none, and
-// `ages` (default: the landmarks' first and last keyframe ages, else 6 and 12 years).
+// of `landmarksFile` and the weights of `weightsFile` when named (imported, checked against the mesh; the
+// project saves its own copies next to it, never over these files), else none, and `ages` (default: the
+// landmarks' first and last keyframe ages, else 6 and 12 years).
 std::unique_ptr<Command> startGrowth(const std::optional<MeshSource>& mesh, const std::string& landmarksFile = {},
                                      const std::string& weightsFile = {},
                                      const std::optional<GrowthAges>& ages = std::nullopt);

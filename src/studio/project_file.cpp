@@ -387,10 +387,9 @@ std::uint64_t nextGrowthRevision() {
     return ++counter;
 }
 
-void writeGrowthFiles(const GrowthPart& growth, const std::string& context) {
+void writeGrowthFiles(const GrowthPart& growth, const std::string& context, const std::string& meshName) {
     if (growth.landmarksFile.empty() || growth.weightsFile.empty())
         throw Error(context + ": growth: the landmarks and weights files are not named");
-    const std::string meshName = growth.mesh ? fs::path(growth.mesh->path).filename().string() : std::string();
     growth::GrowthLandmarkSet landmarks = growth.landmarks;
     landmarks.mesh = meshName;
     growth::writeGrowthLandmarks(growth.landmarksFile, landmarks);
@@ -418,7 +417,11 @@ std::string defaultGrowthFile(const std::string& projectPath, const std::string&
 
 void writeProject(const std::string& path, const Project& project) {
     // The sidecars first: a project file never names growth files that were not written.
-    if (project.growth) writeGrowthFiles(*project.growth, path);
+    if (project.growth) {
+        const GrowthPart& g = *project.growth;
+        const std::string grown = g.mesh ? g.mesh->path : project.skull ? project.skull->mesh.path : std::string();
+        writeGrowthFiles(g, path, fs::path(grown).filename().string());
+    }
     writeFileAtomic(path, projectText(project, projectFolder(path)));
 }
 

@@ -43,9 +43,9 @@ Project projectFromJson(const Json& doc, const std::string& folder, const std::s
 
 // A fresh revision for GrowthLayers (never returned twice in a process).
 std::uint64_t nextGrowthRevision();
-// Saves the growth part's landmarks and weights to its files (atomically). Throws Error naming `context`
-// when a file is not named.
-void writeGrowthFiles(const GrowthPart& growth, const std::string& context);
+// Saves the growth part's landmarks and weights to its files (atomically), naming `meshName` (the mesh
+// they belong to) in them. Throws Error naming `context` when a file is not named.
+void writeGrowthFiles(const GrowthPart& growth, const std::string& context, const std::string& meshName);
 // Reads the growth part's landmarks and weights from its files (a weights file not written yet leaves the
 // layers empty) and gives the layers a fresh revision. Throws Error naming the file.
 void readGrowthFiles(GrowthPart& growth);

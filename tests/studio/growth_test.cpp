@@ -81,6 +81,17 @@ TEST_CASE("the growth part saves with the project and loads back to the same byt
     CHECK(readText(tmp.file("case.growth-landmarks.json")) == landmarks);
     CHECK(readText(tmp.file("case.growth-weights.json")) == weights);
 
+    // Imported landmarks are copied into the project's own file: saving never writes over the imported one.
+    const std::string imported = tmp.file("imported.json");
+    writeText(imported, landmarks);
+    Document other(sphereProject(tmp));
+    CommandStack otherStack(other);
+    otherStack.execute(startGrowth(std::nullopt, imported));
+    REQUIRE(other.project().growth->landmarks.landmarks.size() == 1);
+    other.save(tmp.file("other.likeness.json"));
+    CHECK(readText(imported) == landmarks);
+    CHECK(readText(tmp.file("other.growth-landmarks.json")).find("\"vertex\"") != std::string::npos);
+
     // A project without a growth part has no "growth" key (older projects read as before).
     Project plain = sphereProject(tmp);
     CHECK(projectText(plain, tmp.path().string()).find("\"growth\"") == std::string::npos);
