@@ -7,8 +7,10 @@
 // skin along each dowel (first hit of the ray from the base); (b) Rhine American Caucasian male normal.
 // Each is reconstructed with the default template (build/sample/template.json) with and without extra
 // dowels, and compared with the naive baseline (the skull offset along its normals by the inverse-distance
-// interpolated depths) and with the template-free method of seed 000 (assets/networks/rhine.json, default
-// options). Figures: `likeness eval` on the face region of the dowels.
+// interpolated depths), with the template-free method of seed 000 (assets/networks/rhine.json, default
+// options) and with the cylinder method of seed 001 (default options). Figures: `likeness eval` on the face
+// region of the dowels (outer surfaces only), then a second table of every method's symmetric mean by
+// sub-region.
 // Targets: oracle on mean-skull-skin — symmetric mean <= 1.5 mm and >= 85 % of the face within 2.5 mm in
 // both directions; the H-spline better than the baseline in both cases.
 //
@@ -23,6 +25,8 @@
 #include "core/error.h"
 #include "core/stopwatch.h"
 #include "forensic/assets_directory.h"
+#include "forensic/cylinder_frame.h"
+#include "forensic/cylinder_method.h"
 #include "forensic/depth_lookup.h"
 #include "forensic/dowel_placement.h"
 #include "forensic/evaluation.h"
@@ -67,7 +71,10 @@ std::vector<double> oracleDepths(const raycast::RayScene& skin, const DowelSet& 
     return depths;
 }
 
+std::vector<Row> printed;  // every row, for the sub-region table
+
 void printRow(const Row& r) {
+    printed.push_back(r);
     const RegionEvaluation& f = r.eval.regions[0];
     std::printf("| %s | %s | %s | %.2f | %.2f | %.1f %% | %.2f | %.1f %% | %.2f | %.0f |\n", r.caseName.c_str(),
                 r.depths.c_str(), r.method.c_str(), f.symmetricMean, f.truthToReconstruction.meanAbsolute,
@@ -171,6 +178,16 @@ int main(int argc, char** argv) {
                     mesh::writeMesh(meshDir + "/" + c.name + "-" + (sourceName == "oracle" ? "oracle" : "rhine") +
                                         "-template-free.ply",
                                     tf.mesh);
+                clock.restart();
+                const CylinderMethod cylinder(skull, cylinderFrameFromDowels(c.skull, dowels), dowels.dowels);
+                const CylinderVariant cy = cylinder.reconstruct(depths);
+                Row cyRow{c.name, sourceName, "cylinder", {}, clock.elapsedMs()};
+                cyRow.eval = evaluateReconstruction(cy.mesh, c.skin, &region);
+                printRow(cyRow);
+                if (!meshDir.empty())
+                    mesh::writeMesh(meshDir + "/" + c.name + "-" + (sourceName == "oracle" ? "oracle" : "rhine") +
+                                        "-cylinder.ply",
+                                    cy.mesh);
             }
             std::fflush(stdout);
             if (c.name != "mean-skull-skin") continue;
@@ -220,6 +237,28 @@ int main(int argc, char** argv) {
                                         ".ply",
                                     v.mesh);
             }
+        }
+        // Which method is best where: the symmetric mean of every sub-region.
+        std::printf("\n# symmetric mean (mm) by sub-region\n\n| case | depths | method | face |");
+        for (int k = 0; k < kFaceSubRegionCount; ++k)
+            std::printf(" %s |", std::string(faceSubRegionName(static_cast<FaceSubRegion>(k))).c_str());
+        std::printf("\n|---|---|---|---:|");
+        for (int k = 0; k < kFaceSubRegionCount; ++k) std::printf("---:|");
+        std::printf("\n");
+        for (const Row& r : printed) {
+            std::printf("| %s | %s | %s | %.2f |", r.caseName.c_str(), r.depths.c_str(), r.method.c_str(),
+                        r.eval.regions[0].symmetricMean);
+            for (int k = 0; k < kFaceSubRegionCount; ++k) {
+                const std::string name(faceSubRegionName(static_cast<FaceSubRegion>(k)));
+                const RegionEvaluation* sub = nullptr;
+                for (const RegionEvaluation& e : r.eval.regions)
+                    if (e.name == name) sub = &e;
+                if (sub)
+                    std::printf(" %.2f |", sub->symmetricMean);
+                else
+                    std::printf(" – |");
+            }
+            std::printf("\n");
         }
     } catch (const Error& e) {
         std::fprintf(stderr, "likeness_bench_accuracy: %s\n", e.what());
