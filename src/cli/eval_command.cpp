@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/json_file.h"
 #include "forensic/evaluation.h"
+#include "forensic/face_measures.h"
 #include "forensic/face_region.h"
 #include "forensic/heatmap.h"
 #include "forensic/naive_offset.h"
@@ -108,6 +109,15 @@ int runEval(const EvalOptions& o) {
         mesh::writeMesh(o.heatmap, forensic::heatmapMesh(skin, reconScene, regionPtr));
     }
 
+    // Seed 000's Table I measures on the skull, the reconstruction and the truth.
+    std::vector<forensic::MeasureLandmark> measureLandmarks;
+    for (const EvalDowel& d : dowels)
+        if (!d.name.empty()) measureLandmarks.push_back({d.name, d.position, d.direction});
+    const raycast::RayScene reconFace(recon), truthFace(truth);
+    const std::vector<const raycast::RayScene*> measuredFaces{&reconFace, &truthFace};
+    const std::vector<forensic::FaceMeasure> measures = forensic::tableOneMeasures(measureLandmarks, measuredFaces);
+    const auto measureMm = [](const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); };
+
     const std::string regionNote = region ? std::string("face, from the landmarks of ") + o.dowels + ": " + kRule
                                           : std::string("all: whole surfaces compared (") +
                                                 (o.dowels.empty() ? "no landmarks given" : "--region all") + ")";
@@ -127,6 +137,15 @@ int runEval(const EvalOptions& o) {
             j["naive_baseline"] = b;
         }
         if (!o.heatmap.empty()) j["heatmap"] = o.heatmap;
+        Json measureList = Json::array();
+        for (const forensic::FaceMeasure& m : measures)
+            measureList.push_back({{"name", m.name},
+                                   {"from", m.from},
+                                   {"to", m.to},
+                                   {"skull_mm", m.skullMm},
+                                   {"reconstruction_mm", measureMm(m.facesMm[0])},
+                                   {"truth_mm", measureMm(m.facesMm[1])}});
+        j["table_i_measures"] = measureList;
         std::printf("%s\n", j.dump(1).c_str());
         return 0;
     }
@@ -151,6 +170,19 @@ int runEval(const EvalOptions& o) {
         printRows(*baseline);
         std::printf("\nsymmetric mean of the baseline (%s): %.3f mm\n", baseline->regions[0].name.c_str(),
                     baseline->regions[0].symmetricMean);
+    }
+    if (!measures.empty()) {
+        std::printf(
+            "\nseed 000's Table I measures (mm; on a face, each landmark's point on its dowel line, else the "
+            "nearest):\n");
+        const auto text = [](const std::optional<double>& v) {
+            char buf[32];
+            std::snprintf(buf, sizeof buf, "%.1f", v.value_or(0.0));
+            return v ? std::string(buf) : std::string("-");
+        };
+        for (const forensic::FaceMeasure& m : measures)
+            std::printf("  %-20s %s – %s: skull %.1f, reconstruction %s, truth %s\n", m.name.c_str(), m.from.c_str(),
+                        m.to.c_str(), m.skullMm, text(m.facesMm[0]).c_str(), text(m.facesMm[1]).c_str());
     }
     if (!o.heatmap.empty()) std::printf("heat map: %s (+/-5 mm, red = reconstruction outside)\n", o.heatmap.c_str());
     return 0;

@@ -26,6 +26,11 @@ std::vector<EvalDowel> readEvalDowels(const std::string& path) {
         }
         e.position = vec3FromJson(requireField(d, "position", where), where + ".position");
         if (!e.position.allFinite()) throw Error(where + ".position: not finite");
+        if (const auto dir = d.find("direction"); dir != d.end() && !dir->is_null()) {
+            const Vec3 v = vec3FromJson(*dir, where + ".direction");
+            if (!v.allFinite() || v.norm() < 1e-12) throw Error(where + ".direction: expected a non-zero vector");
+            e.direction = v.normalized();
+        }
         if (const auto depth = d.find("depth_mm"); depth != d.end() && !depth->is_null()) {
             if (!depth->is_number() || !std::isfinite(depth->get<double>()) || depth->get<double>() < 0.0)
                 throw Error(where + ".depth_mm: expected a number >= 0");

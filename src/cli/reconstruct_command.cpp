@@ -136,9 +136,40 @@ Json fillsJson(const DepthSet& set) {
     return fills;
 }
 
+// Every dowel as placed, with its depth in each set.
+Json dowelsJson(const forensic::DowelSet& dowels, const std::vector<DepthSet>& sets,
+                const forensic::PlacementReport& placed) {
+    Json list = Json::array();
+    for (std::size_t i = 0; i < dowels.dowels.size(); ++i) {
+        Json e = dowelJson(dowels.dowels[i], placed.snapDistanceMm[i]);
+        Json per = Json::object();
+        for (const DepthSet& set : sets) per[set.name] = depthJson(set, i);
+        e["variants"] = per;
+        list.push_back(e);
+    }
+    return list;
+}
+
+// A variant's entry: its name, table and fills; the caller adds its figures.
+Json variantJson(const ReconstructArgs& a, const DepthSet& set) {
+    return {{"name", set.name}, {"table", set.tableId}, {"fill_policy", a.fill}, {"fills", fillsJson(set)}};
+}
+
+// Writes the report with the outputs and the total time, and says what was written.
+int finishReport(Json& report, const std::string& reportPath, const std::vector<std::string>& written,
+                 const Stopwatch& total) {
+    report["total_ms"] = total.elapsedMs();
+    report["outputs"] = written;
+    writeJsonFile(reportPath, report);
+    for (const std::string& w : written) std::printf("wrote %s\n", w.c_str());
+    std::printf("wrote %s (%.0f ms in all)\n", reportPath.c_str(), total.elapsedMs());
+    return 0;
+}
+
 // --method template-free (seed 000, section IV): the skin from the dowels and the reference network alone.
 int runTemplateFree(const ReconstructArgs& a, const forensic::SkullModel& skull, const forensic::DowelSet& dowels,
-                    const std::string& catalogueName, const std::vector<DepthSet>& sets, const Stopwatch& total) {
+                    const std::string& catalogueName, const std::vector<DepthSet>& sets,
+                    const forensic::PlacementReport& placed, const Stopwatch& total) {
     const forensic::ReferenceNetwork network =
         a.network.empty() ? forensic::loadReferenceNetwork(forensic::assetsDirectory(), catalogueName)
                           : forensic::readReferenceNetwork(a.network);
@@ -176,33 +207,17 @@ int runTemplateFree(const ReconstructArgs& a, const forensic::SkullModel& skull,
                                {"holes", r.holes},
                                {"filled", r.filled},
                                {"max_accepted_mm", r.maxAcceptedMm}};
-    Json dowelList = Json::array();
-    for (std::size_t i = 0; i < dowels.dowels.size(); ++i) {
-        const forensic::Dowel& d = dowels.dowels[i];
-        Json e{{"name", d.name}, {"position", vec(d.position)}, {"direction", vec(d.direction)}};
-        Json per = Json::object();
-        for (const DepthSet& set : sets) per[set.name] = depthJson(set, i);
-        e["variants"] = per;
-        dowelList.push_back(e);
-    }
-    report["dowels"] = dowelList;
+    report["dowels"] = dowelsJson(dowels, sets, placed);
     Json variantList = Json::array();
-    for (std::size_t k = 0; k < sets.size(); ++k)
-        variantList.push_back({{"name", sets[k].name},
-                               {"table", sets[k].tableId},
-                               {"fill_policy", a.fill},
-                               {"fills", fillsJson(sets[k])},
-                               {"reconstruct_ms", variants[k].ms},
-                               {"faces", variants[k].mesh.faceCount()}});
+    for (std::size_t k = 0; k < sets.size(); ++k) {
+        Json v = variantJson(a, sets[k]);
+        v["reconstruct_ms"] = variants[k].ms;
+        v["faces"] = variants[k].mesh.faceCount();
+        variantList.push_back(v);
+    }
     report["variants"] = variantList;
     report["setup_ms"] = r.setupMs;
-    report["total_ms"] = total.elapsedMs();
-    report["outputs"] = written;
-    const std::string reportPath = reportPathFor(a);
-    writeJsonFile(reportPath, report);
-    for (const std::string& w : written) std::printf("wrote %s\n", w.c_str());
-    std::printf("wrote %s (%.0f ms in all)\n", reportPath.c_str(), total.elapsedMs());
-    return 0;
+    return finishReport(report, reportPathFor(a), written, total);
 }
 
 // Seed 001's cylinder projection (forensic/cylinder_method.h) for every depth set: no template; the
@@ -249,32 +264,16 @@ int runCylinder(const ReconstructArgs& a, const forensic::SkullModel& skull, con
                           {"dowels_midline", r.midlineDowels},
                           {"projection_ms", r.projectMs},
                           {"fill_ms", r.fillMs}};
-    Json dowelList = Json::array();
-    for (std::size_t i = 0; i < dowels.dowels.size(); ++i) {
-        const forensic::Dowel& d = dowels.dowels[i];
-        Json per = Json::object();
-        for (const DepthSet& set : sets) per[set.name] = depthJson(set, i);
-        Json e = dowelJson(d, placed.snapDistanceMm[i]);
-        e["variants"] = per;
-        dowelList.push_back(e);
-    }
-    report["dowels"] = dowelList;
+    report["dowels"] = dowelsJson(dowels, sets, placed);
     Json variantList = Json::array();
-    for (std::size_t k = 0; k < sets.size(); ++k)
-        variantList.push_back({{"name", sets[k].name},
-                               {"table", sets[k].tableId},
-                               {"fill_policy", a.fill},
-                               {"fills", fillsJson(sets[k])},
-                               {"interpolate_ms", variants[k].interpolateMs},
-                               {"faces", variants[k].mesh.faceCount()}});
+    for (std::size_t k = 0; k < sets.size(); ++k) {
+        Json v = variantJson(a, sets[k]);
+        v["interpolate_ms"] = variants[k].interpolateMs;
+        v["faces"] = variants[k].mesh.faceCount();
+        variantList.push_back(v);
+    }
     report["variants"] = variantList;
-    report["total_ms"] = total.elapsedMs();
-    report["outputs"] = written;
-    const std::string reportPath = reportPathFor(a);
-    writeJsonFile(reportPath, report);
-    for (const std::string& w : written) std::printf("wrote %s\n", w.c_str());
-    std::printf("wrote %s (%.0f ms in all)\n", reportPath.c_str(), total.elapsedMs());
-    return 0;
+    return finishReport(report, reportPathFor(a), written, total);
 }
 
 int runReconstruct(ReconstructArgs a) {
@@ -354,7 +353,7 @@ int runReconstruct(ReconstructArgs a) {
             logWarning(a.dowels + ": " + issue.message);
     }
     if (a.method == "cylinder") return runCylinder(a, skull, dowels, sets, placed, total);
-    if (a.method == "template-free") return runTemplateFree(a, skull, dowels, catalogueName, sets, total);
+    if (a.method == "template-free") return runTemplateFree(a, skull, dowels, catalogueName, sets, placed, total);
 
     const forensic::TemplateHead head = forensic::readTemplate(a.templatePath);
     std::map<std::string, Vec2> landmarkUv;
@@ -442,25 +441,17 @@ int runReconstruct(ReconstructArgs a) {
     report["dowels"] = dowelList;
     Json variantList = Json::array();
     for (std::size_t k = 0; k < sets.size(); ++k) {
-        const fitting::FitResult& r = variants[k].fit;
-        variantList.push_back({{"name", sets[k].name},
-                               {"table", sets[k].tableId},
-                               {"fill_policy", a.fill},
-                               {"fills", fillsJson(sets[k])},
-                               {"converged", r.converged},
-                               {"iterations", r.iterations},
-                               {"fit_ms", variants[k].fitMs},
-                               {"tessellate_ms", variants[k].tessellateMs},
-                               {"faces", variants[k].mesh.faceCount()}});
+        Json v = variantJson(a, sets[k]);
+        v["converged"] = variants[k].fit.converged;
+        v["iterations"] = variants[k].fit.iterations;
+        v["fit_ms"] = variants[k].fitMs;
+        v["tessellate_ms"] = variants[k].tessellateMs;
+        v["faces"] = variants[k].mesh.faceCount();
+        variantList.push_back(v);
     }
     report["variants"] = variantList;
     report["setup_ms"] = recon.setupMs();
-    report["total_ms"] = total.elapsedMs();
-    report["outputs"] = written;
-    writeJsonFile(reportPath, report);
-    for (const std::string& w : written) std::printf("wrote %s\n", w.c_str());
-    std::printf("wrote %s (%.0f ms in all)\n", reportPath.c_str(), total.elapsedMs());
-    return 0;
+    return finishReport(report, reportPath, written, total);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@ add_library(likeness_forensic
   evaluation.cpp
   extra_dowels.cpp
   vault_dowels.cpp
+  face_measures.cpp
   face_region.cpp
   head_alignment.cpp
   head_mesh_fit.cpp

@@ -53,3 +53,16 @@ expect_error("face without landmarks" "--dowels" eval --truth ${OUT}/truth.obj -
 file(WRITE ${OUT}/broken.json "{\"format\": \"likeness-dowels/1\", \"dowels\": [{\"name\": \"nasion\"}]}")
 expect_error("dowel without position" "broken\\.json: dowels\\[0\\].*position" eval --truth ${OUT}/truth.obj
              --recon ${OUT}/recon.obj --dowels ${OUT}/broken.json --region all)
+
+# Seed 000's Table I measures: arch dowels 0.5 mm inside the inner cube's sides, pointing out: the skull
+# measures 19 mm across, the truth (the inner cube) 20 mm, the reconstruction (the outer cube) 24 mm.
+file(WRITE ${OUT}/arches.json "{\"format\": \"likeness-dowels/1\", \"units\": \"mm\", \"dowels\": ["
+           "{\"name\": \"zygomatic-arch-l\", \"position\": [9.5, 1, 2], \"direction\": [1, 0, 0]},"
+           "{\"name\": \"zygomatic-arch-r\", \"position\": [-9.5, 1, 2], \"direction\": [-1, 0, 0]}]}")
+execute_process(COMMAND ${LIKENESS} eval --truth ${OUT}/truth.obj --recon ${OUT}/recon.obj --dowels ${OUT}/arches.json
+                        --region all
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message("${out}${err}")
+if(NOT rc EQUAL 0 OR NOT out MATCHES "bizygomatic breadth +zygomatic-arch-l – zygomatic-arch-r: skull 19\\.0, reconstruction 24\\.0, truth 20\\.0")
+  message(FATAL_ERROR "the Table I bizygomatic breadth is not 19 / 24 / 20 mm")
+endif()

@@ -9,6 +9,7 @@ likeness_add_test_suite(likeness_forensic_tests
     dowel_placement_test.cpp
     evaluation_test.cpp
     extra_dowels_test.cpp
+    face_measures_test.cpp
     face_region_test.cpp
     head_mesh_fit_test.cpp
     heatmap_test.cpp
