@@ -113,9 +113,12 @@ int runEval(const EvalOptions& o) {
     std::vector<forensic::MeasureLandmark> measureLandmarks;
     for (const EvalDowel& d : dowels)
         if (!d.name.empty()) measureLandmarks.push_back({d.name, d.position, d.direction});
-    const raycast::RayScene reconFace(recon), truthFace(truth);
-    const std::vector<const raycast::RayScene*> measuredFaces{&reconFace, &truthFace};
-    const std::vector<forensic::FaceMeasure> measures = forensic::tableOneMeasures(measureLandmarks, measuredFaces);
+    std::vector<forensic::FaceMeasure> measures;
+    if (!measureLandmarks.empty()) {  // the faces' scenes only when there are landmarks to measure
+        const raycast::RayScene reconFace(recon), truthFace(truth);
+        const std::vector<const raycast::RayScene*> measuredFaces{&reconFace, &truthFace};
+        measures = forensic::tableOneMeasures(measureLandmarks, measuredFaces);
+    }
     const auto measureMm = [](const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); };
 
     const std::string regionNote = region ? std::string("face, from the landmarks of ") + o.dowels + ": " + kRule

@@ -13,12 +13,8 @@ using namespace likeness::studio;
 using namespace likeness::studio::test;
 
 TEST_CASE("the Growth workspace renders the grown skull over the initial one", "[studio][render][growth]") {
-    const std::string sample = sampleFolder();
-    if (sample.empty()) {
-        WARN("the sample case is missing (tools/setup.sh; LIKENESS_SAMPLE_DIR): skipped");
-        SUCCEED("skipped");  // a skip, not a test without assertions
-        return;
-    }
+    const std::string sample = sampleFolderOrSkip();
+    if (sample.empty()) return;
     window();
     StudioApp app(documentFromCase(sampleCase(sample)), false);
     const std::string landmarks = forensic::assetsDirectory() + "/cases/cgal-skull/growth-landmarks.json";

@@ -27,12 +27,8 @@ RgbImage renderAt(StudioApp& app, render::StandardView view) {
 // TODO(issue 5): a render after an undo must equal the render before the command; on the sample project it
 // still differs in a third of the 3D view, so that check is not here until the cause is found.
 TEST_CASE("the studio window renders the sample project headless", "[studio][render]") {
-    const std::string sample = sampleFolder();
-    if (sample.empty()) {
-        WARN("the sample case is missing (tools/setup.sh; LIKENESS_SAMPLE_DIR): skipped");
-        SUCCEED("skipped");  // a skip, not a test without assertions
-        return;
-    }
+    const std::string sample = sampleFolderOrSkip();
+    if (sample.empty()) return;
     window();
     // The project written and read back, as a user opens it.
     const fs::path folder = scratchFolder("render");

@@ -36,6 +36,17 @@ inline std::string sampleFolder() {
     return fs::exists(p / "skull.ply") && fs::exists(p / "template.json") ? p.string() : std::string();
 }
 
+// The sample folder, or "" after recording the skip (a warning and a passing assertion, so a skipped test
+// is not one without assertions).
+inline std::string sampleFolderOrSkip() {
+    const std::string sample = sampleFolder();
+    if (sample.empty()) {
+        WARN("the sample case is missing (tools/setup.sh; LIKENESS_SAMPLE_DIR): skipped");
+        SUCCEED("skipped");
+    }
+    return sample;
+}
+
 // A folder under the temporary directory, emptied first.
 inline fs::path scratchFolder(const std::string& name) {
     const fs::path p = fs::temp_directory_path() / ("likeness_studio_app_" + name + "_" + std::to_string(::getpid()));

@@ -16,12 +16,8 @@ using namespace likeness::studio;
 using namespace likeness::studio::test;
 
 TEST_CASE("the whole sample reconstruction runs as a studio script", "[studio][script]") {
-    const std::string sample = sampleFolder();
-    if (sample.empty()) {
-        WARN("the sample case is missing (tools/setup.sh; LIKENESS_SAMPLE_DIR): skipped");
-        SUCCEED("skipped");  // a skip, not a test without assertions
-        return;
-    }
+    const std::string sample = sampleFolderOrSkip();
+    if (sample.empty()) return;
     window();
     const fs::path folder = scratchFolder("script");
     const std::string dowels = forensic::assetsDirectory() + "/cases/cgal-skull/dowels.json";
