@@ -14,12 +14,18 @@ namespace likeness::spline {
 namespace {
 
 // du x dv normalised; false where it vanishes (at the crown pole), whose normal needs duv.
-bool crossNormal(const Vec3& du, const Vec3& dv, Vec3& n) {
-    n = du.cross(dv);
-    const double n2 = n.squaredNorm();
-    const double s2 = du.squaredNorm() + dv.squaredNorm();
+// Written on scalars: the partials were just stored component by component, and reading them back
+// as 16-byte pairs (what Eigen's cross product compiles to) stalls on store forwarding, which made
+// this the hottest line of a tessellation.
+inline bool crossNormal(const Vec3& du, const Vec3& dv, Vec3& n) {
+    const double ax = du.x(), ay = du.y(), az = du.z();
+    const double bx = dv.x(), by = dv.y(), bz = dv.z();
+    const double nx = ay * bz - az * by, ny = az * bx - ax * bz, nz = ax * by - ay * bx;
+    const double n2 = nx * nx + ny * ny + nz * nz;
+    const double s2 = ax * ax + ay * ay + az * az + bx * bx + by * by + bz * bz;
     if (!(n2 > 1e-24 * s2 * s2)) return false;
-    n *= 1.0 / std::sqrt(n2);
+    const double inv = 1.0 / std::sqrt(n2);
+    n = Vec3(nx * inv, ny * inv, nz * inv);
     return true;
 }
 
