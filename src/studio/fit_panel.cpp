@@ -1,7 +1,10 @@
 // Step 3, Fit: the fit plan (levels in order with the share of the displacement each takes, data sets bound
 // to levels, tangent fitting, extra dowels), refitted on every change; the per-dowel residuals listed and
 // coloured as the dowels are in the view.
+#include <algorithm>
 #include <set>
+#include <utility>
+#include <vector>
 
 #include <imgui.h>
 
@@ -75,9 +78,26 @@ void StepPanels::drawFit(StudioApp& app) {
     } else {
         const Face& face = document.activeFace();
         const render::ResidualRamp ramp;
-        ImGui::Text("max %.3f mm, mean %.3f mm, %d iterations%s", face.fitted.fit.maxResidual,
-                    face.fitted.fit.meanResidual, face.fitted.fit.iterations,
-                    face.fitted.fit.converged ? "" : " (not converged)");
+        // The project's dowels first; after them the automatic extra and vault guides, which the fit
+        // follows only as far as the levels they are bound to allow (soft), so their residuals are apart.
+        const std::vector<fitting::ConstraintResidual>& all = face.fitted.fit.residuals;
+        const std::size_t own = std::min(p.dowels.size(), all.size());
+        auto stats = [&](std::size_t begin, std::size_t end) {
+            double maxD = 0.0, sum = 0.0;
+            for (std::size_t i = begin; i < end; ++i) {
+                maxD = std::max(maxD, all[i].distance);
+                sum += all[i].distance;
+            }
+            return std::pair{maxD, end > begin ? sum / static_cast<double>(end - begin) : 0.0};
+        };
+        const auto [dowelMax, dowelMean] = stats(0, own);
+        ImGui::Text("dowels: max %.3f mm, mean %.3f mm; %d iterations%s", dowelMax, dowelMean,
+                    face.fitted.fit.iterations, face.fitted.fit.converged ? "" : " (not converged)");
+        if (all.size() > own) {
+            const auto [guideMax, guideMean] = stats(own, all.size());
+            ImGui::TextDisabled("%zu extra and vault guides (soft): max %.2f mm, mean %.2f mm", all.size() - own,
+                                guideMax, guideMean);
+        }
         if (ImGui::BeginTable("residuals", 3,
                               ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV,
                               ImVec2(0, ImGui::GetTextLineHeightWithSpacing() * 12))) {

@@ -270,6 +270,7 @@ void StudioApp::lookFrom(render::StandardView view) {
     camera_.fit(scene.bounds(), 1.15);
     // The step panel covers the left of the window: centre the head in what is left of it.
     camera_.pan(0.5 * panelWidth_, 0);
+    aim_ = Aim{view, camera_.width(), camera_.height(), panelWidth_};
 }
 
 render::Scene StudioApp::buildScene() {
@@ -319,6 +320,8 @@ void StudioApp::frame(int width, int height, float scale) {
     refreshView();
     ImGui::NewFrame();
     panelWidth_ = 380.0f * scale;
+    if (aim_ && (aim_->width != camera_.width() || aim_->height != camera_.height() || aim_->panelWidth != panelWidth_))
+        lookFrom(aim_->view);
     const float toolBarHeight = drawToolBar(static_cast<float>(width), scale);
     const float statusHeight = ImGui::GetFrameHeightWithSpacing() + 2 * ImGui::GetStyle().WindowPadding.y;
     drawStepPanel(toolBarHeight, static_cast<float>(height) - toolBarHeight - statusHeight, scale);
@@ -495,11 +498,17 @@ void StudioApp::handleViewInput(int width, int height) {
     const ImVec2 delta = io.MouseDelta;
     const float sx = io.DisplayFramebufferScale.x, sy = io.DisplayFramebufferScale.y;
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Middle) ||
-        (io.KeyShift && ImGui::IsMouseDragging(ImGuiMouseButton_Right)))
+        (io.KeyShift && ImGui::IsMouseDragging(ImGuiMouseButton_Right))) {
         camera_.pan(delta.x * sx, delta.y * sy);
-    else if (ImGui::IsMouseDragging(ImGuiMouseButton_Right))
+        aim_.reset();
+    } else if (ImGui::IsMouseDragging(ImGuiMouseButton_Right)) {
         camera_.orbit(-0.4 * delta.x, 0.4 * delta.y);
-    if (io.MouseWheel != 0) camera_.zoom(std::pow(1.1, io.MouseWheel));
+        aim_.reset();
+    }
+    if (io.MouseWheel != 0) {
+        camera_.zoom(std::pow(1.1, io.MouseWheel));
+        aim_.reset();
+    }
     if (job_.running() || !ImGui::IsMousePosValid()) return;  // the job owns the document until it ends
     const Vec2 pixel(io.MousePos.x * sx, io.MousePos.y * sy);
     StepPanels::viewMouse(*this, pixel);

@@ -120,6 +120,14 @@ class StudioApp {
     std::uint64_t dragId_ = 0;
     bool dragging_ = false;
     float panelWidth_ = 380;
+    // The standard view last aimed at, and the viewport and panel width it was framed for: a frame of
+    // another size frames it again (the first frame, a resized window), until the user moves the camera.
+    struct Aim {
+        render::StandardView view;
+        int width, height;
+        float panelWidth;
+    };
+    std::optional<Aim> aim_;
     // Panel state (step_panels.cpp).
     struct PanelState;
     std::unique_ptr<PanelState> panel_;

@@ -2,6 +2,7 @@
 // render is not blank, the face covers a plausible share of it, and front and profile differ.
 #include <catch2/catch.hpp>
 
+#include "studio/dowel_commands.h"
 #include "studio/studio_app.h"
 #include "studio_app_fixtures.h"
 
@@ -24,8 +25,6 @@ RgbImage renderAt(StudioApp& app, render::StandardView view) {
 
 }  // namespace
 
-// TODO(issue 5): a render after an undo must equal the render before the command; on the sample project it
-// still differs in a third of the 3D view, so that check is not here until the cause is found.
 TEST_CASE("the studio window renders the sample project headless", "[studio][render]") {
     const std::string sample = sampleFolderOrSkip();
     if (sample.empty()) return;
@@ -58,4 +57,39 @@ TEST_CASE("the studio window renders the sample project headless", "[studio][ren
     CHECK(differingShare(front, left) > 0.03);
 
     fs::remove_all(folder);
+}
+
+// The window after an undo differs only in the status line ("Undid ...") and the Redo button; its 3D view
+// (the same renderer) must come back to the same pixels.
+TEST_CASE("a render after an undo equals the render before the command", "[studio][render]") {
+    const std::string sample = sampleFolderOrSkip();
+    if (sample.empty()) return;
+    window();
+    StudioApp app(documentFromCase(sampleCase(sample)), false);
+    const RgbImage before = renderAt(app, render::StandardView::ThreeQuarter);
+    const RgbImage viewBefore = app.renderView(kWidth, kHeight);
+    keep(before, "undo-before");
+    const std::string savedBefore = app.document().savedForm();
+
+    SECTION("a typed depth") { REQUIRE(app.execute(setDowelDepth(3, 14.0))); }
+    SECTION("a moved dowel") {
+        const Vec3 from = app.document().placedDowels()[5].position;
+        REQUIRE(app.execute(moveDowel(5, from + Vec3(6.0, 0.0, 0.0))));  // sideways, along the bone
+        CHECK((app.document().placedDowels()[5].position - from).norm() > 3.0);
+    }
+    const RgbImage changed = renderAt(app, render::StandardView::ThreeQuarter);
+    keep(changed, "undo-changed");
+    const double changedShare = differingShare(app.renderView(kWidth, kHeight), viewBefore);
+    INFO("the command changed " << changedShare * 100 << " % of the 3D view");
+    CHECK(changedShare > 0.0005);
+
+    app.undo();
+    REQUIRE(app.document().savedForm() == savedBefore);
+    const RgbImage after = renderAt(app, render::StandardView::ThreeQuarter);
+    keep(after, "undo-after");
+    const RgbImage viewAfter = app.renderView(kWidth, kHeight);
+    INFO("3D view: " << differingShare(viewBefore, viewAfter, 0) * 100 << " % of pixels differ");
+    CHECK(differingShare(viewBefore, viewAfter, 0) == 0.0);
+    INFO("window: " << differingShare(before, after, 0) * 100 << " % of pixels differ");
+    CHECK(differingShare(before, after, 0) < 0.01);
 }
