@@ -181,6 +181,21 @@ std::vector<Vec3> Reconstructor::tipsFor(const std::vector<double>& depths) cons
     return tips;
 }
 
+void Reconstructor::previewMove(std::size_t index, const Dowel& placed) {
+    if (index >= standard_.size())
+        throw Error("dowel " + std::to_string(index) + " is not one of the " + std::to_string(standard_.size()) +
+                    " standard dowels");
+    const Vec3 before = standard_[index].direction;
+    standard_[index].position = placed.position;
+    standard_[index].direction = placed.direction;
+    const std::vector<fitting::Constraint>& constraints = fitter_->constraints();
+    if (!constraints[index].normal || before == placed.direction) return;  // targets move in reconstruct()
+    std::vector<std::optional<Vec3>> normals;
+    for (const fitting::Constraint& c : constraints) normals.push_back(c.normal);
+    normals[index] = placed.direction;
+    fitter_->setNormals(normals);
+}
+
 Variant Reconstructor::reconstruct(const std::vector<double>& depths) {
     if (depths.size() != standard_.size())
         throw Error("the depth set has " + std::to_string(depths.size()) + " depths for " +

@@ -82,6 +82,13 @@ class Reconstructor {
     // Fits the head to the tips for one depth set (one depth per standard dowel, mm).
     Variant reconstruct(const std::vector<double>& depths);
 
+    // A drag's preview: standard dowel `index` takes `placed`'s base and direction, and only its own
+    // target and tangent plane follow; the alignment, every (u,v) and the extra and vault dowels stay as
+    // they were built (so the next fits cost what a new depth set costs). Not what a new Reconstructor
+    // for the moved dowels gives: the studio builds that when the drag ends. Throws Error for an index
+    // out of range.
+    void previewMove(std::size_t index, const Dowel& placed);
+
     const AlignmentResult& alignment() const { return alignment_; }
     const std::vector<Dowel>& standardDowels() const { return standard_; }
     const std::vector<ExtraDowel>& extraDowels() const { return extras_; }

@@ -41,6 +41,12 @@ EdgeCounts countEdges(const TriangleMesh& mesh) {
     return counts;
 }
 
+bool isClosedOutward(const TriangleMesh& mesh) {
+    if (mesh.faces.empty()) return false;
+    const EdgeCounts c = countEdges(mesh);
+    return c.boundaryEdges == 0 && c.nonManifoldEdges == 0 && c.inconsistentEdges == 0 && mesh.signedVolume() > 0.0;
+}
+
 std::vector<std::vector<int>> boundaryLoops(const TriangleMesh& mesh) {
     std::map<std::pair<int, int>, int> count;
     for (const auto& e : directedEdges(mesh)) ++count[{std::min(e.a, e.b), std::max(e.a, e.b)}];

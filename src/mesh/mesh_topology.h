@@ -17,6 +17,11 @@ struct EdgeCounts {
 // Counts edges by their number of incident faces. O(F log F).
 EdgeCounts countEdges(const TriangleMesh& mesh);
 
+// Whether the mesh is closed and consistently oriented outward: every edge shared by exactly two faces
+// running it in opposite directions, and a positive enclosed volume. Then only front faces can be
+// seen from outside it, and a renderer may cull back faces. O(F log F).
+bool isClosedOutward(const TriangleMesh& mesh);
+
 // Boundary loops as ordered vertex lists (each loop once). Assumes a manifold boundary.
 std::vector<std::vector<int>> boundaryLoops(const TriangleMesh& mesh);
 

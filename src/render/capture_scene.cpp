@@ -8,7 +8,7 @@ RgbImage captureScene(SceneRenderer& renderer, const Scene& scene, Camera camera
     OffscreenTarget target(options.width, options.height, options.samples);
     target.bind();
     camera.setViewport(options.width, options.height);
-    renderer.render(scene, camera);
+    renderer.render(scene, camera, options.frame);
     return target.read();
 }
 

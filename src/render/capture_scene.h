@@ -11,6 +11,7 @@ namespace likeness::render {
 struct CaptureOptions {
     int width = 1280, height = 800;  // pixels
     int samples = 4;                 // multisampling per pixel (lowered to what the driver offers)
+    FrameOptions frame;              // how the frame is drawn (multisampling on, the whole viewport)
 };
 
 // Renders `scene` seen by `camera` (its viewport set to the image size; aim it first, e.g. with

@@ -38,6 +38,10 @@ struct SceneMesh {
     float opacity = 1.0f;
     bool wireframe = false;  // its triangle edges over it
     bool visible = true;
+    // Drawn without back faces (half the triangles a software rasteriser has to fill). For an opaque
+    // surface that is closed and oriented outward (mesh::isClosedOutward) nothing visible is lost; for
+    // a translucent one oriented outward, only the inside seen through an opening (a face's neck).
+    bool cullBackFaces = false;
 };
 
 // A dowel (tissue-depth marker): a stick from base to tip, a sphere on the tip, both coloured by the fit

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <set>
+#include <string>
 
 #include <epoxy/gl.h>
 
@@ -73,15 +74,34 @@ const GpuMesh& SceneRenderer::upload(const SceneMesh& item) {
     return entry.gpu;
 }
 
-void SceneRenderer::render(const Scene& scene, const Camera& camera) {
+bool softwareRasteriser() {
+    const auto* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    if (!name) return false;
+    const std::string renderer(name);
+    for (const char* soft : {"llvmpipe", "softpipe", "swrast", "SWR", "Software Rasterizer"})
+        if (renderer.find(soft) != std::string::npos) return true;
+    return false;
+}
+
+void SceneRenderer::render(const Scene& scene, const Camera& camera, const FrameOptions& options) {
     glViewport(0, 0, camera.width(), camera.height());
+    glDisable(GL_SCISSOR_TEST);
     glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
+    if (options.multisample)
+        glEnable(GL_MULTISAMPLE);
+    else
+        glDisable(GL_MULTISAMPLE);
     glDepthMask(GL_TRUE);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glClearColor(0, 0, 0, 1);
     glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (options.visible) {
+        const auto& [x, y, w, h] = *options.visible;
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(x, y, std::max(w, 0), std::max(h, 0));
+    }
 
     // Uploads, and the cache trimmed to this scene.
     std::set<const mesh::TriangleMesh*> present;
@@ -121,7 +141,9 @@ void SceneRenderer::render(const Scene& scene, const Camera& camera) {
     glPolygonOffset(1.0f, 1.0f);
     for (const auto& [item, gpu] : opaque) {
         if (item->wireframe) glEnable(GL_POLYGON_OFFSET_FILL);
+        if (item->cullBackFaces) glEnable(GL_CULL_FACE);
         drawSurface(*item, *gpu);
+        glDisable(GL_CULL_FACE);
         glDisable(GL_POLYGON_OFFSET_FILL);
     }
 
@@ -164,6 +186,7 @@ void SceneRenderer::render(const Scene& scene, const Camera& camera) {
     for (const auto& [key, i] : order) {
         const auto& [item, gpu] = translucent[i];
         if (item->wireframe) glEnable(GL_POLYGON_OFFSET_FILL);
+        if (item->cullBackFaces) glEnable(GL_CULL_FACE);
         glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
         glDepthMask(GL_TRUE);
         glDepthFunc(GL_LESS);
@@ -172,6 +195,7 @@ void SceneRenderer::render(const Scene& scene, const Camera& camera) {
         glDepthMask(GL_FALSE);
         glDepthFunc(GL_LEQUAL);
         drawSurface(*item, *gpu);
+        glDisable(GL_CULL_FACE);
         glDisable(GL_POLYGON_OFFSET_FILL);
     }
     glDepthMask(GL_TRUE);
@@ -219,6 +243,8 @@ void SceneRenderer::render(const Scene& scene, const Camera& camera) {
         faceLines_.drawSegments();
     }
     glDisable(GL_BLEND);
+    glDisable(GL_SCISSOR_TEST);
+    glEnable(GL_MULTISAMPLE);
     checkGlError("drawing the scene");
 }
 

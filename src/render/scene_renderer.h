@@ -4,9 +4,11 @@
 // dowel-to-face lines. Needs a current GL 3.3 core context (an OffscreenContext or the studio's window)
 // for its whole life; it never creates one.
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "render/camera.h"
@@ -17,6 +19,20 @@
 #include "render/shader_program.h"
 
 namespace likeness::render {
+
+// How one frame is drawn.
+struct FrameOptions {
+    // Off: one sample per pixel even on a multisampled target (glDisable(GL_MULTISAMPLE)). A software
+    // rasteriser (Mesa's llvmpipe) fills a 4x target about 2.5 times slower, too slow for interaction;
+    // still renders keep it on.
+    bool multisample = true;
+    // The part of the viewport that is seen, in pixels from the bottom left (x, y, width, height); the
+    // rest (what the studio's panels cover) is cleared but not drawn. Empty: the whole viewport.
+    std::optional<std::array<int, 4>> visible;
+};
+
+// Whether the current GL context renders on the CPU (llvmpipe, softpipe, swrast, SWR), from GL_RENDERER.
+bool softwareRasteriser();
 
 class SceneRenderer {
   public:
@@ -30,7 +46,7 @@ class SceneRenderer {
     // Draws `scene` over the camera's viewport (glViewport 0, 0, width, height) of the bound framebuffer.
     // A mesh is uploaded when first seen and again when its pointer or revision changes; uploads of meshes
     // no longer in the scene are freed. Throws Error on a GL error, naming the step.
-    void render(const Scene& scene, const Camera& camera);
+    void render(const Scene& scene, const Camera& camera, const FrameOptions& options = {});
 
     // Blocks until every GL command issued so far has completed (glFinish), for timing frames.
     static void finish();

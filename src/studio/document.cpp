@@ -78,6 +78,8 @@ struct Document::Cache {
     Keyed<std::vector<forensic::Dowel>> placed;
     std::map<std::string, std::vector<double>> lookups;  // table depths by (table, fill, names)
     Keyed<forensic::Reconstructor> reconstructor;
+    std::string reconstructorShape;  // its key without the dowels' bases and directions
+    bool previewed = false;          // it holds previewed moves (Document::setDragPreview)
     int builds = 0, fits = 0, generation = 0;
     spline::TessellationOptions tessellation;
 
@@ -345,9 +347,35 @@ forensic::Reconstructor& Document::reconstructor() const {
     const std::vector<forensic::Dowel>& placed = placedDowels();
     const forensic::TemplateHead& head = templateHead();
     Json key = Json::array({meshKey(project_.skull->mesh), project_.templateHead});
-    for (const forensic::Dowel& d : placed) key.push_back(geometryKey(d));
+    Json shapeKey = key;
+    for (const forensic::Dowel& d : placed) {
+        key.push_back(geometryKey(d));
+        forensic::Dowel shape = d;  // what a drag leaves alone
+        shape.position = Vec3::Zero();
+        shape.direction = Vec3::UnitZ();
+        shapeKey.push_back(geometryKey(shape));
+    }
     key.push_back(planToJson(project_.plan));
-    return cache_->reconstructor.get(
+    shapeKey.push_back(planToJson(project_.plan));
+    const std::string shape = shapeKey.dump();
+    Keyed<forensic::Reconstructor>& cached = cache_->reconstructor;
+    if (dragPreview_ && cached.value && cached.key != key.dump() && cache_->reconstructorShape == shape) {
+        // Only bases and directions changed, during a drag: move them in the cached set-up.
+        forensic::Reconstructor& r = *cached.value;
+        for (std::size_t i = 0; i < placed.size(); ++i) {
+            const forensic::Dowel& was = r.standardDowels()[i];
+            if (was.position != placed[i].position || was.direction != placed[i].direction) r.previewMove(i, placed[i]);
+        }
+        cached.key = key.dump();
+        cache_->previewed = true;
+        ++cache_->generation;
+        return r;
+    }
+    if (!dragPreview_ && cache_->previewed) {
+        cached.key.clear();  // built for other dowels than the key says: build it again
+        cache_->previewed = false;
+    }
+    return cached.get(
         key.dump(),
         [&] {
             if (project_.variants.variants.empty()) throw Error("no depth tables chosen (step 5, Variants)");
@@ -384,9 +412,14 @@ forensic::Reconstructor& Document::reconstructor() const {
                 std::make_unique<forensic::Reconstructor>(head.surface, landmarkUv, skull(), placed, first, options);
             ++cache_->builds;
             ++cache_->generation;
+            cache_->reconstructorShape = shape;
             return r;
         },
         true);
+}
+
+bool Document::previewed() const {
+    return cache_->previewed;
 }
 
 const Face& Document::face(const std::string& variant) const {

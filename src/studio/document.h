@@ -113,7 +113,17 @@ class Document {
     int reconstructorBuilds() const;
     int fits() const;
 
+    // While the user drags a dowel (the mouse button held), moved and turned dowels refit with the cached
+    // set-up (forensic::Reconstructor::previewMove), at the cost of a new depth set instead of a new
+    // set-up. Once the preview is off, the next reconstructor() builds the set-up for the dowels as they
+    // are, so the faces equal those of a document that never previewed.
+    void setDragPreview(bool on) { dragPreview_ = on; }
+    bool dragPreview() const { return dragPreview_; }
+    // Whether the cached set-up holds previewed moves (a rebuild is due once the preview is off).
+    bool previewed() const;
+
   private:
+    bool dragPreview_ = false;
     struct Cache;
     std::string grownKey() const;
     Project project_;

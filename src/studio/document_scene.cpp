@@ -13,6 +13,7 @@ render::Scene documentScene(const Document& document, const ViewMeshes& meshes, 
         skull.mesh = meshes.skull;
         skull.material = render::Material::Bone;
         skull.wireframe = options.wireframe;
+        skull.cullBackFaces = meshes.skullClosed;
         scene.meshes.push_back(std::move(skull));
     }
     if (meshes.face && options.showFace) {
@@ -24,11 +25,15 @@ render::Scene documentScene(const Document& document, const ViewMeshes& meshes, 
         face.vertexColours = meshes.faceHeatMap;
         face.opacity = meshes.faceHeatMap ? 1.0f : options.faceOpacity;
         face.wireframe = options.wireframe;
+        // A tessellated head is consistently oriented by construction; outward when it encloses a positive
+        // volume (open at the neck, the sign still holds).
+        face.cullBackFaces = meshes.face->signedVolume() > 0.0;
         scene.meshes.push_back(face);
         if (meshes.second) {
             face.name = "face-beside";
             face.mesh = meshes.second;
             face.vertexColours = false;
+            face.cullBackFaces = meshes.second->signedVolume() > 0.0;
             scene.meshes.push_back(std::move(face));
         }
     }

@@ -37,6 +37,7 @@ struct ViewOptions {
 // Meshes of the view kept between frames, so the renderer uploads them only when they change.
 struct ViewMeshes {
     std::shared_ptr<const mesh::TriangleMesh> skull, face;
+    bool skullClosed = false;  // mesh::isClosedOutward(*skull): drawn without back faces
     std::shared_ptr<const mesh::TriangleMesh> second;  // another variant's face beside it (side by side)
     bool faceHeatMap = false;  // the face carries per-vertex heat-map colours (Compare), drawn opaque
     // The Growth workspace: the mesh to grow and the grown mesh, each with vertex colours when

@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/stopwatch.h"
 #include "render/offscreen_target.h"
+#include "render/scene_renderer.h"
 #include "spline/control_net.h"
 #include "studio/dowel_commands.h"
 #include "studio/sculpt_commands.h"
@@ -37,24 +38,33 @@ double median(std::vector<double> values) {
 }
 
 // One edit, timed to the end of the frame that shows it, then undone (and the view brought back).
-double timeEdit(StudioWindow& window, StudioApp& app, const render::OffscreenTarget& target,
-                std::unique_ptr<Command> command) {
+// `undo`: undo it afterwards (and bring the view back).
+BenchFigures::Edit timeEdit(StudioWindow& window, StudioApp& app, const render::OffscreenTarget& target,
+                           std::unique_ptr<Command> command, bool undo = true) {
+    BenchFigures::Edit edit;
     Stopwatch clock;
     if (!app.execute(std::move(command))) throw Error("bench: " + app.message());
     app.refreshView();
+    edit.meshMs = clock.elapsedMs();
     drawFrame(window, app, target);
     glFinish();
-    const double ms = clock.elapsedMs();
+    edit.shownMs = clock.elapsedMs();
+    if (!undo) return edit;
     app.undo();
     app.refreshView();
     drawFrame(window, app, target);
-    return ms;
+    return edit;
 }
 
 }  // namespace
 
 RgbImage renderStudioFrame(StudioWindow& window, StudioApp& app, const HeadlessFrameOptions& options) {
     render::OffscreenTarget target(options.width, options.height);
+    struct Still {  // multisampled even on a software rasteriser, back to interactive frames after
+        StudioApp& app;
+        explicit Still(StudioApp& a) : app(a) { app.setStillFrames(true); }
+        ~Still() { app.setStillFrames(false); }
+    } still(app);
     for (int k = 0; k < std::max(1, options.frames); ++k) {
         app.refreshView();
         drawFrame(window, app, target);
@@ -67,7 +77,9 @@ RgbImage renderStudioFrame(StudioWindow& window, StudioApp& app, const HeadlessF
 BenchFigures benchStudio(StudioWindow& window, StudioApp& app, int frames, const HeadlessFrameOptions& options) {
     BenchFigures figures;
     figures.renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-    render::OffscreenTarget target(options.width, options.height);
+    // The interactive window's framebuffer: 4x multisampled on a GPU, one sample on a CPU rasteriser
+    // (StudioWindow), frames drawn as the interactive studio draws them.
+    render::OffscreenTarget target(options.width, options.height, render::softwareRasteriser() ? 1 : 4);
     for (int k = 0; k < 3; ++k) {  // warm-up: fit, upload, ImGui layout
         app.refreshView();
         drawFrame(window, app, target);
@@ -87,28 +99,54 @@ BenchFigures benchStudio(StudioWindow& window, StudioApp& app, int frames, const
     const std::size_t index = document.project().dowels.size() / 2;
     const forensic::Dowel& dowel = document.placedDowels()[index];
     const Vec3 along = dowel.direction.unitOrthogonal();
-    figures.dowelDragMs = timeEdit(window, app, target, moveDowel(index, dowel.position + along, 1));
+    // A drag previews with the cached set-up, as the interactive studio does while the button is held;
+    // the release builds the set-up for the moved dowel.
+    document.setDragPreview(true);
+    const Vec3 from = dowel.position;
+    if (!app.execute(moveDowel(index, from + 0.5 * along, 1))) throw Error("bench: " + app.message());
+    app.refreshView();
+    figures.dowelDrag = timeEdit(window, app, target, moveDowel(index, from + along, 1), false);
+    {
+        Stopwatch clock;
+        document.setDragPreview(false);
+        app.invalidateView();
+        app.refreshView();
+        figures.dragRelease.meshMs = clock.elapsedMs();
+        drawFrame(window, app, target);
+        glFinish();
+        figures.dragRelease.shownMs = clock.elapsedMs();
+    }
+    app.undo();
+    app.refreshView();
+    drawFrame(window, app, target);
     const double depth = document.depths(document.project().variants.active)[index];
-    figures.depthChangeMs = timeEdit(window, app, target, setDowelDepth(index, depth + 1.0));
+    figures.depthChange = timeEdit(window, app, target, setDowelDepth(index, depth + 1.0));
     const Face& face = document.activeFace();
     const int level = face.surface.levelCount() - 1;
     const spline::ControlNet net = spline::controlNet(face.surface, level);
     if (!net.points.empty())
-        figures.sculptDragMs = timeEdit(
+        figures.sculptDrag = timeEdit(
             window, app, target, moveControlPoints(level, net.logical[net.points.size() / 2], Vec3(0, 0, 1), 0, 1));
     return figures;
 }
 
 std::string formatBench(const BenchFigures& f, int width, int height) {
-    char text[1024];
+    char text[1400];
     std::snprintf(text, sizeof text,
                   "| measure (%dx%d, %s) | ms | target |\n"
                   "|---|---:|---:|\n"
                   "| frame (median) | %.1f | 33 |\n"
-                  "| dowel drag -> refit -> re-tessellate -> re-upload | %.1f | 16 |\n"
-                  "| dowel depth -> refit -> re-tessellate -> re-upload | %.1f | 16 |\n"
-                  "| control point drag -> re-tessellate -> re-upload | %.1f | 16 |\n",
-                  width, height, f.renderer.c_str(), f.frameMedianMs, f.dowelDragMs, f.depthChangeMs, f.sculptDragMs);
+                  "| dowel drag -> refit (cached set-up) -> re-tessellate | %.1f | 16 |\n"
+                  "| ... -> re-upload -> frame shown | %.1f | |\n"
+                  "| drag released -> new set-up -> refit -> re-tessellate | %.1f | |\n"
+                  "| ... -> re-upload -> frame shown | %.1f | |\n"
+                  "| dowel depth -> refit -> re-tessellate | %.1f | 16 |\n"
+                  "| ... -> re-upload -> frame shown | %.1f | |\n"
+                  "| control point drag -> re-tessellate | %.1f | 16 |\n"
+                  "| ... -> re-upload -> frame shown | %.1f | |\n",
+                  width, height, f.renderer.c_str(), f.frameMedianMs, f.dowelDrag.meshMs, f.dowelDrag.shownMs,
+                  f.dragRelease.meshMs, f.dragRelease.shownMs,
+                  f.depthChange.meshMs, f.depthChange.shownMs, f.sculptDrag.meshMs, f.sculptDrag.shownMs);
     return text;
 }
 

@@ -21,9 +21,15 @@ RgbImage renderStudioFrame(StudioWindow& window, StudioApp& app, const HeadlessF
 
 struct BenchFigures {
     double frameMedianMs = 0;  // a whole studio frame at the size, GL finished
-    double dowelDragMs = 0;    // move a dowel on the skull -> refit -> re-tessellate -> re-upload -> frame
-    double depthChangeMs = 0;  // a dowel's depth -> refit (cached set-up) -> re-tessellate -> re-upload -> frame
-    double sculptDragMs = 0;   // drag a control point -> re-apply -> re-tessellate -> re-upload -> frame
+    // Each edit timed twice: to the new mesh (the command, refit and re-tessellation, before any GL),
+    // and to the end of the frame that shows it (re-upload and drawing included).
+    struct Edit {
+        double meshMs = 0, shownMs = 0;
+    };
+    Edit dowelDrag;    // move a dowel on the skull during a drag -> refit -> re-tessellate (-> re-upload -> frame)
+    Edit dragRelease;  // the drag ends -> a new set-up for the moved dowel -> refit -> re-tessellate (-> ...)
+    Edit depthChange;  // a dowel's depth -> refit (cached set-up) -> re-tessellate (-> ...)
+    Edit sculptDrag;   // drag a control point -> re-apply -> re-tessellate (-> ...)
     std::string renderer;      // GL_RENDERER
 };
 

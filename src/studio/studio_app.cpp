@@ -12,6 +12,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/stopwatch.h"
+#include "mesh/mesh_topology.h"
 #include "render/offscreen_target.h"
 #include "studio/case_commands.h"
 #include "studio/growth_scene.h"
@@ -53,6 +54,7 @@ StudioApp::StudioApp(Document document, bool interactive)
       document_(std::make_unique<Document>(std::move(document))),
       stack_(std::make_unique<CommandStack>(*document_)),
       panel_(StepPanels::makeState()) {
+    softwareRasteriser_ = render::softwareRasteriser();
     if (const std::string file = recentFile(); !file.empty() && fs::exists(file)) {
         std::ifstream in(file);
         for (std::string line; std::getline(in, line) && recent_.size() < kRecentCount;)
@@ -237,12 +239,14 @@ void StudioApp::refreshView() {
         // The skull is copied (and uploaded) again only when it changes.
         if (p.steps.current == 1 && panel_->ctPreview) {
             meshes_.skull = panel_->ctPreview;
+            meshes_.skullClosed = false;
             skullSource_.reset();
         } else if (!p.skull) {
             meshes_.skull.reset();
             skullSource_.reset();
         } else if (!meshes_.skull || skullSource_ != p.skull) {
             meshes_.skull = std::make_shared<const mesh::TriangleMesh>(document_->skull().mesh());
+            meshes_.skullClosed = mesh::isClosedOutward(*meshes_.skull);
             skullSource_ = p.skull;
         }
         if (view_.growth && p.growth) StepPanels::growthMeshes(*this, meshes_);
@@ -259,7 +263,8 @@ void StudioApp::refreshView() {
     ++meshes_.revision;
     lastRefreshMs_ = clock.elapsedMs();
     if (!aimed_ && (meshes_.skull || meshes_.face || meshes_.initial)) {
-        lookFrom(render::StandardView::Front);
+        // The first meshes: aim from the view asked for before they existed (a script, --view), else the front.
+        lookFrom(aim_ ? aim_->view : render::StandardView::Front);
         aimed_ = true;
     }
 }
@@ -319,6 +324,15 @@ void StudioApp::frame(int width, int height, float scale) {
     camera_.setViewport(std::max(width, 1), std::max(height, 1));
     refreshView();
     ImGui::NewFrame();
+    // A drag refits with the cached set-up (Document::setDragPreview); releasing the button builds the
+    // set-up for the moved dowels, off the UI thread like every fit.
+    if (interactive_ && !job_.running()) {
+        const bool held = ImGui::IsMouseDown(ImGuiMouseButton_Left);
+        if (held != document_->dragPreview()) {
+            document_->setDragPreview(held);
+            if (!held && document_->previewed()) documentChanged();
+        }
+    }
     panelWidth_ = 380.0f * scale;
     if (aim_ && (aim_->width != camera_.width() || aim_->height != camera_.height() || aim_->panelWidth != panelWidth_))
         lookFrom(aim_->view);
@@ -329,7 +343,12 @@ void StudioApp::frame(int width, int height, float scale) {
     drawPrompts();
     handleViewInput(width, height);
     ImGui::Render();
-    renderer_.render(buildScene(), camera_);
+    // The 3D view is seen right of the step panel, between the tool bar and the status line.
+    render::FrameOptions options;
+    options.multisample = stillFrames_ || !softwareRasteriser_;
+    const int left = static_cast<int>(panelWidth_), bottom = static_cast<int>(statusHeight);
+    options.visible = std::array<int, 4>{left, bottom, width - left, height - bottom - static_cast<int>(toolBarHeight)};
+    renderer_.render(buildScene(), camera_, options);
 }
 
 float StudioApp::drawToolBar(float width, float scale) {

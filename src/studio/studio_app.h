@@ -36,6 +36,9 @@ class StudioApp {
     // rendering), handles the view's mouse input, and draws the 3D view and the UI into the bound
     // framebuffer. `scale`: the UI's content scale (HiDPI).
     void frame(int width, int height, float scale = 1.0f);
+    // Still frames (headless renders, screenshots) are always multisampled; interactive ones only on a
+    // GPU (on a software rasteriser 4x multisampling makes a frame about 2.5 times slower).
+    void setStillFrames(bool still) { stillFrames_ = still; }
     // Whether the user may leave now; otherwise the unsaved-changes prompt is opened.
     bool requestQuit();
     // True once the user confirmed leaving (from the prompt).
@@ -120,6 +123,8 @@ class StudioApp {
     std::uint64_t dragId_ = 0;
     bool dragging_ = false;
     float panelWidth_ = 380;
+    bool softwareRasteriser_ = false;  // the GL context renders on the CPU (render::softwareRasteriser)
+    bool stillFrames_ = false;
     // The standard view last aimed at, and the viewport and panel width it was framed for: a frame of
     // another size frames it again (the first frame, a resized window), until the user moves the camera.
     struct Aim {

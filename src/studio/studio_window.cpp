@@ -10,6 +10,7 @@
 #include <imgui_impl_opengl3.h>
 
 #include "core/error.h"
+#include "render/scene_renderer.h"
 
 namespace likeness::studio {
 namespace {
@@ -30,17 +31,28 @@ StudioWindow::StudioWindow(const WindowOptions& options) {
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-    // Multisampling for the window on screen; headless renders draw into a multisampled off-screen target.
+    // Multisampling for the window on screen (on a GPU, below); headless renders draw into a multisampled
+    // off-screen target.
     glfwWindowHint(GLFW_SAMPLES, options.visible ? 4 : 0);
     glfwWindowHint(GLFW_VISIBLE, options.visible ? GLFW_TRUE : GLFW_FALSE);
     glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
-    window_ = glfwCreateWindow(options.width, options.height, options.title.c_str(), nullptr, nullptr);
-    if (!window_) {
-        const std::string why = lastGlfwError();
-        glfwTerminate();
-        throw Error("likeness-studio: no OpenGL 3.3 core window (" + why + ")");
+    const auto open = [&] {
+        window_ = glfwCreateWindow(options.width, options.height, options.title.c_str(), nullptr, nullptr);
+        if (!window_) {
+            const std::string why = lastGlfwError();
+            glfwTerminate();
+            throw Error("likeness-studio: no OpenGL 3.3 core window (" + why + ")");
+        }
+        glfwMakeContextCurrent(window_);
+    };
+    open();
+    if (options.visible && render::softwareRasteriser()) {
+        // A CPU rasteriser (llvmpipe under Xvfb) fills a 4x window about 2.5 times slower: interactive
+        // frames get one sample per pixel; still renders keep their multisampled off-screen targets.
+        glfwDestroyWindow(window_);
+        glfwWindowHint(GLFW_SAMPLES, 0);
+        open();
     }
-    glfwMakeContextCurrent(window_);
     glfwSwapInterval(1);
     float sx = 1, sy = 1;
     glfwGetWindowContentScale(window_, &sx, &sy);

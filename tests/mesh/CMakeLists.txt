@@ -17,5 +17,6 @@ likeness_add_test_suite(likeness_mesh_tests
     taubin_smooth_test.cpp
     vertex_adjacency_test.cpp
     decimate_test.cpp
+    mesh_topology_test.cpp
   LIBS likeness::mesh
   LABELS mesh)

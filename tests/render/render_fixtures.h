@@ -26,10 +26,11 @@ inline SceneRenderer& renderer() {
     return instance;
 }
 
-inline RgbImage capture(const Scene& scene, const Camera& camera, int width, int height) {
+inline RgbImage capture(const Scene& scene, const Camera& camera, int width, int height, const FrameOptions& frame = {}) {
     CaptureOptions options;
     options.width = width;
     options.height = height;
+    options.frame = frame;
     return captureScene(renderer(), scene, camera, options);
 }
 

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "core/error.h"
+#include "mesh/mesh_topology.h"
 #include "mesh/test_meshes.h"
 #include "render/offscreen_target.h"
 #include "render/render_fixtures.h"
@@ -122,6 +123,49 @@ TEST_CASE("The same scene renders to the same bytes twice", "[render][gl]") {
     const RgbImage a = capture(scene, camera, 256, 192);
     const RgbImage b = capture(scene, camera, 256, 192);
     CHECK(a.rgb == b.rgb);
+}
+
+TEST_CASE("Culled back faces change nothing on a closed outward mesh, opaque or translucent", "[render][gl]") {
+    Scene scene;
+    scene.meshes.push_back(item("skull", mesh::test::icosphere(3, 30.0), Material::Bone, Colour(0.2f, 0.3f, 0.9f)));
+    scene.meshes.push_back(item("face", mesh::test::icosphere(4, 50.0), Material::Skin));
+    scene.meshes[1].opacity = 0.5f;
+    REQUIRE(mesh::isClosedOutward(*scene.meshes[0].mesh));
+    const Camera camera = aimed(scene, StandardView::ThreeQuarter, 200, 160);
+    const RgbImage drawn = capture(scene, camera, 200, 160);
+    for (SceneMesh& m : scene.meshes) m.cullBackFaces = true;
+    const RgbImage culled = capture(scene, camera, 200, 160);
+    // Equal but for a few multisampled silhouette pixels a rim back face used to touch.
+    CHECK(differingShare(drawn, culled) == 0.0);
+    CHECK(differingShare(drawn, culled, 0) < 0.001);
+    // Turned inside out, the sphere shows its far side instead: culling is really on.
+    mesh::TriangleMesh flipped = *scene.meshes[0].mesh;
+    for (auto& f : flipped.faces) std::swap(f[1], f[2]);
+    scene.meshes[0].mesh = shared(flipped);
+    CHECK(differingShare(drawn, capture(scene, camera, 200, 160)) > 0.05);
+}
+
+TEST_CASE("Frame options: one sample per pixel, and only the visible part drawn", "[render][gl]") {
+    const Scene scene = markedSphere();
+    const Camera camera = aimed(scene, StandardView::Front, 240, 160);
+    const RgbImage multi = capture(scene, camera, 240, 160);
+    FrameOptions single;
+    single.multisample = false;
+    const RgbImage one = capture(scene, camera, 240, 160, single);
+    // The same picture but for the anti-aliased edges.
+    CHECK(differingShare(multi, one, 0) > 0.0);
+    CHECK(differingShare(multi, one, 60) < 0.05);
+    // Only the right half drawn: it equals the full frame there; the left half is cleared to black.
+    FrameOptions half;
+    half.visible = std::array<int, 4>{120, 0, 120, 160};
+    const RgbImage right = capture(scene, camera, 240, 160, half);
+    for (int y = 0; y < 160; y += 7)
+        for (int x = 0; x < 240; x += 5) {
+            if (x >= 120)
+                CHECK(pixel(right, x, y) == pixel(multi, x, y));
+            else
+                CHECK(pixel(right, x, y) == std::array<int, 3>{0, 0, 0});
+        }
 }
 
 TEST_CASE("A translucent face lets the skull through; an opaque one hides it", "[render][gl]") {

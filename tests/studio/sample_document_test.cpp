@@ -1,6 +1,7 @@
 // The sample case as a document (when tools/setup.sh has prepared it; skipped otherwise): it refits
 // through all 32 tips, obese changes the face, and a nose-tip edit at the finest level survives variant
-// switches and refits; a dowel drag refits through its tip and is one undo step.
+// switches and refits; a dowel drag refits through its tip and is one undo step; a previewed drag ends
+// in the faces of a document that never previewed.
 
 #include <catch2/catch.hpp>
 
@@ -132,5 +133,52 @@ TEST_CASE("The sample document", "[studio][sample]") {
         CHECK(doc.reconstructorBuilds() == builds);
         CHECK(typed.fitted.fit.residuals[i].distance < 0.05);
         CHECK(stack.size() == 2);
+    }
+
+    SECTION("a previewed drag refits with the cached set-up and ends as if there had been no preview") {
+        doc.activeFace();
+        const int builds = doc.reconstructorBuilds();
+        const std::size_t i = dowelNamed(doc, "zygomatic-arch-l");
+        const Vec3 start = doc.project().dowels[i].position;
+        doc.setDragPreview(true);
+        for (int k = 1; k <= 3; ++k) {
+            stack.execute(moveDowel(i, start + Vec3(0.4 * k, 0, 0.3 * k), 7));
+            const Face& face = doc.activeFace();
+            CHECK(doc.reconstructorBuilds() == builds);  // the cached set-up
+            CHECK(doc.previewed());
+            // The moved tip is met: the moved dowel's own target moved with it.
+            const forensic::Dowel& moved = doc.placedDowels()[i];
+            const Vec3 tip = moved.position + doc.depths(doc.project().variants.active)[i] * moved.direction;
+            CHECK((face.fitted.tips[i] - tip).norm() < 1e-9);
+            CHECK(face.fitted.fit.residuals[i].distance < 0.05);
+        }
+        doc.setDragPreview(false);
+        const mesh::TriangleMesh released = doc.activeFace().mesh;
+        CHECK(doc.reconstructorBuilds() == builds + 1);
+        CHECK_FALSE(doc.previewed());
+        CHECK(stack.size() == 1);
+
+        // A document opened on the same project, never previewed, gives the same face to the bit.
+        TempFolder tmp("preview");
+        stack.save(tmp.file("moved.likeness.json"));
+        const Document fresh = Document::open(tmp.file("moved.likeness.json"));
+        const mesh::TriangleMesh& expected = fresh.activeFace().mesh;
+        REQUIRE(expected.vertexCount() == released.vertexCount());
+        double worst = 0;
+        for (std::size_t k = 0; k < expected.vertexCount(); ++k)
+            worst = std::max(worst, (expected.positions[k] - released.positions[k]).norm());
+        CHECK(worst == 0.0);
+
+        // Undone, the face is the one before the drag.
+        const mesh::TriangleMesh& before = [&]() -> const mesh::TriangleMesh& {
+            stack.undo();
+            return doc.activeFace().mesh;
+        }();
+        Document original = documentFromCase(sampleCase(sample));
+        const mesh::TriangleMesh& first = original.activeFace().mesh;
+        worst = 0;
+        for (std::size_t k = 0; k < first.vertexCount(); ++k)
+            worst = std::max(worst, (first.positions[k] - before.positions[k]).norm());
+        CHECK(worst == 0.0);
     }
 }
