@@ -1,5 +1,6 @@
 add_library(likeness_fitting
   fit_plan.cpp
+  anderson_acceleration.cpp
   fit_result.cpp
   scattered_update.cpp
   least_norm_solver.cpp

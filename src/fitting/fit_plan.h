@@ -48,6 +48,9 @@ struct FitOptions {
     double stallTolerance =
         1e-4;                 // stop iterating when an iteration improves the largest residual less than this share
     bool fitTangents = true;  // use target normals where given (Appendix A)
+    // Scattered route: the last step's passes are combined by Anderson acceleration over this many
+    // passes (anderson_acceleration.h); 0 iterates plain passes.
+    int accelerationDepth = 5;
     double damping = 1e-10;   // least-norm route: Tikhonov term relative to the mean diagonal
     // A constraint is fitted at a level >= 1 only where that level's unknowns carry at least this
     // share of its basis weight; elsewhere (outside a refined region, at its rim, beside the locked

@@ -13,9 +13,11 @@
 #include <limits>
 #include <map>
 #include <numbers>
+#include <optional>
 
 #include "core/error.h"
 #include "core/stopwatch.h"
+#include "fitting/anderson_acceleration.h"
 #include "fitting/least_norm_solver.h"
 #include "fitting/scattered_update.h"
 
@@ -304,8 +306,32 @@ void SurfaceFitter::accumulate(LevelCache& c, const std::vector<int>* positions,
     for (ScatteredUpdate& u : blocks) c.update.absorb(u);
 }
 
+struct SurfaceFitter::MoveLog {
+    std::map<int, std::vector<int>> slotOf;  // per level: control point -> slot, or -1
+    std::vector<std::pair<int, int>> slots;  // (level, control point) per slot
+    std::vector<double> moves;               // x, y, z per slot: what the current pass moved
+
+    void begin() { moves.assign(3 * slots.size(), 0.0); }
+    Eigen::VectorXd vector() const { return Eigen::Map<const Eigen::VectorXd>(moves.data(), std::ssize(moves)); }
+    void add(const spline::HierarchicalSurface& surface, int level, const std::vector<int>& dofs,
+             const std::vector<Vec3>& m) {
+        std::vector<int>& map = slotOf[level];
+        if (map.empty()) map.assign(static_cast<std::size_t>(surface.dofCount(level)), -1);
+        for (std::size_t k = 0; k < dofs.size(); ++k) {
+            int& slot = map[static_cast<std::size_t>(dofs[k])];
+            if (slot < 0) {
+                slot = static_cast<int>(slots.size());
+                slots.emplace_back(level, dofs[k]);
+                moves.resize(3 * slots.size(), 0.0);
+            }
+            for (int a = 0; a < 3; ++a) moves[3 * static_cast<std::size_t>(slot) + a] += m[k][a];
+        }
+    }
+};
+
 void SurfaceFitter::displace(LevelCache& c) {
     c.update.finish(dofs_, moves_);
+    if (log_) log_->add(surface_, c.level, dofs_, moves_);
     displace(c.level, dofs_, moves_);
 }
 
@@ -457,7 +483,13 @@ FitResult SurfaceFitter::fit() {
         if (st.constraints > 0) {
             // The last step completes the fit: its DF applies to the first pass, then it iterates.
             const int cap = last ? std::max(1, options_.maxIterations) : 1;
-            double previous = std::numeric_limits<double>::infinity();
+            // Passes after the first (DF 1, the same map each time) are accelerated on the scattered route.
+            const bool accelerate = last && options_.route == FitRoute::Scattered && options_.accelerationDepth > 0;
+            std::optional<AndersonAcceleration> anderson;
+            MoveLog log;
+            if (accelerate) anderson.emplace(options_.accelerationDepth);
+            double previous = std::numeric_limits<double>::infinity(), best = previous;
+            int sinceBest = 0;
             bool measured = false, ok = false;
             for (int it = 0; it < cap; ++it) {
                 if (it > 0) {
@@ -466,17 +498,35 @@ FitResult SurfaceFitter::fit() {
                         measured = true;
                         break;
                     }
-                    // Stalled (e.g. more constraints than the level can meet): stop, not converged.
-                    if (st.maxAfter > previous * (1.0 - options_.stallTolerance)) {
+                    // Stalled (e.g. more constraints than the level can meet): stop, not converged. The
+                    // accelerated passes need not improve every time: they stall when the best residual
+                    // has not improved for more passes than they remember.
+                    if (!anderson && st.maxAfter > previous * (1.0 - options_.stallTolerance)) {
                         measured = true;
                         break;
                     }
+                    if (anderson) {
+                        if (st.maxAfter < best * (1.0 - options_.stallTolerance)) {
+                            best = st.maxAfter;
+                            sinceBest = 0;
+                        } else if (++sinceBest > options_.accelerationDepth + 2) {
+                            measured = true;
+                            break;
+                        }
+                        if (st.maxAfter > 2.0 * best) anderson->reset();  // a combination that overshot
+                    }
                     previous = st.maxAfter;
+                }
+                if (anderson && it > 0) {
+                    log.begin();
+                    log_ = &log;
                 }
                 for (LevelCache* c : groups) {
                     const double before = pass(*c, it == 0 && c->level == step.level ? step.displacementFraction : 1.0);
                     if (it == 0) st.maxBefore = std::max(st.maxBefore, before);
                 }
+                log_ = nullptr;
+                if (anderson && it > 0) applyExtra(log, anderson->step(log.vector()));
                 ++st.iterations;
             }
             if (!measured) ok = measure(groups, st);
@@ -491,6 +541,18 @@ FitResult SurfaceFitter::fit() {
     result = summarise(std::move(result));
     result.timeMs = total.elapsedMs();
     return result;
+}
+
+void SurfaceFitter::applyExtra(const MoveLog& log, const Eigen::VectorXd& extra) {
+    std::map<int, std::pair<std::vector<int>, std::vector<Vec3>>> byLevel;
+    for (std::size_t slot = 0; slot < log.slots.size(); ++slot) {
+        const Vec3 move = extra.segment<3>(static_cast<Eigen::Index>(3 * slot));
+        if (move == Vec3::Zero()) continue;
+        auto& [dofs, moves] = byLevel[log.slots[slot].first];
+        dofs.push_back(log.slots[slot].second);
+        moves.push_back(move);
+    }
+    for (const auto& [level, dm] : byLevel) displace(level, dm.first, dm.second);
 }
 
 FitResult SurfaceFitter::summarise(FitResult r) const {

@@ -76,6 +76,11 @@ class SurfaceFitter {
     void displace(LevelCache& cache);
     void displace(int level, const std::vector<int>& dofs, const std::vector<Vec3>& moves);
     FitResult summarise(FitResult result) const;
+    // The moves the passes of the last step make, per (level, control point), for the acceleration.
+    struct MoveLog;
+    MoveLog* log_ = nullptr;  // recording while set
+    // Applies the acceleration's extra move (3 entries per slot of `log`).
+    void applyExtra(const MoveLog& log, const Eigen::VectorXd& extra);
 
     spline::HierarchicalSurface base_;
     spline::HierarchicalSurface surface_;

@@ -1,5 +1,6 @@
 #include "studio/case_commands.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -8,6 +9,7 @@
 #include "forensic/assets_directory.h"
 #include "forensic/depth_lookup.h"
 #include "forensic/face_region.h"
+#include "forensic/tissue_depth_table.h"
 #include "studio/project_file.h"
 
 namespace likeness::studio {
@@ -148,6 +150,37 @@ std::unique_ptr<Command> setActiveVariant(const std::string& name) {
         v.active = name;
         return v;
     });
+}
+
+std::unique_ptr<Command> addDepthTableFile(const std::string& path) {
+    return replacePart("Add depth tables " + fs::path(path).filename().string(), &Project::variants,
+                       [=](const Document& doc) {
+                           VariantSet v = doc.project().variants;
+                           const std::string file = absolutePath(path);
+                           if (std::find(v.tableFiles.begin(), v.tableFiles.end(), file) != v.tableFiles.end())
+                               throw Error(file + ": already one of the project's tables");
+                           if (!fs::is_regular_file(file)) throw Error(file + ": no such file");
+                           forensic::TissueDepthLibrary probe = doc.depthLibrary();  // the tables so far
+                           probe.addFile(file);  // throws naming the file
+                           v.tableFiles.push_back(file);
+                           return v;
+                       });
+}
+
+std::unique_ptr<Command> removeDepthTableFile(const std::string& path) {
+    return replacePart("Remove depth tables " + fs::path(path).filename().string(), &Project::variants,
+                       [=](const Document& doc) {
+                           VariantSet v = doc.project().variants;
+                           const auto it = std::find(v.tableFiles.begin(), v.tableFiles.end(), path);
+                           if (it == v.tableFiles.end()) throw Error(path + ": not one of the project's tables");
+                           for (const forensic::TissueDepthTable& t : forensic::readTissueDepthCsv(path))
+                               for (const VariantChoice& c : v.variants)
+                                   if (doc.depthLibrary().resolve(c.table).id() == t.id())
+                                       throw Error("variant '" + c.name + "' uses " + t.id() + " from " + path +
+                                                   ": choose another table for it first");
+                           v.tableFiles.erase(it);
+                           return v;
+                       });
 }
 
 std::unique_ptr<Command> setGroundTruth(const std::optional<MeshSource>& truth) {

@@ -41,6 +41,11 @@ std::unique_ptr<Command> setTangentFitting(bool on);
 std::unique_ptr<Command> setVariants(const VariantSet& variants);
 // Switches the face shown and sculpted.
 std::unique_ptr<Command> setActiveVariant(const std::string& name);
+// Adds the artist's own depth-table CSV to the project (its tables become choosable). Error naming the
+// file when it cannot be read, breaks the CSV format, or repeats an id already loaded.
+std::unique_ptr<Command> addDepthTableFile(const std::string& path);
+// Removes one; Error when a variant still uses a table of it.
+std::unique_ptr<Command> removeDepthTableFile(const std::string& path);
 
 // ===== Compare, export, steps =====
 // The ground-truth skin (nullopt: none).

@@ -172,10 +172,13 @@ const forensic::LandmarkCatalogue& Document::catalogue() const {
 }
 
 const forensic::TissueDepthLibrary& Document::depthLibrary() const {
-    return cache_->library.get("", [&] {
+    const std::vector<std::string>& files = project_.variants.tableFiles;
+    return cache_->library.get(Json(files).dump(), [&] {
         if (cache_->assets.empty()) cache_->assets = forensic::assetsDirectory();
-        return std::make_unique<forensic::TissueDepthLibrary>(
+        auto library = std::make_unique<forensic::TissueDepthLibrary>(
             forensic::TissueDepthLibrary::loadDirectory(cache_->assets + "/tissue-depth"));
+        for (const std::string& f : files) library->addFile(f);  // Error names the file
+        return library;
     });
 }
 
@@ -326,7 +329,8 @@ std::vector<double> Document::depths(const std::string& variant) const {
             throw Error("dowel " + std::to_string(i) + " has no name to look its depth up by: give it a depth");
         names.push_back(d.name);
     }
-    Json key = Json::array({choice->table, project_.variants.fill, project_.landmarkSet, names});
+    Json key = Json::array({choice->table, project_.variants.fill, project_.landmarkSet, names,
+                            project_.variants.tableFiles});
     auto it = cache_->lookups.find(key.dump());
     if (it == cache_->lookups.end()) {
         forensic::DepthLookupOptions options;

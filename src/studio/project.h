@@ -64,6 +64,9 @@ struct VariantSet {
     std::vector<VariantChoice> variants;
     std::string active;         // the name of the variant shown and sculpted; empty when there are none
     std::string fill = "none";  // forensic::FillPolicy name for depths a table lacks
+    // The artist's own depth tables: CSV files in the columns of assets/tissue-depth (assets/README.md),
+    // loaded after the shipped tables; their ids can be chosen like any other.
+    std::vector<std::string> tableFiles;
     bool operator==(const VariantSet&) const = default;
 };
 

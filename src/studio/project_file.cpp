@@ -224,6 +224,11 @@ Json projectToJson(const Project& p, const std::string& folder) {
     Json tables = Json::array();
     for (const VariantChoice& v : p.variants.variants) tables.push_back({{"name", v.name}, {"table", v.table}});
     doc["variants"] = {{"tables", std::move(tables)}, {"active", p.variants.active}, {"fill", p.variants.fill}};
+    if (!p.variants.tableFiles.empty()) {
+        Json files = Json::array();
+        for (const std::string& f : p.variants.tableFiles) files.push_back(relativePath(f, folder));
+        doc["variants"]["table_files"] = std::move(files);
+    }
 
     doc["plan"] = planToJson(p.plan);
 
@@ -287,6 +292,16 @@ Project projectFromJson(const Json& doc, const std::string& folder, const std::s
 
     {
         const Reader v = r.object("variants");
+        if (v.has("table_files")) {
+            const Json& files = v.array("table_files");
+            for (std::size_t k = 0; k < files.size(); ++k) {
+                const std::string where = "variants.table_files[" + std::to_string(k) + "]";
+                if (!files[k].is_string() || files[k].get<std::string>().empty())
+                    throw Error(context + ": " + where + ": expected a file name");
+                const fs::path f(files[k].get<std::string>());
+                p.variants.tableFiles.push_back((f.is_absolute() ? f : fs::path(folder) / f).lexically_normal().string());
+            }
+        }
         const Json& tables = v.array("tables");
         std::set<std::string> seen;
         for (std::size_t k = 0; k < tables.size(); ++k) {

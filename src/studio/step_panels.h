@@ -36,6 +36,7 @@ struct StudioApp::PanelState {
     // Variants
     bool sideBySide = false;
     std::string other, newName, newTable;
+    std::string tableFile;  // the path typed for the artist's own depth-table CSV
     // Compare
     std::string truthPath;
     float truthScale = 1;

@@ -48,6 +48,18 @@ void StepPanels::drawVariants(StudioApp& app) {
         next.active = next.variants.front().name;
         app.execute(setVariants(next));
     }
+    section("Your own depth tables (CSV in the columns of assets/tissue-depth)");
+    for (const std::string& file : p.variants.tableFiles) {
+        ImGui::PushID(file.c_str());
+        if (ImGui::SmallButton("x")) app.execute(removeDepthTableFile(file));
+        ImGui::PopID();
+        ImGui::SameLine();
+        ImGui::TextUnformatted(file.c_str());
+    }
+    ImGui::InputTextWithHint("CSV", "my-population.csv", &s.tableFile);
+    ImGui::SameLine();
+    if (ImGui::Button("Add tables") && !s.tableFile.empty() && app.execute(addDepthTableFile(s.tableFile)))
+        s.tableFile.clear();
     doneButton(app, 5, p.variants.variants.empty() ? "Choose at least one depth table" : "");
 }
 

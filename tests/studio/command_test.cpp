@@ -1,11 +1,13 @@
 // Every command kind: do -> undo gives the saved form byte-identical to before, redo the same as after do;
 // a failing command throws Error and leaves the document byte-identical; merging, clean state, autosave and
 // the reuse of the Reconstructor.
+#include <fstream>
 #include <functional>
 
 #include <catch2/catch.hpp>
 
 #include "core/error.h"
+#include "forensic/assets_directory.h"
 #include "mesh/mesh_reader.h"
 #include "studio/case_commands.h"
 #include "studio/command_stack.h"
@@ -31,6 +33,29 @@ struct Kind {
 // A point near the skull beside dowel `index` (snapped by the commands).
 Vec3 besideDowel(const Document& doc, std::size_t index, const Vec3& by) {
     return doc.project().dowels[index].position + by;
+}
+
+// The artist's own depth tables: Rhine's American Caucasian tables as a "lab-population", with the
+// male normal nasion set to 9.87 mm (to tell the tables apart).
+std::string writeUserTables(const TempFolder& tmp) {
+    std::ifstream in(forensic::assetsDirectory() + "/tissue-depth/b1_rhine_american_caucasian.csv");
+    REQUIRE(in);
+    std::string out, line;
+    std::getline(in, line);
+    out += line + "\n";
+    while (std::getline(in, line)) {
+        std::size_t at = line.find(",american-caucasian,");
+        REQUIRE(at != std::string::npos);
+        line.replace(at, std::string(",american-caucasian,").size(), ",lab-population,");
+        if (line.find(",male,normal,") != std::string::npos && line.find(",nasion,") != std::string::npos) {
+            const std::size_t mean = line.find(",Nasion,") + std::string(",Nasion,").size();
+            line.replace(mean, line.find(',', mean) - mean, "9.87");
+        }
+        out += line + "\n";
+    }
+    const std::string path = tmp.file("lab-population.csv");
+    writeText(path, out);
+    return path;
 }
 
 std::vector<Kind> commandKinds(const CaseFiles& files, const TempFolder& tmp) {
@@ -82,6 +107,10 @@ std::vector<Kind> commandKinds(const CaseFiles& files, const TempFolder& tmp) {
                      return setVariants(v);
                  }});
     k.push_back({"switch the variant", {}, [](const Document&) { return setActiveVariant("obese"); }});
+    const std::string userTables = writeUserTables(tmp);
+    k.push_back({"add own depth tables", {}, [=](const Document&) { return addDepthTableFile(userTables); }});
+    k.push_back({"remove own depth tables", [=](const Document&) { return addDepthTableFile(userTables); },
+                 [=](const Document&) { return removeDepthTableFile(userTables); }});
     k.push_back({"sculpt one control point", {}, [](const Document&) {
                      return moveControlPoints(2, {32, 29}, Vec3(0, 0, 2), 0);
                  }});
@@ -202,6 +231,22 @@ TEST_CASE("A failing command throws Error and leaves the document byte-identical
              return setVariants(v);
          }},
         {"no variant 'robust'", [&](const Document&) { return setActiveVariant("robust"); }},
+        {"no-tables.csv: no such file",
+         [&](const Document&) { return addDepthTableFile(tmp.file("no-tables.csv")); }},
+        {"broken-tables.csv",
+         [&](const Document&) {
+             writeText(tmp.file("broken-tables.csv"), "source,population\nRhine,somewhere,else\n");
+             return addDepthTableFile(tmp.file("broken-tables.csv"));
+         }},
+        {"already loaded",  // the shipped tables again: every id repeats
+         [&](const Document&) {
+             const std::string copy = tmp.file("again.csv");
+             fs::copy_file(forensic::assetsDirectory() + "/tissue-depth/b1_rhine_american_caucasian.csv", copy,
+                           fs::copy_options::overwrite_existing);
+             return addDepthTableFile(copy);
+         }},
+        {"not one of the project's tables",
+         [&](const Document&) { return removeDepthTableFile(tmp.file("no-tables.csv")); }},
         {"(0, 1]",
          [&](const Document&) {
              PlanSpec p;
@@ -412,4 +457,43 @@ TEST_CASE("Dowel angles turn about the skull normal and read back", "[studio][co
     CHECK(back[1] == Approx(-60).margin(1e-6));
     stack.execute(resetDowelDirection(11));
     CHECK(dowelAngles(doc, 11)[0] == Approx(0).margin(1e-6));
+}
+
+TEST_CASE("The artist's own depth tables: chosen like the shipped ones, saved with the project", "[studio][commands]") {
+    SyntheticSession session("usertables");
+    Document& doc = session.doc;
+    CommandStack& stack = session.stack;
+    const std::string file = writeUserTables(session.tmp);
+    stack.execute(addDepthTableFile(file));
+    REQUIRE(doc.project().variants.tableFiles == std::vector<std::string>{file});
+    VariantSet v = doc.project().variants;
+    v.variants.push_back({"lab", "rhine:lab-population:male:normal"});
+    v.active = "lab";
+    stack.execute(setVariants(v));
+
+    // Its depths are the file's: the nasion changed, every other landmark as in the table it copies.
+    std::size_t nasion = 0;
+    while (doc.project().dowels[nasion].name != "nasion") ++nasion;
+    const std::vector<double> lab = doc.depths("lab");
+    VariantSet shipped = doc.project().variants;
+    shipped.variants.push_back({"shipped", "rhine:american-caucasian:male:normal"});
+    stack.execute(setVariants(shipped));
+    const std::vector<double> theirs = doc.depths("shipped");
+    for (std::size_t i = 0; i < lab.size(); ++i) {
+        INFO(doc.project().dowels[i].name);
+        if (i == nasion)
+            CHECK(lab[i] == 9.87);
+        else
+            CHECK(lab[i] == theirs[i]);
+    }
+    CHECK(doc.face("lab").fitted.fit.converged);
+
+    // Saved relative to the project, read back to the same bytes and the same depths.
+    const std::string project = session.tmp.file("with-tables.likeness.json");
+    stack.save(project);
+    const Document reopened = Document::open(project);
+    CHECK(reopened.savedForm() == doc.savedForm());
+    CHECK(reopened.depths("lab") == lab);
+    // A table a variant uses cannot be removed.
+    CHECK_THROWS_WITH(stack.execute(removeDepthTableFile(file)), Catch::Contains("variant 'lab' uses"));
 }

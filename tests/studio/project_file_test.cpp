@@ -43,6 +43,7 @@ Project everyPart(const fs::path& folder) {
                            {"obese", "rhine:american-caucasian:male:obese"}};
     p.variants.active = "obese";
     p.variants.fill = "nearest-build";
+    p.variants.tableFiles = {(folder / "tables" / "lab.csv").string()};
     p.plan.steps = {{0, 0.5}, {1, 0.8}, {2, 1.0}};
     p.plan.dataSetLevels["nose"] = {2};
     p.plan.tangents = false;
@@ -225,6 +226,10 @@ TEST_CASE("Corrupt project files give errors naming the file and the field", "[s
                Contains(path) && Contains("variants.active") && Contains("robust"));
     CHECK_THAT(errorFor("\"fill\": \"nearest-build\"", "\"fill\": \"closest\""),
                Contains(path) && Contains("variants.fill"));
+    CHECK_THAT(errorFor("\"table_files\": [", "\"table_files\": [3, "),
+               Contains(path) && Contains("variants.table_files[0]: expected a file name"));
+    CHECK_THAT(errorFor("\"table_files\": [", "\"table_files\": \"a.csv\", \"x\": ["),
+               Contains(path) && Contains("variants.table_files: expected an array"));
     CHECK_THAT(errorFor("\"name\": \"nasion\"", "\"name\": 7"),
                Contains(path) && Contains("dowels[0]") && Contains("name"));
     CHECK_THAT(errorFor("\"depth_mm\": 4.25", "\"depth_mm\": -4.25"),
