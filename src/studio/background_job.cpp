@@ -9,10 +9,11 @@ BackgroundJob::~BackgroundJob() {
     wait();
 }
 
-void BackgroundJob::start(std::string title, std::function<void(const Progress&)> work) {
+void BackgroundJob::start(std::string title, std::function<void(const Progress&)> work, std::string done) {
     assert(!running_);
     wait();
     title_ = std::move(title);
+    done_ = std::move(done);
     progress_ = 0;
     failure_.clear();
     status_.clear();

@@ -18,7 +18,8 @@ class BackgroundJob {
     ~BackgroundJob();
     // Starts `work` on a new thread. Precondition: !running(). An Error (or std::exception) thrown by the work
     // becomes failure().
-    void start(std::string title, std::function<void(const Progress&)> work);
+    // `done`: what the studio says when it succeeded (empty: nothing).
+    void start(std::string title, std::function<void(const Progress&)> work, std::string done = {});
     bool running() const { return running_; }
     // Waits for the job to end (headless use and tests).
     void wait();
@@ -30,13 +31,15 @@ class BackgroundJob {
     std::string status() const;
     // The message of the error the last job ended with; empty when it succeeded.
     const std::string& failure() const { return failure_; }
+    // What to say when it succeeded (start's `done`).
+    const std::string& doneMessage() const { return done_; }
 
   private:
     std::string title_;
     std::atomic<bool> running_{false}, finished_{false};
     std::atomic<double> progress_{0};
     mutable std::mutex mutex_;
-    std::string status_, failure_;
+    std::string status_, failure_, done_;
     std::jthread thread_;
 };
 

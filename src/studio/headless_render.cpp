@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "core/stopwatch.h"
+#include "render/gpu_mesh.h"
 #include "render/offscreen_target.h"
 #include "render/scene_renderer.h"
 #include "spline/control_net.h"
@@ -122,6 +123,18 @@ BenchFigures benchStudio(StudioWindow& window, StudioApp& app, int frames, const
     const double depth = document.depths(document.project().variants.active)[index];
     figures.depthChange = timeEdit(window, app, target, setDowelDepth(index, depth + 1.0));
     const Face& face = document.activeFace();
+    {
+        std::vector<double> uploads;
+        render::GpuMesh gpu;
+        for (int k = 0; k < 5; ++k) {
+            Stopwatch clock;
+            gpu.upload(face.mesh);
+            glFinish();
+            uploads.push_back(clock.elapsedMs());
+        }
+        figures.faceUploadMs = median(uploads);
+        figures.faceTriangles = face.mesh.faceCount();
+    }
     const int level = face.surface.levelCount() - 1;
     const spline::ControlNet net = spline::controlNet(face.surface, level);
     if (!net.points.empty())
@@ -143,10 +156,12 @@ std::string formatBench(const BenchFigures& f, int width, int height) {
                   "| dowel depth -> refit -> re-tessellate | %.1f | 16 |\n"
                   "| ... -> re-upload -> frame shown | %.1f | |\n"
                   "| control point drag -> re-tessellate | %.1f | 16 |\n"
-                  "| ... -> re-upload -> frame shown | %.1f | |\n",
+                  "| ... -> re-upload -> frame shown | %.1f | |\n"
+                  "| the re-upload alone (face, %zu triangles) | %.2f | |\n",
                   width, height, f.renderer.c_str(), f.frameMedianMs, f.dowelDrag.meshMs, f.dowelDrag.shownMs,
                   f.dragRelease.meshMs, f.dragRelease.shownMs,
-                  f.depthChange.meshMs, f.depthChange.shownMs, f.sculptDrag.meshMs, f.sculptDrag.shownMs);
+                  f.depthChange.meshMs, f.depthChange.shownMs, f.sculptDrag.meshMs, f.sculptDrag.shownMs,
+                  f.faceTriangles, f.faceUploadMs);
     return text;
 }
 

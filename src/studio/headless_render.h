@@ -30,6 +30,8 @@ struct BenchFigures {
     Edit dragRelease;  // the drag ends -> a new set-up for the moved dowel -> refit -> re-tessellate (-> ...)
     Edit depthChange;  // a dowel's depth -> refit (cached set-up) -> re-tessellate (-> ...)
     Edit sculptDrag;   // drag a control point -> re-apply -> re-tessellate (-> ...)
+    double faceUploadMs = 0;  // the active face into a new GL buffer set, glFinish (the re-upload alone)
+    std::size_t faceTriangles = 0;
     std::string renderer;      // GL_RENDERER
 };
 

@@ -13,6 +13,9 @@
 
 namespace likeness::studio {
 
+class TurntableWriter;
+class SheetWriter;
+
 // What the panels remember between frames (text being typed, the selection, cached figures).
 struct StudioApp::PanelState {
     // Skull
@@ -44,6 +47,8 @@ struct StudioApp::PanelState {
     std::uint64_t evaluationRevision = 0;
     // Export
     std::string exportPath, reportPath, turntableFolder, sheetPath;
+    std::shared_ptr<TurntableWriter> turntable;  // images being written, one per frame
+    std::shared_ptr<SheetWriter> sheet;
     // Growth
     std::string growthMeshPath, growthLandmarksPath, growthWeightsPath;
     float growthMeshScale = 1;

@@ -202,7 +202,11 @@ bool StudioApp::ensureFace(bool wait) {
 
 void StudioApp::finishBackgroundWork() {
     job_.wait();
-    if (job_.collect() && !job_.failure().empty()) showMessage(job_.title() + ": " + job_.failure(), true);
+    if (!job_.collect()) return;
+    if (!job_.failure().empty())
+        showMessage(job_.title() + ": " + job_.failure(), true);
+    else if (!job_.doneMessage().empty())
+        showMessage(job_.doneMessage(), false);
 }
 
 void StudioApp::refreshView() {
@@ -212,6 +216,8 @@ void StudioApp::refreshView() {
     if (jobEnded && !job_.failure().empty()) {
         showMessage(job_.title() + ": " + job_.failure(), true);
         faceFailed = true;
+    } else if (jobEnded && !job_.doneMessage().empty()) {
+        showMessage(job_.doneMessage(), false);
     }
     if (!viewStale_ && !jobEnded) return;
     const Project& p = document_->project();

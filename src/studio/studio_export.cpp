@@ -69,53 +69,62 @@ Json studioReport(Document& document) {
     return report;
 }
 
-std::vector<std::string> writeTurntable(StudioApp& app, const std::string& folder, int angles, int width, int height) {
+TurntableWriter::TurntableWriter(StudioApp& app, const std::string& folder, int angles, int width, int height)
+    : folder_(folder), angles_(angles), width_(width), height_(height) {
     if (angles < 1) throw Error("turntable: " + std::to_string(angles) + " angles (need at least 1)");
-    fs::create_directories(folder);
+    std::error_code ec;
+    fs::create_directories(folder, ec);
+    if (ec) throw Error("turntable: " + folder + ": " + ec.message());
     Document& document = app.document();
-    const render::Scene scene = faceScene(document, document.project().variants.active);
-    render::Camera camera;
-    camera.setViewport(width, height);
-    camera.lookFrom(render::StandardView::Front, app.anatomicalFrame());
-    camera.fit(scene.bounds(), 1.1);
-    std::vector<std::string> paths;
-    for (int k = 0; k < angles; ++k) {
-        const std::string path = (fs::path(folder) / ("turntable-" + std::to_string(k) + ".png")).string();
-        writePng(path, app.renderScene(scene, camera, width, height));
-        paths.push_back(path);
-        camera.orbit(360.0 / angles, 0);
+    scene_ = faceScene(document, document.project().variants.active);
+    camera_.setViewport(width, height);
+    camera_.lookFrom(render::StandardView::Front, app.anatomicalFrame());
+    camera_.fit(scene_.bounds(), 1.1);
+}
+
+void TurntableWriter::writeNext(StudioApp& app) {
+    const int k = written();
+    const std::string path = (fs::path(folder_) / ("turntable-" + std::to_string(k) + ".png")).string();
+    writePng(path, app.renderScene(scene_, camera_, width_, height_));
+    paths_.push_back(path);
+    camera_.orbit(360.0 / angles_, 0);
+}
+
+std::vector<std::string> writeTurntable(StudioApp& app, const std::string& folder, int angles, int width, int height) {
+    TurntableWriter writer(app, folder, angles, width, height);
+    while (!writer.done()) writer.writeNext(app);
+    return writer.paths();
+}
+
+SheetWriter::SheetWriter(StudioApp& app, int cellWidth, int cellHeight) : cellWidth_(cellWidth), cellHeight_(cellHeight) {
+    Document& document = app.document();
+    for (const VariantChoice& v : document.project().variants.variants) scenes_.push_back(faceScene(document, v.name));
+    if (scenes_.empty()) throw Error("sheet: the project has no variants (step 5)");
+    sheet_.width = 2 * cellWidth;
+    sheet_.height = static_cast<int>(scenes_.size()) * cellHeight;
+    sheet_.rgb.assign(static_cast<std::size_t>(sheet_.width) * sheet_.height * 3, 0);
+    const render::StandardView views[2] = {render::StandardView::Front, render::StandardView::Left};
+    for (int col = 0; col < 2; ++col) {
+        cameras_[col].setViewport(cellWidth, cellHeight);
+        cameras_[col].lookFrom(views[col], app.anatomicalFrame());
+        cameras_[col].fit(scenes_.back().bounds(), 1.1);
     }
-    return paths;
+}
+
+void SheetWriter::drawNext(StudioApp& app) {
+    const std::size_t row = static_cast<std::size_t>(next_ / 2);
+    const int col = next_ % 2;
+    const RgbImage cell = app.renderScene(scenes_[row], cameras_[col], cellWidth_, cellHeight_);
+    for (int y = 0; y < cellHeight_; ++y)
+        std::copy_n(&cell.rgb[static_cast<std::size_t>(y) * cellWidth_ * 3], cellWidth_ * 3,
+                    &sheet_.rgb[((row * cellHeight_ + y) * static_cast<std::size_t>(sheet_.width) + col * cellWidth_) * 3]);
+    ++next_;
 }
 
 RgbImage variantSheet(StudioApp& app, int cellWidth, int cellHeight) {
-    Document& document = app.document();
-    const std::vector<VariantChoice>& variants = document.project().variants.variants;
-    if (variants.empty()) throw Error("sheet: the project has no variants (step 5)");
-    RgbImage sheet;
-    sheet.width = 2 * cellWidth;
-    sheet.height = static_cast<int>(variants.size()) * cellHeight;
-    sheet.rgb.assign(static_cast<std::size_t>(sheet.width) * sheet.height * 3, 0);
-    // Every variant through the same cameras (fitted to the last, usually the largest build), so the builds
-    // compare at one scale.
-    render::Camera cameras[2];
-    const render::StandardView views[2] = {render::StandardView::Front, render::StandardView::Left};
-    for (std::size_t row = 0; row < variants.size(); ++row) {
-        const render::Scene scene = faceScene(document, variants[row].name);
-        for (int col = 0; col < 2; ++col) {
-            if (row == 0) {
-                cameras[col].setViewport(cellWidth, cellHeight);
-                cameras[col].lookFrom(views[col], app.anatomicalFrame());
-                cameras[col].fit(faceScene(document, variants.back().name).bounds(), 1.1);
-            }
-            const RgbImage cell = app.renderScene(scene, cameras[col], cellWidth, cellHeight);
-            for (int y = 0; y < cellHeight; ++y)
-                std::copy_n(
-                    &cell.rgb[static_cast<std::size_t>(y) * cellWidth * 3], cellWidth * 3,
-                    &sheet.rgb[((row * cellHeight + y) * static_cast<std::size_t>(sheet.width) + col * cellWidth) * 3]);
-        }
-    }
-    return sheet;
+    SheetWriter writer(app, cellWidth, cellHeight);
+    while (!writer.done()) writer.drawNext(app);
+    return writer.sheet();
 }
 
 }  // namespace likeness::studio

@@ -2,8 +2,12 @@
 // render is not blank, the face covers a plausible share of it, and front and profile differ.
 #include <catch2/catch.hpp>
 
+#include <fstream>
+#include <iterator>
+
 #include "studio/dowel_commands.h"
 #include "studio/studio_app.h"
+#include "studio/studio_export.h"
 #include "studio_app_fixtures.h"
 
 using namespace likeness;
@@ -92,4 +96,42 @@ TEST_CASE("a render after an undo equals the render before the command", "[studi
     CHECK(differingShare(viewBefore, viewAfter, 0) == 0.0);
     INFO("window: " << differingShare(before, after, 0) * 100 << " % of pixels differ");
     CHECK(differingShare(before, after, 0) < 0.01);
+}
+
+// A PNG file's bytes (the writer is deterministic: equal images, equal files).
+std::string fileBytes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    REQUIRE(in);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// The Export step writes its images one per frame; an edit made meanwhile does not reach them.
+TEST_CASE("turntable and sheet written a frame at a time equal those written at once", "[studio][render]") {
+    const std::string sample = sampleFolderOrSkip();
+    if (sample.empty()) return;
+    window();
+    StudioApp app(documentFromCase(sampleCase(sample)), false);
+    const fs::path folder = scratchFolder("export");
+    const std::vector<std::string> once = writeTurntable(app, (folder / "once").string(), 3, 320, 200);
+    const RgbImage sheetOnce = variantSheet(app, 160, 100);
+
+    TurntableWriter turntable(app, (folder / "stepwise").string(), 3, 320, 200);
+    SheetWriter sheet(app, 160, 100);
+    turntable.writeNext(app);
+    sheet.drawNext(app);
+    REQUIRE(app.execute(setDowelDepth(3, 14.0)));  // the face changes between frames
+    app.refreshView();
+    while (!turntable.done()) turntable.writeNext(app);
+    while (!sheet.done()) sheet.drawNext(app);
+    CHECK(sheet.total() == 2 * static_cast<int>(app.document().project().variants.variants.size()));
+    REQUIRE(turntable.paths().size() == once.size());
+    for (std::size_t k = 0; k < once.size(); ++k) {
+        INFO(turntable.paths()[k]);
+        CHECK(fileBytes(turntable.paths()[k]) == fileBytes(once[k]));
+    }
+    CHECK(sheet.sheet().rgb == sheetOnce.rgb);
+    // And after the edit, a new turntable shows the changed face.
+    const std::vector<std::string> after = writeTurntable(app, (folder / "after").string(), 3, 320, 200);
+    CHECK(fileBytes(after[0]) != fileBytes(once[0]));
+    fs::remove_all(folder);
 }
