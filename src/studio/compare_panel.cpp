@@ -3,7 +3,11 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include "core/error.h"
+#include "forensic/evaluation.h"
+#include "forensic/face_region.h"
 #include "forensic/heatmap.h"
+#include "raycast/ray_scene.h"
 #include "studio/case_commands.h"
 #include "studio/step_panels.h"
 
@@ -56,21 +60,53 @@ void StepPanels::drawCompare(StudioApp& app) {
         ImGui::TextWrapped("Truth: %s", p.truth->path.c_str());
     }
     if (p.truth && faceShown(app)) {
-        section("Distance, truth to face");
-        colourBar(forensic::HeatmapOptions().clampMm);
-        if (!s.evaluation || s.evaluationRevision != meshes(app).revision) {
-            s.evaluation = forensic::evaluateReconstruction(document.activeFace().mesh, document.truthMesh(), nullptr);
-            s.evaluationRevision = meshes(app).revision;
+        // Both surfaces' outer parts, the distances both ways and the heat map take seconds on a real skin:
+        // they are computed on the background thread whenever the document changed (the panel shows the
+        // job's progress meanwhile), and the view then shows the painted skin.
+        const std::string key = document.savedForm();
+        if (s.compareKey != key) {
+            s.compareKey = key;
+            auto comparison = std::make_shared<StudioApp::PanelState::Comparison>();
+            s.comparison = comparison;
+            Document* doc = &document;
+            app.job_.start("Comparing the face with the true skin", [doc, comparison](const BackgroundJob::Progress& progress) {
+                progress(0.1, "the outer surfaces and the distances both ways");
+                const mesh::TriangleMesh& face = doc->activeFace().mesh;
+                // The face region of the dowels, as `likeness eval` uses; everything without its landmarks.
+                std::vector<forensic::FaceLandmark> landmarks;
+                for (const forensic::Dowel& d : doc->placedDowels())
+                    if (!d.name.empty()) landmarks.push_back({d.name, d.position});
+                std::optional<forensic::FaceRegion> region;
+                try {
+                    region.emplace(landmarks, forensic::FaceRegionOptions{}, "the project's dowels");
+                } catch (const Error&) {
+                    region.reset();
+                }
+                comparison->faceRegion = region.has_value();
+                comparison->evaluation =
+                    forensic::evaluateReconstruction(face, doc->truthMesh(), region ? &*region : nullptr);
+                progress(0.7, "the heat map");
+                const raycast::RayScene reconstruction(face);
+                comparison->heatMap = std::make_shared<const mesh::TriangleMesh>(
+                    forensic::heatmapMesh(doc->truthMesh(), reconstruction, nullptr));
+            });
+            if (!app.interactive_) app.finishBackgroundWork();
+            app.invalidateView();
         }
-        if (ImGui::BeginTable("eval", 6, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
-            for (const char* h : {"mm", "mean", "rms", "p95", "max", "%<2.5"}) ImGui::TableSetupColumn(h);
-            ImGui::TableHeadersRow();
-            const forensic::RegionEvaluation& r = s.evaluation->regions.front();
-            statisticsRow("truth>face", r.truthToReconstruction);
-            statisticsRow("face>truth", r.reconstructionToTruth);
-            ImGui::EndTable();
+        if (s.comparison && s.comparison->evaluation) {
+            section(s.comparison->faceRegion ? "Distance, truth to face (face region of the dowels)"
+                                             : "Distance, truth to face (everything: the dowels lack the face region's landmarks)");
+            colourBar(forensic::HeatmapOptions().clampMm);
+            if (ImGui::BeginTable("eval", 6, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
+                for (const char* h : {"mm", "mean", "rms", "p95", "max", "%<2.5"}) ImGui::TableSetupColumn(h);
+                ImGui::TableHeadersRow();
+                const forensic::RegionEvaluation& r = s.comparison->evaluation->regions.front();
+                statisticsRow("truth>face", r.truthToReconstruction);
+                statisticsRow("face>truth", r.reconstructionToTruth);
+                ImGui::EndTable();
+            }
+            ImGui::Text("Symmetric mean %.2f mm", s.comparison->evaluation->regions.front().symmetricMean);
         }
-        ImGui::Text("Symmetric mean %.2f mm", s.evaluation->regions.front().symmetricMean);
     } else if (!p.truth) {
         ImGui::TextDisabled("No ground truth: this step is optional.");
     }

@@ -113,12 +113,13 @@ std::shared_ptr<const mesh::TriangleMesh> StepPanels::faceMesh(StudioApp& app, b
     Document& document = app.document();
     const Face& face = document.activeFace();
     heatMap = false;
-    if (document.project().steps.current == 6 && document.project().truth) {
-        // Compare: the true skin painted with its distance to the face (red: face outside, blue: inside).
-        const raycast::RayScene reconstruction(face.mesh);
+    const StudioApp::PanelState& s = state(app);
+    if (document.project().steps.current == 6 && document.project().truth && s.comparison &&
+        s.comparison->heatMap && s.compareKey == document.savedForm()) {
+        // Compare: the true skin painted with its distance to the face (red: face outside, blue: inside),
+        // as the Compare panel's job made it for the document as it is.
         heatMap = true;
-        return std::make_shared<const mesh::TriangleMesh>(
-            forensic::heatmapMesh(document.truthMesh(), reconstruction, nullptr));
+        return s.comparison->heatMap;
     }
     return std::make_shared<const mesh::TriangleMesh>(face.mesh);
 }

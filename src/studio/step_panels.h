@@ -43,8 +43,15 @@ struct StudioApp::PanelState {
     // Compare
     std::string truthPath;
     float truthScale = 1;
-    std::optional<forensic::Evaluation> evaluation;
-    std::uint64_t evaluationRevision = 0;
+    // The comparison of the face with the true skin, computed on the background thread for the document
+    // as saved in `compareKey` (its saved form): the `likeness eval` figures and the heat-mapped skin.
+    struct Comparison {
+        std::optional<forensic::Evaluation> evaluation;
+        bool faceRegion = false;  // over the face region of the dowels (as `likeness eval`), else everything
+        std::shared_ptr<const mesh::TriangleMesh> heatMap;
+    };
+    std::shared_ptr<Comparison> comparison;
+    std::string compareKey;
     // Export
     std::string exportPath, reportPath, turntableFolder, sheetPath;
     std::shared_ptr<TurntableWriter> turntable;  // images being written, one per frame

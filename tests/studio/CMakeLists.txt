@@ -19,5 +19,5 @@ if(LIKENESS_STUDIO AND LIKENESS_XVFB_RUN AND TARGET likeness::studio_app)
            COMMAND ${LIKENESS_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:likeness_studio_app_tests>
                    --order rand --warn NoAssertions)
   set_tests_properties(likeness_studio_app_tests PROPERTIES LABELS "studio;slow" ENVIRONMENT
-                       "LIKENESS_SAMPLE_DIR=${LIKENESS_SAMPLE_DIR}")
+                       "LIKENESS_SAMPLE_DIR=${LIKENESS_SAMPLE_DIR};LIKENESS_SHARED_DATA=${PROJECT_SOURCE_DIR}/../shared/data")
 endif()

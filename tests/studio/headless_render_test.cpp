@@ -5,6 +5,11 @@
 #include <fstream>
 #include <iterator>
 
+#include "forensic/dowel_file.h"
+#include "forensic/rhine_placement.h"
+#include "forensic/skull_model.h"
+#include "mesh/mesh_reader.h"
+#include "studio/case_commands.h"
 #include "studio/dowel_commands.h"
 #include "studio/studio_app.h"
 #include "studio/studio_export.h"
@@ -133,5 +138,56 @@ TEST_CASE("turntable and sheet written a frame at a time equal those written at 
     // And after the edit, a new turntable shows the changed face.
     const std::vector<std::string> after = writeTurntable(app, (folder / "after").string(), 3, 320, 200);
     CHECK(fileBytes(after[0]) != fileBytes(once[0]));
+    fs::remove_all(folder);
+}
+
+// Compare with a real true skin (the registered mean skull and skin): the distances and the heat map are
+// computed on the background thread, then the view shows the skin painted red and blue.
+TEST_CASE("Compare paints a real true skin with its distance to the face", "[studio][render]") {
+    const std::string sample = sampleFolderOrSkip();
+    if (sample.empty()) return;
+    const char* shared = std::getenv("LIKENESS_SHARED_DATA");
+    const fs::path data = shared ? fs::path(shared) / "mean-skull-skin" : fs::path();
+    if (data.empty() || !fs::exists(data / "skin.obj")) {
+        WARN("../shared/data/mean-skull-skin is missing (LIKENESS_SHARED_DATA): skipped");
+        SUCCEED("skipped");
+        return;
+    }
+    window();
+    const fs::path folder = scratchFolder("compare");
+    CaseFiles files;
+    files.skull = (data / "skull.obj").string();
+    files.dowels = (folder / "dowels.json").string();
+    files.templateHead = sample + "/template.json";
+    forensic::writeDowelFile(files.dowels, forensic::placeRhineDowels(forensic::SkullModel(mesh::readMesh(files.skull))));
+    StudioApp app(documentFromCase(files), false);
+    const RgbImage plain = renderAt(app, render::StandardView::Front);
+    REQUIRE(app.execute(setGroundTruth(MeshSource{(data / "skin.obj").string(), 1.0})));
+    app.document().edit().steps.current = 6;  // shown only
+    app.invalidateView();
+    app.refreshView();
+    app.lookFrom(render::StandardView::Front);
+    HeadlessFrameOptions options;
+    options.width = kWidth;
+    options.height = kHeight;
+    options.frames = 3;  // the panel starts the comparison, the next frames show it
+    const RgbImage painted = renderStudioFrame(window(), app, options);
+    keep(painted, "studio-compare-real-truth");
+    INFO(app.message());
+    CHECK(app.message().find("Comparing") == std::string::npos);  // no failure of the comparison job
+    // Saturated red (face outside the skin) or blue (inside) pixels: the heat map, not the skin colour.
+    std::size_t heat = 0, plainHeat = 0;
+    auto saturated = [](const RgbImage& im, std::size_t k) {
+        const int r = im.rgb[k], g = im.rgb[k + 1], b = im.rgb[k + 2];
+        return (r > 150 && g < 110 && b < 110) || (b > 150 && r < 110 && g < 140);
+    };
+    for (std::size_t k = 0; k < painted.rgb.size(); k += 3) {
+        heat += saturated(painted, k);
+        plainHeat += saturated(plain, k);
+    }
+    const double share = static_cast<double>(heat) / (kWidth * kHeight);
+    INFO("heat-map pixels: " << share * 100 << " % (without the truth: " << 100.0 * plainHeat / (kWidth * kHeight) << " %)");
+    CHECK(share > 0.01);
+    CHECK(heat > 5 * plainHeat);
     fs::remove_all(folder);
 }
