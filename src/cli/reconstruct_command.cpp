@@ -49,7 +49,7 @@ struct ReconstructArgs {
     forensic::TemplateFreeOptions templateFree;
     std::string out;
     std::string report;
-    bool noExtra = false;
+    bool extra = false, noExtra = false;
     bool noVault = false;
     bool anisotropic = false;
 };
@@ -359,18 +359,22 @@ int runReconstruct(ReconstructArgs a) {
     std::map<std::string, Vec2> landmarkUv;
     for (const forensic::TemplateLandmark& l : head.landmarks) landmarkUv[l.name] = l.uv;
     forensic::ReconstructionOptions options;
-    options.extraDowels = !a.noExtra;
+    options.extraDowels = a.extra && !a.noExtra;
     options.vaultDowels = !a.noVault;
     options.alignment.anisotropic = a.anisotropic;
     forensic::Reconstructor recon(head.surface, landmarkUv, skull, dowels.dowels, sets[0].depths, options);
     const forensic::AlignmentResult& al = recon.alignment();
+    char extras[160] = "";
+    if (options.extraDowels)
+        std::snprintf(extras, sizeof extras, " + %zu extra dowels (%d candidates, %d over no bone, %d turned away)",
+                      recon.extraDowels().size(), recon.extraReport().candidates, recon.extraReport().droppedNoBone,
+                      recon.extraReport().droppedTurned);
     std::printf(
-        "reconstruct: %zu dowels (%d named in the template) + %zu extra dowels (%d candidates, %d over no bone, "
-        "%d turned away) + %zu vault dowels; %d tangent planes dropped; alignment rms %.2f mm named, %.2f mm all; "
-        "set-up %.1f ms\n",
-        dowels.dowels.size(), al.namedPairs, recon.extraDowels().size(), recon.extraReport().candidates,
-        recon.extraReport().droppedNoBone, recon.extraReport().droppedTurned, recon.vaultDowels().size(),
-        recon.droppedTangents(), al.rmsNamedMm, al.rmsAllMm, recon.setupMs());
+        "reconstruct: %zu dowels (%d named in the template)%s + %zu vault dowels%s; %d tangent planes dropped; "
+        "alignment rms %.2f mm named, %.2f mm all; set-up %.1f ms\n",
+        dowels.dowels.size(), al.namedPairs, extras, recon.vaultDowels().size(),
+        options.extraDowels ? "" : " (no extra dowels: --extra adds them)", recon.droppedTangents(), al.rmsNamedMm,
+        al.rmsAllMm, recon.setupMs());
     if (!recon.reassociated().empty()) {
         std::string names;
         for (const std::string& n : recon.reassociated()) names += (names.empty() ? "" : ", ") + n;
@@ -491,7 +495,10 @@ void addReconstructCommand(CLI::App& app, Runner& run) {
     cmd->add_option("--fill", a->fill, "Missing depths: none, nearest-build, nearest-age-group")->capture_default_str();
     cmd->add_option("--out", a->out, "Output: .glb/.gltf scene, or .ply/.obj/.stl face(s)");
     cmd->add_option("--report", a->report, "Report JSON (default: <out>-report.json)");
-    cmd->add_flag("--no-extra", a->noExtra, "No extra dowels between the standard ones");
+    cmd->add_flag("--extra", a->extra,
+                  "Extra dowels between the standard ones (seed 000's interpolated points; off by default: they "
+                  "made the face worse on both test cases)");
+    cmd->add_flag("--no-extra", a->noExtra, "No extra dowels (the default; kept for older scripts)");
     cmd->add_flag("--no-vault", a->noVault, "No scalp dowels over the vault");
     cmd->add_flag("--anisotropic", a->anisotropic, "Per-axis scale when aligning the template");
     cmd->callback([&run, a] { run = [a] { return runReconstruct(*a); }; });

@@ -29,7 +29,10 @@ fitting::FitOptions defaultFitOptions();
 
 struct ReconstructionOptions {
     AlignmentOptions alignment;
-    bool extraDowels = true;
+    // Seed 000's interpolated points between the standard dowels. Off by default: on both dev cases, with
+    // oracle and table depths, they made the face 0.12-0.23 mm worse and the nose 1.4-3.6 mm worse
+    // (likeness_bench_accuracy, README section 6); they help the chin with table depths.
+    bool extraDowels = false;
     ExtraDowelOptions extra;
     LandmarkNetworkOptions network;
     // Empty: the default plan for the template's levels (defaultPlan()).

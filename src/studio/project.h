@@ -76,7 +76,7 @@ struct PlanSpec {
     std::vector<fitting::FitStep> steps;  // empty: the template's default plan (forensic::defaultPlan)
     std::map<std::string, std::vector<int>> dataSetLevels;  // set -> levels; a set not listed fits at every level
     bool tangents = true;     // fit the tangent plane at each tip, perpendicular to its dowel
-    bool extraDowels = true;  // generate extra dowels between the standard ones (seed 000)
+    bool extraDowels = false;  // generate extra dowels between the standard ones (seed 000; see ReconstructionOptions)
     bool operator==(const PlanSpec&) const = default;
 };
 

@@ -110,7 +110,9 @@ TEST_CASE("Extra dowels join the fit and stay on the skull; unnamed dowels are a
     mesh::TriangleMesh sphere = mesh::test::icosphere(4, 60.0);
     for (Vec3& p : sphere.positions) p += centre;
     const SkullModel skull(sphere);
-    Reconstructor recon(c.head, c.landmarkUv, skull, c.dowels, c.depths);
+    ReconstructionOptions options;
+    options.extraDowels = true;
+    Reconstructor recon(c.head, c.landmarkUv, skull, c.dowels, c.depths, options);
     CHECK(recon.extraDowels().size() > 20);
     for (const ExtraDowel& x : recon.extraDowels())
         CHECK((x.dowel.position - centre).norm() == Approx(60.0).margin(0.3));
