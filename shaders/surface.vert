@@ -12,6 +12,8 @@ out vec3 vEyePosition;
 out vec3 vEyeNormal;
 out vec3 vColour;  // linear (gamma 2 approximates sRGB; cheap on a CPU rasteriser)
 
+invariant gl_Position;  // equal to depth.vert's (the translucent surfaces' depth pass)
+
 void main() {
     vec4 eye = uView * vec4(aPosition, 1.0);
     vEyePosition = eye.xyz;

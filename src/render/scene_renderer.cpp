@@ -48,6 +48,7 @@ MaterialParameters parametersOf(Material material) {
 SceneRenderer::SceneRenderer(const std::string& shaderDir)
     : background_(ShaderProgram::load(shaderDir, "background")),
       surface_(ShaderProgram::load(shaderDir, "surface")),
+      depth_(ShaderProgram::load(shaderDir, "depth")),
       wire_(ShaderProgram::load(shaderDir, "wire")),
       lines_(ShaderProgram::load(shaderDir, "lines")) {
     glGenVertexArrays(1, &emptyVao_);
@@ -190,7 +191,11 @@ void SceneRenderer::render(const Scene& scene, const Camera& camera, const Frame
         glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
         glDepthMask(GL_TRUE);
         glDepthFunc(GL_LESS);
-        drawSurface(*item, *gpu);
+        depth_.use();  // the same positions as the surface shader, without its lighting
+        depth_.set("uView", view);
+        depth_.set("uProjection", projection);
+        gpu->draw();
+        surface_.use();
         glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
         glDepthMask(GL_FALSE);
         glDepthFunc(GL_LEQUAL);

@@ -62,7 +62,7 @@ class SceneRenderer {
     };
     const GpuMesh& upload(const SceneMesh& item);
 
-    ShaderProgram background_, surface_, wire_, lines_;
+    ShaderProgram background_, surface_, depth_, wire_, lines_;
     unsigned emptyVao_ = 0;  // the background triangle has no attributes, but core GL needs a VAO bound
     std::map<const mesh::TriangleMesh*, CachedMesh> cache_;
     GpuMesh dowels_;

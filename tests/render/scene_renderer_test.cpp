@@ -283,7 +283,7 @@ TEST_CASE("A shader that does not compile is an Error naming its file with the c
     glContext();
     const std::string dir = mesh::test::tempPath("broken-shaders");
     std::filesystem::create_directories(dir);
-    for (const char* name : {"background", "surface", "wire", "lines"})
+    for (const char* name : {"background", "surface", "depth", "wire", "lines"})
         for (const char* ext : {".vert", ".frag"})
             std::filesystem::copy_file(shaderDirectory() + "/" + name + ext, dir + "/" + name + ext,
                                        std::filesystem::copy_options::overwrite_existing);
