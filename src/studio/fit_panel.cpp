@@ -94,9 +94,13 @@ void StepPanels::drawFit(StudioApp& app) {
         ImGui::Text("dowels: max %.3f mm, mean %.3f mm; %d iterations%s", dowelMax, dowelMean,
                     face.fitted.fit.iterations, face.fitted.fit.converged ? "" : " (not converged)");
         if (all.size() > own) {
+            const forensic::Reconstructor& recon = document.reconstructor();
+            const std::size_t extras = recon.extraDowels().size(), vault = recon.vaultDowels().size();
             const auto [guideMax, guideMean] = stats(own, all.size());
-            ImGui::TextDisabled("%zu extra and vault guides (soft): max %.2f mm, mean %.2f mm", all.size() - own,
-                                guideMax, guideMean);
+            const std::string what = (extras ? std::to_string(extras) + " extra" : std::string()) +
+                                     (extras && vault ? " and " : "") +
+                                     (vault ? std::to_string(vault) + " vault" : std::string());
+            ImGui::TextDisabled("%s guides (soft): max %.2f mm, mean %.2f mm", what.c_str(), guideMax, guideMean);
         }
         if (ImGui::BeginTable("residuals", 3,
                               ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV,
