@@ -9,9 +9,13 @@
 #include "core/json_file.h"
 #include "core/stopwatch.h"
 #include "forensic/assets_directory.h"
+#include "forensic/cylinder_frame.h"
+#include "forensic/cylinder_method.h"
 #include "forensic/depth_lookup.h"
 #include "forensic/dowel_file.h"
 #include "forensic/dowel_placement.h"
+#include "forensic/reference_network.h"
+#include "forensic/template_free.h"
 #include "growth/growth_model.h"
 #include "mesh/mesh_reader.h"
 #include "mesh/vertex_normals.h"
@@ -83,7 +87,12 @@ struct Document::Cache {
     int builds = 0, fits = 0, generation = 0;
     spline::TessellationOptions tessellation;
 
+    // The other methods' set-ups (plan.method), keyed by skull, dowel geometry and catalogue.
+    Keyed<forensic::TemplateFreeReconstructor> templateFree;
+    Keyed<forensic::CylinderMethod> cylinder;
+
     struct FaceEntry {
+        std::string methodKey;  // other methods: the set-up the face was made with
         int generation = -1;
         std::vector<double> depths;
         bool sculpted = false;
@@ -426,11 +435,68 @@ bool Document::previewed() const {
     return cache_->previewed;
 }
 
+const Face& Document::otherMethodFace(const std::string& variant) const {
+    const std::string& method = project_.plan.method;
+    const forensic::SkullModel& model = skull();
+    const std::vector<forensic::Dowel>& placed = placedDowels();
+    if (placed.empty()) throw Error("no dowels placed (step 2, Dowels)");
+    Json key = Json::array({method, meshKey(project_.skull->mesh), project_.landmarkSet});
+    for (const forensic::Dowel& d : placed) key.push_back(geometryKey(d));
+    const std::string k = key.dump();
+    const std::vector<double> d = depths(variant);
+    Cache::FaceEntry& entry = cache_->faces[variant];
+    if (entry.methodKey != k || entry.depths != d) {
+        entry.methodKey.clear();
+        Face face;
+        face.variant = variant;
+        face.fitted.depths = d;
+        Stopwatch clock;
+        if (method == "template-free") {
+            if (cache_->assets.empty()) cache_->assets = forensic::assetsDirectory();
+            const forensic::TemplateFreeReconstructor& r = cache_->templateFree.get(
+                k,
+                [&] {
+                    const forensic::ReferenceNetwork network =
+                        forensic::loadReferenceNetwork(cache_->assets, project_.landmarkSet);
+                    return std::make_unique<forensic::TemplateFreeReconstructor>(model, placed, network);
+                },
+                true);
+            forensic::TemplateFreeVariant v = r.reconstruct(d);
+            face.fitted.tips = std::move(v.tips);
+            face.fitted.mesh = std::move(v.mesh);
+        } else if (method == "cylinder") {
+            const forensic::CylinderMethod& c = cache_->cylinder.get(
+                k,
+                [&] {
+                    const forensic::DowelSet set{project_.landmarkSet, placed};
+                    return std::make_unique<forensic::CylinderMethod>(
+                        model, forensic::cylinderFrameFromDowels(model.mesh(), set), placed);
+                },
+                true);
+            forensic::CylinderVariant v = c.reconstruct(d);
+            face.fitted.tips = std::move(v.tips);
+            face.fitted.mesh = std::move(v.mesh);
+        } else {
+            throw Error("fit plan: unknown method '" + method + "' (hspline, template-free or cylinder)");
+        }
+        face.fitted.fitMs = clock.elapsedMs();
+        face.mesh = face.fitted.mesh;
+        entry.face = std::move(face);
+        entry.depths = d;
+        entry.methodKey = k;
+        entry.generation = -1;  // an H-spline face is made again when the method returns
+        ++cache_->fits;
+    }
+    return entry.face;
+}
+
 const Face& Document::face(const std::string& variant) const {
+    if (project_.plan.method != "hspline") return otherMethodFace(variant);
     forensic::Reconstructor& recon = reconstructor();
     const std::vector<double> d = depths(variant);
     Cache::FaceEntry& entry = cache_->faces[variant];
-    if (entry.generation != cache_->generation || entry.depths != d) {
+    if (entry.generation != cache_->generation || entry.depths != d || !entry.methodKey.empty()) {
+        entry.methodKey.clear();
         entry.generation = -1;
         entry.face.variant = variant;
         entry.face.fitted = recon.reconstruct(d);

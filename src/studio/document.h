@@ -82,6 +82,8 @@ class Document {
     // variant's depths when it is built.
     forensic::Reconstructor& reconstructor() const;
     // The face of `variant` (one of project().variants): fitted on demand, then kept until its inputs change.
+    // With plan.method "template-free" or "cylinder" the face is that method's mesh (fitted.mesh and mesh;
+    // no surface, no fit residuals, no sculpt edits).
     const Face& face(const std::string& variant) const;
     const Face& activeFace() const;
 
@@ -123,6 +125,8 @@ class Document {
     bool previewed() const;
 
   private:
+    // The face of plan.method "template-free" or "cylinder".
+    const Face& otherMethodFace(const std::string& variant) const;
     bool dragPreview_ = false;
     struct Cache;
     std::string grownKey() const;

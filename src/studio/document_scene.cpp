@@ -43,7 +43,8 @@ render::Scene documentScene(const Document& document, const ViewMeshes& meshes, 
         const std::vector<double> depths = document.project().variants.active.empty()
                                                ? std::vector<double>()
                                                : document.depths(document.project().variants.active);
-        const std::vector<Vec2>* uvs = face ? &document.reconstructor().parameters() : nullptr;
+        const bool hspline = document.project().plan.method == "hspline";  // the others have no (u,v) per dowel
+        const std::vector<Vec2>* uvs = face && hspline ? &document.reconstructor().parameters() : nullptr;
         for (std::size_t i = 0; i < dowels.size(); ++i) {
             render::SceneDowel d;
             d.base = dowels[i].position;

@@ -21,6 +21,31 @@ void StepPanels::drawFit(StudioApp& app) {
     PlanSpec plan = p.plan;
     if (plan.steps.empty()) plan.steps = forensic::defaultPlan(levels).steps;
     bool changed = false;
+    section("Method");
+    {
+        // The same dowels, tables and variants through any of the three seeds' methods.
+        static const char* const kMethods[] = {"hspline", "template-free", "cylinder"};
+        static const char* const kLabels[] = {"H-spline template fitted through the tips (seed 002)",
+                                              "Template-free network projected onto the skull (seed 000)",
+                                              "Cylinder projected onto the skull (seed 001)"};
+        for (int m = 0; m < 3; ++m)
+            if (ImGui::RadioButton(kLabels[m], plan.method == kMethods[m]) && plan.method != kMethods[m]) {
+                PlanSpec next = p.plan;
+                next.method = kMethods[m];
+                app.execute(setPlan(next));
+            }
+    }
+    if (plan.method != "hspline") {
+        ImGui::TextWrapped("The plan below belongs to the H-spline method; the %s method takes the dowels and "
+                           "depths as they are.", plan.method.c_str());
+        if (faceShown(app)) {
+            const Face& face = document.activeFace();
+            ImGui::Text("%zu vertices, %zu triangles, made in %.1f ms", face.mesh.vertexCount(), face.mesh.faceCount(),
+                        face.fitted.fitMs);
+        }
+        doneButton(app, 3, faceShown(app) ? "" : "Wait for the face");
+        return;
+    }
     section("Plan: levels in order, share of the displacement (DF)");
     for (std::size_t k = 0; k < plan.steps.size(); ++k) {
         fitting::FitStep& step = plan.steps[k];

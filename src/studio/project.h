@@ -77,6 +77,11 @@ struct PlanSpec {
     std::map<std::string, std::vector<int>> dataSetLevels;  // set -> levels; a set not listed fits at every level
     bool tangents = true;     // fit the tangent plane at each tip, perpendicular to its dowel
     bool extraDowels = false;  // generate extra dowels between the standard ones (seed 000; see ReconstructionOptions)
+    // The reconstruction method: "hspline" (seed 002, the template fitted through the tips: the plan above,
+    // sculpting), "template-free" (seed 000, the catalogue's reference network projected onto the skull) or
+    // "cylinder" (seed 001, a cylinder projected onto the skull). The other two give a mesh per variant
+    // and have no surface to sculpt.
+    std::string method = "hspline";
     bool operator==(const PlanSpec&) const = default;
 };
 

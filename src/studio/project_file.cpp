@@ -206,7 +206,8 @@ Json planToJson(const PlanSpec& plan) {
     return {{"steps", std::move(steps)},
             {"data_sets", std::move(sets)},
             {"tangents", plan.tangents},
-            {"extra_dowels", plan.extraDowels}};
+            {"extra_dowels", plan.extraDowels},
+            {"method", plan.method}};
 }
 
 Json projectToJson(const Project& p, const std::string& folder) {
@@ -340,6 +341,11 @@ Project projectFromJson(const Json& doc, const std::string& folder, const std::s
             p.plan.dataSetLevels[item.key()] = levelsFrom(r, item.value(), "plan.data_sets." + item.key());
         p.plan.tangents = plan.boolean("tangents");
         p.plan.extraDowels = plan.boolean("extra_dowels");
+        if (plan.has("method")) {
+            p.plan.method = plan.string("method");
+            if (p.plan.method != "hspline" && p.plan.method != "template-free" && p.plan.method != "cylinder")
+                plan.failField("method", "'" + p.plan.method + "' is not hspline, template-free or cylinder");
+        }
     }
 
     {

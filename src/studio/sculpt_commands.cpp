@@ -42,6 +42,9 @@ class MoveControlPointsCommand final : public Command {
 
     void compute(const Document& document) {
         if (!delta_.allFinite() || !(radius_ >= 0)) throw Error("sculpt: the move and the radius must be finite");
+        if (document.project().plan.method != "hspline")
+            throw Error("sculpt: the " + document.project().plan.method +
+                        " method's face has no control points; choose the H-spline method in step 3, Fit");
         const spline::HierarchicalSurface& surface = document.activeFace().surface;
         const SoftSelection selection = softSelection(surface, level_, centre_, radius_);
         centre_ = selection.points.front();
@@ -96,6 +99,9 @@ std::unique_ptr<Command> moveControlPoints(int level, ControlIndex centre, const
 std::unique_ptr<Command> refineRegion(int parentLevel, const std::vector<CellIndex>& cells) {
     return replacePart("Refine level " + std::to_string(parentLevel), &Project::sculpt, [=](const Document& doc) {
         if (cells.empty()) throw Error("refine: no cells chosen");
+        if (doc.project().plan.method != "hspline")
+            throw Error("refine: the " + doc.project().plan.method +
+                        " method's face has no levels; choose the H-spline method in step 3, Fit");
         // The face's levels: the template's, and those earlier refinements added.
         const spline::HierarchicalSurface& head = doc.templateHead().surface;
         int levels = head.levelCount();

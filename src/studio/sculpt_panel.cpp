@@ -28,6 +28,14 @@ void StepPanels::drawSculpt(StudioApp& app) {
         ImGui::TextDisabled("Fitting...");
         return;
     }
+    if (document.project().plan.method != "hspline") {
+        ImGui::TextWrapped("The %s method's face is a mesh without control points: sculpting edits the H-spline "
+                           "face (choose it in step 3, Fit). Edits made there are kept.",
+                           document.project().plan.method.c_str());
+        app.viewOptions().netLevel.reset();
+        doneButton(app, 4, "");
+        return;
+    }
     const Face& face = document.activeFace();
     const int levels = face.surface.levelCount();
     s.level = std::clamp(s.level, 0, levels - 1);

@@ -99,6 +99,11 @@ std::vector<Kind> commandKinds(const CaseFiles& files, const TempFolder& tmp) {
                      return setPlan(plan);
                  }});
     k.push_back({"tangent fitting off", {}, [](const Document&) { return setTangentFitting(false); }});
+    k.push_back({"choose the cylinder method", {}, [](const Document& doc) {
+                     PlanSpec plan = doc.project().plan;
+                     plan.method = "cylinder";
+                     return setPlan(plan);
+                 }});
     k.push_back({"choose tables", {}, [](const Document&) {
                      VariantSet v;
                      v.variants = {{"thin", "rhine:american-black:female:emaciated"},
@@ -257,6 +262,12 @@ TEST_CASE("A failing command throws Error and leaves the document byte-identical
          [&](const Document&) {
              PlanSpec p;
              p.steps = {{7, 1.0}};
+             return setPlan(p);
+         }},
+        {"unknown method 'clay'",
+         [&](const Document&) {
+             PlanSpec p;
+             p.method = "clay";
              return setPlan(p);
          }},
         {"locked", [&](const Document&) { return setStep(6); }},

@@ -47,6 +47,7 @@ Project everyPart(const fs::path& folder) {
     p.plan.steps = {{0, 0.5}, {1, 0.8}, {2, 1.0}};
     p.plan.dataSetLevels["nose"] = {2};
     p.plan.tangents = false;
+    p.plan.method = "template-free";
     p.sculpt.refined[2] = {{10, 20}, {11, 20}};
     p.sculpt.offsets[0][{3, 4}] = Vec3(0.1, -0.2, 0.3);
     p.sculpt.offsets[3][{40, 52}] = Vec3(0, 0, 1.0 / 7.0);
@@ -226,6 +227,8 @@ TEST_CASE("Corrupt project files give errors naming the file and the field", "[s
                Contains(path) && Contains("variants.active") && Contains("robust"));
     CHECK_THAT(errorFor("\"fill\": \"nearest-build\"", "\"fill\": \"closest\""),
                Contains(path) && Contains("variants.fill"));
+    CHECK_THAT(errorFor("\"method\": \"template-free\"", "\"method\": \"clay\""),
+               Contains(path) && Contains("plan.method") && Contains("clay"));
     CHECK_THAT(errorFor("\"table_files\": [", "\"table_files\": [3, "),
                Contains(path) && Contains("variants.table_files[0]: expected a file name"));
     CHECK_THAT(errorFor("\"table_files\": [", "\"table_files\": \"a.csv\", \"x\": ["),

@@ -181,4 +181,40 @@ TEST_CASE("The sample document", "[studio][sample]") {
             worst = std::max(worst, (first.positions[k] - before.positions[k]).norm());
         CHECK(worst == 0.0);
     }
+
+    SECTION("the other methods give a face per variant through the same case, and the H-spline comes back") {
+        const mesh::TriangleMesh hsplineFace = doc.activeFace().mesh;
+        for (const char* method : {"template-free", "cylinder"}) {
+            INFO(method);
+            PlanSpec plan = doc.project().plan;
+            plan.method = method;
+            stack.execute(setPlan(plan));
+            const Face& normal = doc.face("normal");
+            CHECK(normal.mesh.faceCount() > 1000);
+            CHECK(normal.fitted.tips.size() == 32);
+            const mesh::TriangleMesh normalMesh = normal.mesh;
+            const Face& obese = doc.face("obese");
+            REQUIRE(obese.mesh.vertexCount() == normalMesh.vertexCount());
+            double change = 0;
+            for (std::size_t k = 0; k < normalMesh.vertexCount(); ++k)
+                change = std::max(change, (obese.mesh.positions[k] - normalMesh.positions[k]).norm());
+            CHECK(change > 2.0);  // the obese depths move the skin out
+            // No control points to sculpt.
+            CHECK_THROWS_WITH(stack.execute(moveControlPoints(1, {8, 8}, Vec3(0, 0, 1), 0)),
+                              Catch::Contains("choose the H-spline method"));
+            // The project keeps the method.
+            TempFolder tmp("method");
+            stack.save(tmp.file("method.likeness.json"));
+            CHECK(Document::open(tmp.file("method.likeness.json")).project().plan.method == method);
+        }
+        stack.undo();
+        stack.undo();
+        CHECK(doc.project().plan.method == "hspline");
+        const mesh::TriangleMesh& back = doc.activeFace().mesh;
+        REQUIRE(back.vertexCount() == hsplineFace.vertexCount());
+        double worst = 0;
+        for (std::size_t k = 0; k < back.vertexCount(); ++k)
+            worst = std::max(worst, (back.positions[k] - hsplineFace.positions[k]).norm());
+        CHECK(worst == 0.0);
+    }
 }
