@@ -27,7 +27,11 @@ void AndersonAcceleration::reset() {
 }
 
 Eigen::VectorXd AndersonAcceleration::step(const Eigen::VectorXd& f) {
+    // Moves that started later than the remembered passes: every vector padded to the longest.
     const Eigen::Index n = std::max<Eigen::Index>(f.size(), hasLast_ ? lastF_.size() : 0);
+    for (std::deque<Eigen::VectorXd>* history : {&dF_, &dX_})
+        for (Eigen::VectorXd& v : *history)
+            if (v.size() < n) v = padded(v, n);
     const Eigen::VectorXd fk = padded(f, n);
     if (hasLast_) {
         dF_.push_back(fk - padded(lastF_, n));
@@ -44,21 +48,14 @@ Eigen::VectorXd AndersonAcceleration::step(const Eigen::VectorXd& f) {
         Eigen::MatrixXd gram(m, m);
         Eigen::VectorXd rhs(m);
         for (int a = 0; a < m; ++a) {
-            const Eigen::VectorXd& ca = dF_[a].size() == n ? dF_[a] : (dF_[a] = padded(dF_[a], n));
-            rhs[a] = ca.dot(fk);
-            for (int b = 0; b <= a; ++b) {
-                const Eigen::VectorXd& cb = dF_[b].size() == n ? dF_[b] : (dF_[b] = padded(dF_[b], n));
-                gram(a, b) = gram(b, a) = ca.dot(cb);
-            }
+            rhs[a] = dF_[a].dot(fk);
+            for (int b = 0; b <= a; ++b) gram(a, b) = gram(b, a) = dF_[a].dot(dF_[b]);
         }
         const double scale = gram.diagonal().maxCoeff();
         if (scale > 0.0) {
             gram.diagonal().array() += regularisation_ * scale;
             const Eigen::VectorXd gamma = gram.ldlt().solve(rhs);
-            for (int a = 0; a < m; ++a) {
-                if (dX_[a].size() != n) dX_[a] = padded(dX_[a], n);
-                extra -= gamma[a] * (dX_[a] + dF_[a]);
-            }
+            for (int a = 0; a < m; ++a) extra -= gamma[a] * (dX_[a] + dF_[a]);
         }
     }
     lastF_ = fk;

@@ -30,8 +30,7 @@ MeshSource absoluteMesh(MeshSource m, const std::string& what) {
 
 // Checks a plan against a head of `levels` levels (0: no template yet, the levels are not checked).
 void checkPlan(const PlanSpec& plan, int levels) {
-    if (plan.method != "hspline" && plan.method != "template-free" && plan.method != "cylinder")
-        throw Error("fit plan: unknown method '" + plan.method + "' (hspline, template-free or cylinder)");
+    requireReconstructionMethod(plan.method, "fit plan");
     for (const fitting::FitStep& s : plan.steps) {
         if (!(s.displacementFraction > 0 && s.displacementFraction <= 1))
             throw Error("fit plan: level " + std::to_string(s.level) +

@@ -63,7 +63,9 @@ void StepPanels::drawCompare(StudioApp& app) {
         // Both surfaces' outer parts, the distances both ways and the heat map take seconds on a real skin:
         // they are computed on the background thread whenever the document changed (the panel shows the
         // job's progress meanwhile), and the view then shows the painted skin.
-        const std::string key = document.savedForm();
+        // The saved form is read only when the view was refreshed (the document changed), not every frame.
+        const std::string key = s.compareRevision != meshes(app).revision ? document.savedForm() : s.compareKey;
+        s.compareRevision = meshes(app).revision;
         if (s.compareKey != key) {
             s.compareKey = key;
             auto comparison = std::make_shared<StudioApp::PanelState::Comparison>();

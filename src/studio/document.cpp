@@ -370,16 +370,16 @@ forensic::Reconstructor& Document::reconstructor() const {
     }
     key.push_back(planToJson(project_.plan));
     shapeKey.push_back(planToJson(project_.plan));
-    const std::string shape = shapeKey.dump();
+    const std::string k = key.dump(), shape = shapeKey.dump();
     Keyed<forensic::Reconstructor>& cached = cache_->reconstructor;
-    if (dragPreview_ && cached.value && cached.key != key.dump() && cache_->reconstructorShape == shape) {
+    if (dragPreview_ && cached.value && cached.key != k && cache_->reconstructorShape == shape) {
         // Only bases and directions changed, during a drag: move them in the cached set-up.
         forensic::Reconstructor& r = *cached.value;
         for (std::size_t i = 0; i < placed.size(); ++i) {
             const forensic::Dowel& was = r.standardDowels()[i];
             if (was.position != placed[i].position || was.direction != placed[i].direction) r.previewMove(i, placed[i]);
         }
-        cached.key = key.dump();
+        cached.key = k;
         cache_->previewed = true;
         ++cache_->generation;
         return r;
@@ -389,7 +389,7 @@ forensic::Reconstructor& Document::reconstructor() const {
         cache_->previewed = false;
     }
     return cached.get(
-        key.dump(),
+        k,
         [&] {
             if (project_.variants.variants.empty()) throw Error("no depth tables chosen (step 5, Variants)");
             if (placed.empty()) throw Error("no dowels placed (step 2, Dowels)");
@@ -477,7 +477,7 @@ const Face& Document::otherMethodFace(const std::string& variant) const {
             face.fitted.tips = std::move(v.tips);
             face.fitted.mesh = std::move(v.mesh);
         } else {
-            throw Error("fit plan: unknown method '" + method + "' (hspline, template-free or cylinder)");
+            requireReconstructionMethod(method, "fit plan");  // throws: not one of the three
         }
         face.fitted.fitMs = clock.elapsedMs();
         face.mesh = face.fitted.mesh;

@@ -24,16 +24,18 @@ void StepPanels::drawFit(StudioApp& app) {
     section("Method");
     {
         // The same dowels, tables and variants through any of the three seeds' methods.
-        static const char* const kMethods[] = {"hspline", "template-free", "cylinder"};
         static const char* const kLabels[] = {"H-spline template fitted through the tips (seed 002)",
                                               "Template-free network projected onto the skull (seed 000)",
                                               "Cylinder projected onto the skull (seed 001)"};
-        for (int m = 0; m < 3; ++m)
-            if (ImGui::RadioButton(kLabels[m], plan.method == kMethods[m]) && plan.method != kMethods[m]) {
+        static_assert(std::size(kLabels) == kReconstructionMethods.size());
+        for (std::size_t m = 0; m < kReconstructionMethods.size(); ++m) {
+            const char* method = kReconstructionMethods[m];
+            if (ImGui::RadioButton(kLabels[m], plan.method == method) && plan.method != method) {
                 PlanSpec next = p.plan;
-                next.method = kMethods[m];
+                next.method = method;
                 app.execute(setPlan(next));
             }
+        }
     }
     if (plan.method != "hspline") {
         ImGui::TextWrapped("The plan below belongs to the H-spline method; the %s method takes the dowels and "

@@ -85,6 +85,11 @@ struct PlanSpec {
     bool operator==(const PlanSpec&) const = default;
 };
 
+// The reconstruction methods PlanSpec::method names, the default first.
+inline constexpr std::array<const char*, 3> kReconstructionMethods = {"hspline", "template-free", "cylinder"};
+// Throws Error("<where>: unknown method '<name>' (hspline, template-free or cylinder)") for another name.
+void requireReconstructionMethod(const std::string& name, const std::string& where);
+
 // A control point of a level, by logical index (i, j).
 using ControlIndex = std::array<int, 2>;
 // A knot cell (cu, cv) of a level.

@@ -190,6 +190,12 @@ const char* stepName(int step) {
     return step >= 1 && step <= kStepCount ? names[step - 1] : "?";
 }
 
+void requireReconstructionMethod(const std::string& name, const std::string& where) {
+    for (const char* m : kReconstructionMethods)
+        if (name == m) return;
+    throw Error(where + ": unknown method '" + name + "' (hspline, template-free or cylinder)");
+}
+
 std::string absolutePath(const std::string& path) {
     return fs::absolute(fs::path(path)).lexically_normal().string();
 }
@@ -343,8 +349,11 @@ Project projectFromJson(const Json& doc, const std::string& folder, const std::s
         p.plan.extraDowels = plan.boolean("extra_dowels");
         if (plan.has("method")) {
             p.plan.method = plan.string("method");
-            if (p.plan.method != "hspline" && p.plan.method != "template-free" && p.plan.method != "cylinder")
-                plan.failField("method", "'" + p.plan.method + "' is not hspline, template-free or cylinder");
+            try {
+                requireReconstructionMethod(p.plan.method, "method");
+            } catch (const Error& e) {
+                plan.failField("method", e.what());
+            }
         }
     }
 

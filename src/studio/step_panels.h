@@ -52,6 +52,7 @@ struct StudioApp::PanelState {
     };
     std::shared_ptr<Comparison> comparison;
     std::string compareKey;
+    std::uint64_t compareRevision = ~std::uint64_t(0);  // ViewMeshes::revision when compareKey was checked
     // Export
     std::string exportPath, reportPath, turntableFolder, sheetPath;
     std::shared_ptr<TurntableWriter> turntable;  // images being written, one per frame

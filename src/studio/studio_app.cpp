@@ -202,23 +202,22 @@ bool StudioApp::ensureFace(bool wait) {
 
 void StudioApp::finishBackgroundWork() {
     job_.wait();
-    if (!job_.collect()) return;
-    if (!job_.failure().empty())
+    if (job_.collect()) reportJob();
+}
+
+bool StudioApp::reportJob() {
+    if (!job_.failure().empty()) {
         showMessage(job_.title() + ": " + job_.failure(), true);
-    else if (!job_.doneMessage().empty())
-        showMessage(job_.doneMessage(), false);
+        return true;
+    }
+    if (!job_.doneMessage().empty()) showMessage(job_.doneMessage(), false);
+    return false;
 }
 
 void StudioApp::refreshView() {
     if (job_.running()) return;
     const bool jobEnded = job_.collect();
-    bool faceFailed = false;
-    if (jobEnded && !job_.failure().empty()) {
-        showMessage(job_.title() + ": " + job_.failure(), true);
-        faceFailed = true;
-    } else if (jobEnded && !job_.doneMessage().empty()) {
-        showMessage(job_.doneMessage(), false);
-    }
+    bool faceFailed = jobEnded && reportJob();
     if (!viewStale_ && !jobEnded) return;
     const Project& p = document_->project();
     const bool wantFace =
@@ -228,11 +227,7 @@ void StudioApp::refreshView() {
         faceAttempted_ = true;
         ensureFace(!interactive_);
         if (job_.running()) return;
-        job_.collect();
-        if (!job_.failure().empty()) {
-            showMessage(job_.title() + ": " + job_.failure(), true);
-            faceFailed = true;
-        }
+        if (job_.collect()) faceFailed = reportJob();
     }
     Stopwatch clock;
     meshes_.face.reset();

@@ -96,6 +96,8 @@ class StudioApp {
     void handleViewInput(int width, int height);
     void documentChanged();
     void showMessage(std::string text, bool error);
+    // Shows how the job just collected ended: its failure (then true) or its done message.
+    bool reportJob();
     void rememberRecent(const std::string& path);
 
     bool interactive_ = true;

@@ -37,7 +37,7 @@ Vec3 besideDowel(const Document& doc, std::size_t index, const Vec3& by) {
 
 // The artist's own depth tables: Rhine's American Caucasian tables as a "lab-population", with the
 // male normal nasion set to 9.87 mm (to tell the tables apart).
-std::string writeUserTables(const TempFolder& tmp) {
+std::string writeUserTables(const TempFolder& tmp, const std::string& population = "lab-population") {
     std::ifstream in(forensic::assetsDirectory() + "/tissue-depth/b1_rhine_american_caucasian.csv");
     REQUIRE(in);
     std::string out, line;
@@ -46,14 +46,14 @@ std::string writeUserTables(const TempFolder& tmp) {
     while (std::getline(in, line)) {
         std::size_t at = line.find(",american-caucasian,");
         REQUIRE(at != std::string::npos);
-        line.replace(at, std::string(",american-caucasian,").size(), ",lab-population,");
+        line.replace(at, std::string(",american-caucasian,").size(), "," + population + ",");
         if (line.find(",male,normal,") != std::string::npos && line.find(",nasion,") != std::string::npos) {
             const std::size_t mean = line.find(",Nasion,") + std::string(",Nasion,").size();
             line.replace(mean, line.find(',', mean) - mean, "9.87");
         }
         out += line + "\n";
     }
-    const std::string path = tmp.file("lab-population.csv");
+    const std::string path = tmp.file(population + ".csv");
     writeText(path, out);
     return path;
 }
@@ -145,13 +145,6 @@ std::vector<Kind> commandKinds(const CaseFiles& files, const TempFolder& tmp) {
                  }});
     k.push_back({"next step", {}, [](const Document&) { return setStep(4); }});
     return k;
-}
-
-double maxDistance(const mesh::TriangleMesh& a, const mesh::TriangleMesh& b) {
-    if (a.vertexCount() != b.vertexCount()) return 1e9;
-    double worst = 0;
-    for (std::size_t k = 0; k < a.vertexCount(); ++k) worst = std::max(worst, (a.positions[k] - b.positions[k]).norm());
-    return worst;
 }
 
 }  // namespace

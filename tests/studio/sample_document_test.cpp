@@ -164,22 +164,12 @@ TEST_CASE("The sample document", "[studio][sample]") {
         const Document fresh = Document::open(tmp.file("moved.likeness.json"));
         const mesh::TriangleMesh& expected = fresh.activeFace().mesh;
         REQUIRE(expected.vertexCount() == released.vertexCount());
-        double worst = 0;
-        for (std::size_t k = 0; k < expected.vertexCount(); ++k)
-            worst = std::max(worst, (expected.positions[k] - released.positions[k]).norm());
-        CHECK(worst == 0.0);
+        CHECK(maxDistance(expected, released) == 0.0);
 
         // Undone, the face is the one before the drag.
-        const mesh::TriangleMesh& before = [&]() -> const mesh::TriangleMesh& {
-            stack.undo();
-            return doc.activeFace().mesh;
-        }();
-        Document original = documentFromCase(sampleCase(sample));
-        const mesh::TriangleMesh& first = original.activeFace().mesh;
-        worst = 0;
-        for (std::size_t k = 0; k < first.vertexCount(); ++k)
-            worst = std::max(worst, (first.positions[k] - before.positions[k]).norm());
-        CHECK(worst == 0.0);
+        stack.undo();
+        const Document original = documentFromCase(sampleCase(sample));
+        CHECK(maxDistance(original.activeFace().mesh, doc.activeFace().mesh) == 0.0);
     }
 
     SECTION("the other methods give a face per variant through the same case, and the H-spline comes back") {
@@ -195,10 +185,7 @@ TEST_CASE("The sample document", "[studio][sample]") {
             const mesh::TriangleMesh normalMesh = normal.mesh;
             const Face& obese = doc.face("obese");
             REQUIRE(obese.mesh.vertexCount() == normalMesh.vertexCount());
-            double change = 0;
-            for (std::size_t k = 0; k < normalMesh.vertexCount(); ++k)
-                change = std::max(change, (obese.mesh.positions[k] - normalMesh.positions[k]).norm());
-            CHECK(change > 2.0);  // the obese depths move the skin out
+            CHECK(maxDistance(obese.mesh, normalMesh) > 2.0);  // the obese depths move the skin out
             // No control points to sculpt.
             CHECK_THROWS_WITH(stack.execute(moveControlPoints(1, {8, 8}, Vec3(0, 0, 1), 0)),
                               Catch::Contains("choose the H-spline method"));
@@ -212,9 +199,6 @@ TEST_CASE("The sample document", "[studio][sample]") {
         CHECK(doc.project().plan.method == "hspline");
         const mesh::TriangleMesh& back = doc.activeFace().mesh;
         REQUIRE(back.vertexCount() == hsplineFace.vertexCount());
-        double worst = 0;
-        for (std::size_t k = 0; k < back.vertexCount(); ++k)
-            worst = std::max(worst, (back.positions[k] - hsplineFace.positions[k]).norm());
-        CHECK(worst == 0.0);
+        CHECK(maxDistance(back, hsplineFace) == 0.0);
     }
 }

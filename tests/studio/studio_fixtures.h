@@ -2,6 +2,7 @@
 // Shared by the studio tests: temporary folders, a synthetic case written to disk (so every test runs
 // without the sample), and the sample case when tools/setup.sh has prepared it.
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <filesystem>
@@ -126,6 +127,14 @@ inline std::string sampleDirectory() {
     if (!dir || !*dir) return {};
     const fs::path p(dir);
     return fs::exists(p / "skull.ply") && fs::exists(p / "template.json") ? p.string() : std::string();
+}
+
+// The largest distance between corresponding vertices of two meshes, mm (1e9 when their counts differ).
+inline double maxDistance(const mesh::TriangleMesh& a, const mesh::TriangleMesh& b) {
+    if (a.vertexCount() != b.vertexCount()) return 1e9;
+    double worst = 0;
+    for (std::size_t k = 0; k < a.vertexCount(); ++k) worst = std::max(worst, (a.positions[k] - b.positions[k]).norm());
+    return worst;
 }
 
 }  // namespace likeness::studio::test
