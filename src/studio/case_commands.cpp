@@ -174,7 +174,15 @@ std::unique_ptr<Command> removeDepthTableFile(const std::string& path) {
                            VariantSet v = doc.project().variants;
                            const auto it = std::find(v.tableFiles.begin(), v.tableFiles.end(), path);
                            if (it == v.tableFiles.end()) throw Error(path + ": not one of the project's tables");
-                           for (const forensic::TissueDepthTable& t : forensic::readTissueDepthCsv(path))
+                           // A file that is gone or no longer reads gives no table, so nothing can use it
+                           // (and the library would not load with it): it is removed without the check.
+                           std::vector<forensic::TissueDepthTable> tables;
+                           try {
+                               tables = forensic::readTissueDepthCsv(path);
+                           } catch (const Error&) {
+                               tables.clear();
+                           }
+                           for (const forensic::TissueDepthTable& t : tables)
                                for (const VariantChoice& c : v.variants)
                                    if (doc.depthLibrary().resolve(c.table).id() == t.id())
                                        throw Error("variant '" + c.name + "' uses " + t.id() + " from " + path +

@@ -500,4 +500,11 @@ TEST_CASE("The artist's own depth tables: chosen like the shipped ones, saved wi
     CHECK(reopened.depths("lab") == lab);
     // A table a variant uses cannot be removed.
     CHECK_THROWS_WITH(stack.execute(removeDepthTableFile(file)), Catch::Contains("variant 'lab' uses"));
+    // A file that has gone from the disk can: nothing loads from it.
+    const std::string gone = writeUserTables(session.tmp, "gone-population");
+    stack.execute(addDepthTableFile(gone));
+    fs::remove(gone);
+    REQUIRE_NOTHROW(stack.execute(removeDepthTableFile(gone)));
+    CHECK(doc.project().variants.tableFiles == std::vector<std::string>{file});
+    CHECK(doc.depths("lab") == lab);
 }
