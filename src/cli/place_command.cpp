@@ -1,13 +1,22 @@
 // `likeness place`: Rhine's 32 dowels placed automatically on a skull mesh (forensic/rhine_placement.h),
-// written as a dowel file in the skull's own coordinates, with the rule that found each point.
+// written as a dowel file in the skull's own coordinates, with the rule that found each point and the
+// Frankfurt horizontal the skull was oriented by. `--projections DIR` also writes the oriented skull's front,
+// left, right and inferior projections with a mm grid (and a picks file of the frame they were made in), from
+// which a manual placement is read; `--picks` back-projects such a placement instead of placing automatically.
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
+#include <sstream>
 
 #include "cli/commands.h"
 #include "cli/frame_option.h"
 #include "core/error.h"
+#include "core/png_file.h"
 #include "forensic/dowel_file.h"
+#include "forensic/landmark_picks.h"
 #include "forensic/rhine_placement.h"
+#include "forensic/skull_projection.h"
 #include "mesh/mesh_reader.h"
 
 namespace likeness::cli {
@@ -18,25 +27,114 @@ struct PlaceOptions {
     std::string out;
     std::string catalogue = "rhine";
     std::string frame = "x,y,z";
+    bool noFrankfurt = false;
+    double tilt = 0.0;
+    std::string projections, picks;
+    bool marks = false;
+    double gridMm = 10.0, pixelMm = 0.5;
+    std::vector<std::string> crops;
 };
+
+void printPoint(const char* label, const std::optional<Vec3>& p) {
+    if (p) std::printf("  %-10s %8.2f %8.2f %8.2f\n", label, p->x(), p->y(), p->z());
+    else std::printf("  %-10s not found\n", label);
+}
+
+// "VIEW:U0:U1:V0:V1:SCALE": a window of one projection, enlarged SCALE times (nearest pixel).
+void writeCrop(const std::string& dir, const std::string& spec, const forensic::SkullProjection& view,
+               const RgbImage& image) {
+    std::stringstream in(spec);
+    std::string part;
+    std::vector<std::string> f;
+    while (std::getline(in, part, ':')) f.push_back(part);
+    if (f.size() != 6) throw Error("--crop " + spec + ": expected VIEW:U0:U1:V0:V1:SCALE");
+    const Vec2 a = view.pixelOf({std::stod(f[1]), std::stod(f[4])}), b = view.pixelOf({std::stod(f[2]), std::stod(f[3])});
+    const int scale = std::max(1, std::stoi(f[5]));
+    const int c0 = std::max(0, int(a.x())), r0 = std::max(0, int(a.y()));
+    const int c1 = std::min(image.width - 1, int(b.x())), r1 = std::min(image.height - 1, int(b.y()));
+    if (c1 <= c0 || r1 <= r0) throw Error("--crop " + spec + ": the window is outside the image");
+    RgbImage out;
+    out.width = (c1 - c0 + 1) * scale;
+    out.height = (r1 - r0 + 1) * scale;
+    out.rgb.resize(std::size_t(out.width) * out.height * 3);
+    for (int y = 0; y < out.height; ++y)
+        for (int x = 0; x < out.width; ++x)
+            for (int k = 0; k < 3; ++k)
+                out.rgb[(std::size_t(y) * out.width + x) * 3 + k] =
+                    image.rgb[(std::size_t(r0 + y / scale) * image.width + c0 + x / scale) * 3 + k];
+    std::string name = spec;
+    for (char& ch : name)
+        if (ch == ':') ch = '_';
+    writePng(dir + "/crop-" + name + ".png", out);
+}
 
 int runPlace(const PlaceOptions& o) {
     if (o.catalogue != "rhine") throw Error("--catalogue: only \"rhine\" is placed automatically");
+    const forensic::SkullModel skull(mesh::readMesh(o.skull));
+    if (!o.picks.empty()) {
+        const forensic::LandmarkPicks picks = forensic::readLandmarkPicks(o.picks);
+        const forensic::DowelSet set = forensic::backProjectPicks(skull, picks, o.picks);
+        forensic::writeDowelFile(o.out, set);
+        std::printf("back-projected %zu picks of %s onto %s\nwrote %s\n", set.dowels.size(), o.picks.c_str(),
+                    o.skull.c_str(), o.out.c_str());
+        return 0;
+    }
     forensic::RhinePlacementOptions options;
     options.rotation = parseFrameOption(o.frame);
-    const forensic::SkullModel skull(mesh::readMesh(o.skull));
+    options.frankfurt = !o.noFrankfurt;
+    options.frankfurtTiltDeg = o.tilt;
     forensic::RhinePlacementReport report;
     const forensic::DowelSet set = forensic::placeRhineDowels(skull, options, &report);
     forensic::writeDowelFile(o.out, set);
     std::printf("mid-sagittal plane: normal (%.4f %.4f %.4f), offset %.2f mm, symmetry RMS %.2f mm\n",
                 report.planeNormal.x(), report.planeNormal.y(), report.planeNormal.z(), report.planeOffset,
                 report.symmetryRmsMm);
+    const forensic::FrankfurtEstimate& fh = report.frankfurt;
+    if (!options.frankfurt) std::printf("Frankfurt horizontal: not estimated (--no-frankfurt), tilt %.1f deg\n", o.tilt);
+    else if (!fh.found) std::printf("Frankfurt horizontal: not found (no ear opening or orbit floor); kept the frame's pitch, tilt %.1f deg\n", o.tilt);
+    else if (!fh.applied) std::printf("Frankfurt horizontal: found (the input frame pitched %.1f deg), but in that frame %s; kept the frame's pitch\n",
+                     fh.inputPitchDeg, fh.failure.c_str());
+    else std::printf("Frankfurt horizontal: the input frame pitched %.1f deg (orbitale above porion), turned by %.1f deg\n",
+                     fh.inputPitchDeg, fh.inputPitchDeg - o.tilt);
+    if (options.frankfurt) {
+        printPoint("porion-l", fh.porion[0]);
+        printPoint("porion-r", fh.porion[1]);
+        printPoint("orbitale-l", fh.orbitale[0]);
+        printPoint("orbitale-r", fh.orbitale[1]);
+    }
     for (std::size_t i = 0; i < set.dowels.size(); ++i) {
         const forensic::Dowel& d = set.dowels[i];
         std::printf("%-20s %8.2f %8.2f %8.2f  snap %.2f  %s\n", d.name.c_str(), d.position.x(), d.position.y(),
                     d.position.z(), report.snapDistanceMm[i], report.methods[i].c_str());
     }
     std::printf("wrote %zu dowels to %s\n", set.dowels.size(), o.out.c_str());
+    if (!o.projections.empty()) {
+        std::filesystem::create_directories(o.projections);
+        forensic::SkullProjectionOptions po;
+        po.pixelMm = o.pixelMm;
+        for (forensic::ProjectionView v : {forensic::ProjectionView::Front, forensic::ProjectionView::Left,
+                                           forensic::ProjectionView::Right, forensic::ProjectionView::Below}) {
+            const forensic::SkullProjection view(skull, report.frame, v, po);
+            std::vector<Vec2> marks;
+            if (o.marks)
+                for (const forensic::Dowel& d : set.dowels) marks.push_back(view.project(d.position));
+            if (o.marks)
+                for (const auto& p : {fh.porion[0], fh.porion[1], fh.orbitale[0], fh.orbitale[1]})
+                    if (p) marks.push_back(view.project(*p));
+            const RgbImage image = view.image(o.gridMm, marks);
+            const std::string name = forensic::projectionViewName(v);
+            writePng(o.projections + "/" + name + ".png", image);
+            for (const std::string& c : o.crops)
+                if (c.rfind(name + ":", 0) == 0) writeCrop(o.projections, c, view, image);
+        }
+        forensic::LandmarkPicks picks;
+        picks.landmarkSet = set.landmarkSet;
+        picks.frame = report.frame;
+        picks.how = "the frame of the projections in this directory; add one pick per landmark";
+        forensic::writeLandmarkPicks(o.projections + "/picks.json", picks);
+        std::printf("wrote the front, left, right and below projections (%.2f mm pixels, %.0f mm grid) and picks.json to %s\n",
+                    o.pixelMm, o.gridMm, o.projections.c_str());
+    }
     return 0;
 }
 
@@ -47,6 +145,15 @@ void addPlaceCommand(CLI::App& app, Runner& run) {
     CLI::App* sub = app.add_subcommand("place", "Place a landmark catalogue's dowels on a skull automatically");
     sub->add_option("--skull", o->skull, "Skull mesh (OBJ, STL, PLY, OFF, glTF), mm")->required();
     sub->add_option("--out", o->out, "Dowel file to write (likeness-dowels/1, skull coordinates)")->required();
+    sub->add_flag("--no-frankfurt", o->noFrankfurt, "Keep the frame's pitch instead of the Frankfurt horizontal");
+    sub->add_option("--frankfurt-tilt", o->tilt, "Correct the orientation: degrees about the left-right axis, positive turns the face up")
+        ->capture_default_str();
+    sub->add_option("--projections", o->projections, "Also write the oriented skull's projections (PNG, mm grid) and a picks file here");
+    sub->add_flag("--marks", o->marks, "Mark the placed landmarks on the projections");
+    sub->add_option("--grid", o->gridMm, "Grid spacing of the projections, mm")->capture_default_str();
+    sub->add_option("--pixel", o->pixelMm, "Pixel size of the projections, mm")->capture_default_str();
+    sub->add_option("--crop", o->crops, "Also write a window VIEW:U0:U1:V0:V1:SCALE of a projection, enlarged");
+    sub->add_option("--picks", o->picks, "Back-project a manual placement (likeness-landmark-picks/1) instead of placing automatically");
     sub->add_option("--catalogue", o->catalogue, "Landmark catalogue (rhine)")->capture_default_str();
     sub->add_option("--frame", o->frame, "Skull axes that become the subject's left, up and anterior, e.g. \"x,-z,y\"")
         ->capture_default_str();

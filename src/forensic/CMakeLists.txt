@@ -21,12 +21,14 @@ add_library(likeness_forensic
   inverse_square_interpolation.cpp
   landmark_catalogue.cpp
   landmark_network.cpp
+  landmark_picks.cpp
   naive_offset.cpp
   outer_surface.cpp
   reconstructor.cpp
   reference_network.cpp
   skin_landmarks.cpp
   skull_model.cpp
+  skull_projection.cpp
   surface_distance.cpp
   template_free.cpp
   template_head.cpp

@@ -1,7 +1,19 @@
 // Automatic placement of Rhine's 32 dowels (seed 001, Appendix B; the landmark definitions of
-// assets/landmarks/rhine.json). All rules work in a "sagittal frame": the options' rigid pre-transform
-// into the anatomical frame (+X subject's left, +Y up, +Z anterior), then re-centred and re-oriented so
-// that x = 0 is the mid-sagittal plane fitted by reflective symmetry (below). Distances are mm.
+// assets/landmarks/rhine.json) by seed 000's scheme (section III.A): "the skull 3D image is projected on the
+// front, right and left planes, and landmark positions are calculated into these projection planes ... the
+// skull needs to be oriented previously ... an inverse transformation is applied". All rules work in a
+// "sagittal frame": the options' rigid pre-transform into the anatomical frame (+X subject's left, +Y up, +Z
+// anterior), then re-centred and re-oriented so that x = 0 is the mid-sagittal plane fitted by reflective
+// symmetry (below), then turned about x to the Frankfurt horizontal (below) and the user's tilt. A ray along
+// −Z at (x, y) is the back-projection of the front projection's image point (x, y) (SkullProjection);
+// rays along ∓X those of the left and right projections at (∓z, y), rays along +Y those of the inferior
+// one. Distances are mm.
+//
+// Frankfurt horizontal: the rules run once in the symmetry frame; orbitale (findOrbitale) and porion
+// (findPorion) are found from that pass; the frame is turned so that the line from the porions' mean to the
+// orbitales' mean is level, and the rules run again. Where no porion is found the first pass stands; where
+// a rule fails in the turned frame (and the user asked no tilt) the first pass stands too, and the report
+// says why.
 //
 // Mid-sagittal plane: skull vertices p are reflected through the current plane, the closest skull point
 // q of each reflection is found, pairs beyond 2.5 × the median distance (at least 1 mm) are dropped, and
@@ -58,6 +70,7 @@
 #include "forensic/rhine_placement.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -65,6 +78,7 @@
 #include <optional>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 
 #include "core/error.h"
 #include "forensic/dowel_placement.h"
@@ -75,6 +89,8 @@ namespace {
 constexpr double kStep = 0.5;           // scan step, mm
 constexpr int kOrbitGap = 10;           // samples (5 mm) of bone inside an orbit run that are bridged
 constexpr double kOrbitBreadth = 40.0;  // mm, an upper bound of the adult orbit breadth
+constexpr double kPorionBehindOrbitale = 78.0;  // mm
+constexpr double kPorionReach = 25.0;           // mm
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 [[noreturn]] void fail(const std::string& landmark, const std::string& what) {
@@ -156,6 +172,19 @@ class Placer {
         box_ = mesh::AxisBox();
         for (const Vec3& p : V) box_.extend(toLocal(p));
         return rms;
+    }
+
+    // Turns the frame about its x axis (the mid-sagittal plane stays x = 0) by `radians`: a point at
+    // (y, z) goes to (y cos θ − z sin θ, y sin θ + z cos θ).
+    void pitch(double radians) {
+        const Mat3 Rx = Eigen::AngleAxisd(radians, Vec3::UnitX()).toRotationMatrix();
+        setFrame(Rx * R_, Rx * t_);
+    }
+    void setFrame(const Mat3& R, const Vec3& t) {
+        R_ = R;
+        t_ = t;
+        box_ = mesh::AxisBox();
+        for (const Vec3& p : skull_.mesh().positions) box_.extend(toLocal(p));
     }
 
     const mesh::AxisBox& box() const { return box_; }
@@ -264,14 +293,22 @@ struct Placed {
     std::string method;
 };
 
-}  // namespace
 
-DowelSet placeRhineDowels(const SkullModel& skull, const RhinePlacementOptions& options, RhinePlacementReport* report) {
-    Placer F(skull, options.rotation, options.translation);
-    const double symmetryRms = F.fitSymmetry(options.symmetryIterations, options.symmetrySamples);
+// The rules in one frame; also what the Frankfurt horizontal is estimated from.
+struct Orbit {
+    double xc = 0, uMed = 0, uLat = 0, yTop = 0, yBot = 0;  // centre line, medial/lateral ends, top/bottom heights
+};
+struct Pass {
+    std::vector<Placed> out;
+    std::array<Orbit, 2> orbit;             // [0] the left (+x), [1] the right
+    std::array<Vec3, 2> zygion, supraglenoid;  // local
+};
+
+Pass runRules(const SkullModel& skull, const Placer& F) {
+    Pass pass;
+    auto& out = pass.out;
     const mesh::AxisBox& box = F.box();
     const double width = box.max.x() - box.min.x();
-    std::vector<Placed> out;
 
     // ==== midline ====
     Profile P;
@@ -401,6 +438,7 @@ DowelSet placeRhineDowels(const SkullModel& skull, const RhinePlacementOptions& 
             xc = 0.5 * (uMed + uLat);
         }
         const double yc = 0.5 * (yTop + yBot);
+        pass.orbit[side] = {xc, uMed, uLat, yTop, yBot};
         std::optional<Vec3> so, sub;
         for (double y = yTop; y <= yTop + 12.0; y += kStep) {
             const auto h = F.front(s * xc, y);
@@ -437,6 +475,8 @@ DowelSet placeRhineDowels(const SkullModel& skull, const RhinePlacementOptions& 
             }
         need(zy, "zygomatic-arch", "no arch lateral of the temporal fossa");
         const Vec3 sg = need(F.lateral(s, zy->y() + 5.0, zy->z() - 22.0), "supraglenoid", "no arch root");
+        pass.zygion[side] = *zy;
+        pass.supraglenoid[side] = sg;
         // teeth and ramus along the bite height
         std::vector<double> zs, ws;
         for (double z = zIncisor - 10.0; z >= zIncisor - 100.0; z -= kStep) {
@@ -501,6 +541,178 @@ DowelSet placeRhineDowels(const SkullModel& skull, const RhinePlacementOptions& 
         out.push_back(sides[1][k]);
     }
 
+    return pass;
+}
+
+// ==== Frankfurt horizontal ====
+// Orbitale: the lowest point of the orbit's lower margin, from vertical front-projection scans across the
+// middle 70 % of the orbit's breadth (the bottom of the deep run through the orbit centre); the point is the
+// rim just below it.
+std::optional<Vec3> findOrbitale(const Placer& F, const Orbit& o, int s, double zN) {
+    const double yc = 0.5 * (o.yTop + o.yBot);
+    std::optional<Vec3> best;
+    const double u0 = o.uMed + 0.15 * (o.uLat - o.uMed), u1 = o.uLat - 0.15 * (o.uLat - o.uMed);
+    for (double u = u0; u <= u1; u += kStep) {
+        double y = yc, lastDeep = yc;
+        int gap = 0;
+        for (; y >= yc - 40.0; y -= kStep) {
+            const auto h = F.front(s * u, y);
+            if (!h || h->z() < zN - 25.0) {
+                lastDeep = y;
+                gap = 0;
+            } else if (++gap > kOrbitGap) {
+                break;
+            }
+        }
+        const auto rim = F.front(s * u, lastDeep - kStep);
+        if (rim && (!best || rim->y() < best->y())) best = rim;
+    }
+    return best;
+}
+
+// Porion: the top of the external acoustic meatus, found in the lateral projection. It is expected 78 mm
+// behind the orbitale at its height (average adult proportions: the Frankfurt line is about 75–85 mm long).
+// The lateral offsets w(y, z) of a 60 × 60 mm window around that place are closed morphologically (a 7 mm
+// disk: dilation then erosion), which fills holes narrower than 14 mm; pixels at least 5 mm below the closed
+// surface, or without bone, are pits. The pit component (4-connected, 10–300 mm², not touching the window's
+// edge) nearest the expected place, within 25 mm of it, is the meatus; porion is the bone just above its
+// highest pixel. Nothing is found on a skull whose meatus is closed or shallow (a smoothed mean skull).
+std::optional<Vec3> findPorion(const Placer& F, const Vec3& expected, int s) {
+    const double z0 = expected.z() - 30.0, y0 = expected.y() - 35.0;
+    const int nz = int(60.0 / kStep) + 1, ny = int(60.0 / kStep) + 1;
+    std::vector<double> w(std::size_t(nz) * ny);
+    double lowest = std::numeric_limits<double>::infinity();
+    for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nz; ++i) {
+            const auto h = F.lateral(s, y0 + j * kStep, z0 + i * kStep);
+            w[std::size_t(j) * nz + i] = h ? s * h->x() : kNaN;
+            if (h) lowest = std::min(lowest, s * h->x());
+        }
+    if (!std::isfinite(lowest)) return std::nullopt;
+    std::vector<double> filled = w;
+    for (double& v : filled)
+        if (std::isnan(v)) v = lowest - 20.0;
+    const int rad = int(7.0 / kStep);
+    auto morph = [&](const std::vector<double>& in, bool dilate) {
+        std::vector<double> o(in.size());
+        for (int j = 0; j < ny; ++j)
+            for (int i = 0; i < nz; ++i) {
+                double m = dilate ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+                for (int dj = -rad; dj <= rad; ++dj)
+                    for (int di = -rad; di <= rad; ++di) {
+                        if (di * di + dj * dj > rad * rad) continue;
+                        const int jj = j + dj, ii = i + di;
+                        if (jj < 0 || ii < 0 || jj >= ny || ii >= nz) continue;
+                        const double v = in[std::size_t(jj) * nz + ii];
+                        m = dilate ? std::max(m, v) : std::min(m, v);
+                    }
+                o[std::size_t(j) * nz + i] = m;
+            }
+        return o;
+    };
+    const std::vector<double> closed = morph(morph(filled, true), false);
+    std::vector<int> label(w.size(), -1);
+    auto pit = [&](std::size_t k) { return std::isnan(w[k]) || closed[k] - w[k] >= 5.0; };
+    std::optional<Vec3> best;
+    double bestDistance = std::numeric_limits<double>::infinity();
+    const double ez = expected.z(), ey = expected.y();
+    int next = 0;
+    for (std::size_t start = 0; start < w.size(); ++start) {
+        if (label[start] >= 0 || !pit(start)) continue;
+        std::vector<std::size_t> stack{start}, members;
+        label[start] = next;
+        bool edge = false;
+        while (!stack.empty()) {
+            const std::size_t k = stack.back();
+            stack.pop_back();
+            members.push_back(k);
+            const int i = int(k % nz), j = int(k / nz);
+            if (i == 0 || j == 0 || i == nz - 1 || j == ny - 1) edge = true;
+            const int di[4] = {1, -1, 0, 0}, dj[4] = {0, 0, 1, -1};
+            for (int q = 0; q < 4; ++q) {
+                const int ii = i + di[q], jj = j + dj[q];
+                if (ii < 0 || jj < 0 || ii >= nz || jj >= ny) continue;
+                const std::size_t kk = std::size_t(jj) * nz + ii;
+                if (label[kk] < 0 && pit(kk)) label[kk] = next, stack.push_back(kk);
+            }
+        }
+        ++next;
+        const double area = members.size() * kStep * kStep;
+        if (edge || area < 10.0 || area > 300.0) continue;
+        double cz = 0, cy = 0;
+        int top = 0;
+        for (std::size_t k : members) {
+            cz += z0 + int(k % nz) * kStep, cy += y0 + int(k / nz) * kStep;
+            top = std::max(top, int(k / nz));
+        }
+        cz /= members.size(), cy /= members.size();
+        const double distance = std::hypot(cz - ez, cy - ey);
+        if (distance > kPorionReach || distance >= bestDistance) continue;
+        std::vector<double> topZ;
+        for (std::size_t k : members)
+            if (int(k / nz) == top) topZ.push_back(z0 + int(k % nz) * kStep);
+        const auto rim = F.lateral(s, y0 + (top + 1) * kStep, topZ[topZ.size() / 2]);
+        if (!rim) continue;
+        best = rim;
+        bestDistance = distance;
+    }
+    return best;
+}
+
+}  // namespace
+
+DowelSet placeRhineDowels(const SkullModel& skull, const RhinePlacementOptions& options, RhinePlacementReport* report) {
+    Placer F(skull, options.rotation, options.translation);
+    const double symmetryRms = F.fitSymmetry(options.symmetryIterations, options.symmetrySamples);
+    Pass pass = runRules(skull, F);
+    FrankfurtEstimate fh;
+    if (options.frankfurt) {
+        const auto find = [&](const std::string& name) {
+            for (const Placed& p : pass.out)
+                if (p.name == name) return p.local;
+            fail(name, "missing from the first pass");
+        };
+        const double zN = find("nasion").z();
+        std::array<std::optional<Vec3>, 2> orbitale, porion;
+        for (int side = 0; side < 2; ++side) orbitale[side] = findOrbitale(F, pass.orbit[side], side == 0 ? 1 : -1, zN);
+        for (int side = 0; side < 2; ++side) {
+            const auto& o = orbitale[side] ? orbitale[side] : orbitale[1 - side];
+            if (!o) continue;
+            porion[side] = findPorion(F, *o - Vec3(0, 0, kPorionBehindOrbitale), side == 0 ? 1 : -1);
+        }
+        auto mean = [](const std::array<std::optional<Vec3>, 2>& a) -> std::optional<Vec3> {
+            if (a[0] && a[1]) return 0.5 * (*a[0] + *a[1]);
+            return a[0] ? a[0] : a[1];
+        };
+        const auto o = mean(orbitale), p = mean(porion);
+        for (int side = 0; side < 2; ++side) {
+            if (orbitale[side]) fh.orbitale[side] = F.toSkull(*orbitale[side]);
+            if (porion[side]) fh.porion[side] = F.toSkull(*porion[side]);
+        }
+        if (o && p) {
+            fh.found = true;
+            fh.inputPitchDeg = std::atan2(o->y() - p->y(), o->z() - p->z()) * 180.0 / M_PI;
+        }
+    }
+    const double pitch = (fh.found ? fh.inputPitchDeg : 0.0) - options.frankfurtTiltDeg;
+    if (pitch != 0.0) {
+        const Mat3 inputR = F.rotation();
+        const Vec3 inputT = F.translation();
+        F.pitch(pitch * M_PI / 180.0);
+        try {
+            pass = runRules(skull, F);
+            fh.applied = fh.found;
+        } catch (const Error& e) {
+            // The estimate alone (no tilt asked for) must not lose a placement the input frame gives.
+            if (options.frankfurtTiltDeg != 0.0) throw;
+            F.setFrame(inputR, inputT);
+            fh.failure = e.what();
+        }
+    } else {
+        fh.applied = fh.found;
+    }
+    const std::vector<Placed>& out = pass.out;
+
     DowelSet set;
     set.landmarkSet = "rhine";
     for (const Placed& p : out) {
@@ -518,6 +730,9 @@ DowelSet placeRhineDowels(const SkullModel& skull, const RhinePlacementOptions& 
         report->planeNormal = R.row(0).transpose();  // local x axis in skull coordinates
         report->planeOffset = -F.translation().x();
         report->symmetryRmsMm = symmetryRms;
+        report->frankfurt = fh;
+        report->frame.rotation = F.rotation();
+        report->frame.translation = F.translation();
         report->methods.clear();
         for (const Placed& p : out) report->methods.push_back(p.method);
         report->snapDistanceMm = pr.snapDistanceMm;

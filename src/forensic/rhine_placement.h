@@ -1,13 +1,18 @@
 #pragma once
 // Automatic placement of Rhine's 32 landmarks (seed 001, Appendix B; assets/landmarks/rhine.json) on a
-// skull: the mid-sagittal plane fitted by reflective symmetry, then geometric rules on ray casts and
-// profiles of the skull in that frame, one rule per landmark (documented in the .cpp).
+// skull by seed 000's scheme (section III.A): the skull oriented (the mid-sagittal plane fitted by
+// reflective symmetry, the Frankfurt horizontal estimated from the orbits and the ear openings, which the
+// user can tilt), landmarks located in its front, left, right (and inferior) projections by geometric
+// rules, one per landmark (documented in the .cpp), and back-projected onto the bone.
 
+#include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "forensic/dowel.h"
 #include "forensic/skull_model.h"
+#include "forensic/skull_projection.h"
 
 namespace likeness::forensic {
 
@@ -19,6 +24,26 @@ struct RhinePlacementOptions {
     int symmetryIterations = 8;   // reflect-and-closest-point iterations of the mid-sagittal plane fit
     int symmetrySamples = 6000;   // skull vertices used by that fit
     double normalRadiusMm = 5.0;  // radius of the stable skull normal that becomes each dowel's direction
+    // Orient the skull to the Frankfurt horizontal found on it before the landmarks are located (off: keep
+    // the pitch of `rotation`).
+    bool frankfurt = true;
+    // The user's correction of the orientation, degrees about the left-right axis, applied after the
+    // estimate; positive turns the face up (orbitale above porion).
+    double frankfurtTiltDeg = 0.0;
+};
+
+// The Frankfurt horizontal as estimated: the plane through the porions (tops of the ear openings) and the
+// orbitales (lowest points of the orbit margins), skull coordinates. [0] the subject's left, [1] the right.
+struct FrankfurtEstimate {
+    bool found = false;  // an orbitale and a porion on at least one side each
+    std::array<std::optional<Vec3>, 2> porion, orbitale;
+    // The angle of the orbitale − porion line (side means) above the horizontal of the symmetry-fitted input
+    // frame, degrees: the skull was turned by this minus the tilt.
+    double inputPitchDeg = 0.0;
+    // Whether the landmarks were located in the Frankfurt frame. Not when nothing was found, or when a rule
+    // found no bone there (then `failure` says which, and the input frame's placement is returned).
+    bool applied = false;
+    std::string failure;
 };
 
 // How each landmark was found, and the fitted symmetry plane (skull coordinates).
@@ -28,6 +53,8 @@ struct RhinePlacementReport {
     double symmetryRmsMm = 0.0;          // RMS distance of reflected vertices to the skull after the fit
     std::vector<std::string> methods;    // per dowel (same order as the DowelSet): the rule that placed it
     std::vector<double> snapDistanceMm;  // per dowel: how far the rule's point moved to reach the skull
+    FrankfurtEstimate frankfurt;
+    SkullFrame frame;  // the frame the landmarks were located in (symmetry plane x = 0, Frankfurt-level)
 };
 
 // Places the 32 Rhine dowels (names as in rhine.json, landmarkSet "rhine") on the skull, bases on the

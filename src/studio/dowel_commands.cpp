@@ -66,6 +66,28 @@ std::function<std::string(const Document&)> named(std::string verb, std::size_t 
     };
 }
 
+// `dowels` with landmark `name` placed at `base` (already on the skull), in catalogue order.
+void placeNamed(const forensic::LandmarkCatalogue& catalogue, Dowels& dowels, const std::string& name, const Vec3& base) {
+    for (forensic::Dowel& d : dowels)
+        if (d.name == name) {
+            d.position = base;
+            d.hasDirection = false;
+            return;
+        }
+    auto rank = [&](const forensic::Dowel& d) {
+        const auto& all = catalogue.landmarks();
+        for (std::size_t k = 0; k < all.size(); ++k)
+            if (all[k].name == d.name) return k;
+        return all.size();  // unnamed and unknown dowels after the catalogue's
+    };
+    forensic::Dowel d;
+    d.name = name;
+    d.position = base;
+    const auto at = std::find_if(dowels.begin(), dowels.end(),
+                                 [&](const forensic::Dowel& other) { return rank(other) > rank(d); });
+    dowels.insert(at, d);
+}
+
 }  // namespace
 
 std::unique_ptr<Command> placeDowel(const std::string& name, const Vec3& skullPoint) {
@@ -75,24 +97,40 @@ std::unique_ptr<Command> placeDowel(const std::string& name, const Vec3& skullPo
             throw Error("'" + name + "' is not a landmark of the " + catalogue.name() + " catalogue");
         const Vec3 base = snapToSkull(doc, skullPoint, name);
         Dowels dowels = doc.project().dowels;
-        for (forensic::Dowel& d : dowels)
-            if (d.name == name) {
-                d.position = base;
-                d.hasDirection = false;
-                return dowels;
-            }
-        auto rank = [&](const forensic::Dowel& d) {
-            const auto& all = catalogue.landmarks();
-            for (std::size_t k = 0; k < all.size(); ++k)
-                if (all[k].name == d.name) return k;
-            return all.size();  // unnamed and unknown dowels after the catalogue's
-        };
-        forensic::Dowel d;
-        d.name = name;
-        d.position = base;
-        const auto at = std::find_if(dowels.begin(), dowels.end(),
-                                     [&](const forensic::Dowel& other) { return rank(other) > rank(d); });
-        dowels.insert(at, d);
+        placeNamed(catalogue, dowels, name, base);
+        return dowels;
+    });
+}
+
+forensic::DowelSet automaticDowels(const Document& document, double frankfurtTiltDeg,
+                                   forensic::RhinePlacementReport* report) {
+    if (document.catalogue().name() != "rhine")
+        throw Error("automatic placement: only the Rhine catalogue is placed automatically (the project uses " +
+                    document.catalogue().name() + ")");
+    forensic::RhinePlacementOptions options;
+    if (const auto& o = document.project().orientation) {
+        const Vec3 up = o->up.normalized();
+        const Vec3 front = (o->front - o->front.dot(up) * up).normalized();
+        options.rotation.row(0) = up.cross(front).transpose();  // the subject's left
+        options.rotation.row(1) = up.transpose();
+        options.rotation.row(2) = front.transpose();
+    }
+    options.frankfurtTiltDeg = frankfurtTiltDeg;
+    return forensic::placeRhineDowels(document.skull(), options, report);
+}
+
+std::unique_ptr<Command> placeAutomatically(const forensic::DowelSet& placed) {
+    return replacePart("Place the landmarks automatically", &Project::dowels, [=](const Document& doc) {
+        const forensic::LandmarkCatalogue& catalogue = doc.catalogue();
+        if (placed.landmarkSet != catalogue.name())
+            throw Error("the automatic placement placed the " + placed.landmarkSet + " landmarks, the project uses the " +
+                        catalogue.name() + " catalogue");
+        Dowels dowels = doc.project().dowels;
+        for (const forensic::Dowel& d : placed.dowels) {
+            if (!catalogue.find(d.name))
+                throw Error("'" + d.name + "' is not a landmark of the " + catalogue.name() + " catalogue");
+            placeNamed(catalogue, dowels, d.name, snapToSkull(doc, d.position, d.name));
+        }
         return dowels;
     });
 }

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "forensic/dowel.h"
+#include "forensic/rhine_placement.h"
 #include "studio/command.h"
 
 namespace likeness::studio {
@@ -43,6 +45,19 @@ std::unique_ptr<Command> setDowelDepth(std::size_t index, std::optional<double> 
 std::unique_ptr<Command> addExtraDowel(const Vec3& skullPoint, double depthMm,
                                        std::optional<Vec3> direction = std::nullopt);
 std::unique_ptr<Command> removeDowel(std::size_t index);
+
+// The automatic placement of Rhine's landmarks on the document's skull (forensic::placeRhineDowels), in the
+// frame of the project's orientation (else the skull file's axes), oriented to the Frankfurt horizontal
+// found on the skull and then tilted by `frankfurtTiltDeg` (the user's correction). Seconds on a CT skull:
+// run it off the UI thread. Throws Error for another catalogue or a rule that finds no bone.
+forensic::DowelSet automaticDowels(const Document& document, double frankfurtTiltDeg,
+                                   forensic::RhinePlacementReport* report = nullptr);
+
+// The catalogue's dowels where the automatic placement put them (`placed`, from forensic::placeRhineDowels on
+// this document's skull, computed off the UI thread): each named dowel of `placed` is placed (re-placed when
+// it stands already: its direction returns to the skull normal, its typed depth and data set stay); other
+// dowels are kept. Error for a catalogue other than the placement's, or a name the catalogue lacks.
+std::unique_ptr<Command> placeAutomatically(const forensic::DowelSet& placed);
 
 // Puts dowels into data set `set` (non-empty); fit plans bind data sets to levels ("extra": the soft set
 // of the generated extra dowels).

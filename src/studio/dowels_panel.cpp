@@ -89,6 +89,52 @@ void StepPanels::drawDowels(StudioApp& app) {
             if (app.execute(removeDowel(i))) s.dowel.reset();
         }
     }
+    if (catalogue.name() == "rhine") {
+        StepPanels::section("Automatic placement");
+        ImGui::TextWrapped("Orients the skull (symmetry plane, Frankfurt horizontal from the orbits and ear "
+                           "openings), finds the landmarks in its front, side and base projections and "
+                           "places them; every dowel stays editable.");
+        ImGui::InputFloat("Frankfurt tilt (deg)", &s.frankfurtTilt, 1.0f, 5.0f, "%.1f");
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("Correct the estimated orientation: degrees about the left-right axis, positive "
+                              "turns the face up. Place again to apply.");
+        if (ImGui::Button("Place automatically") && p.skull && !app.job_.running()) {
+            auto result = std::make_shared<StudioApp::PanelState::AutoPlacement>();
+            s.autoPlacement = result;
+            const Document* doc = &document;
+            const double tilt = s.frankfurtTilt;
+            app.job_.start("Placing the landmarks automatically", [doc, result, tilt](const BackgroundJob::Progress& progress) {
+                progress(0.1, "orienting the skull and locating the landmarks");
+                result->dowels = automaticDowels(*doc, tilt, &result->report);
+                result->ready = true;
+            });
+            if (!app.interactive_) app.finishBackgroundWork();
+        }
+        if (s.autoPlacement && s.autoPlacement->ready && !s.autoPlacement->applied && !app.job_.running()) {
+            s.autoPlacement->applied = true;
+            app.execute(placeAutomatically(s.autoPlacement->dowels));
+        }
+        if (s.autoPlacement && s.autoPlacement->applied) {
+            const forensic::FrankfurtEstimate& fh = s.autoPlacement->report.frankfurt;
+            if (fh.applied)
+                ImGui::TextWrapped("Frankfurt horizontal found: the skull was turned %.1f deg (tilt %.1f).",
+                                   fh.inputPitchDeg - s.frankfurtTilt, s.frankfurtTilt);
+            else if (fh.found)
+                ImGui::TextWrapped("Frankfurt horizontal found (%.1f deg), but in that frame %s: the skull's own "
+                                   "orientation was kept; check the side view and correct with the tilt.",
+                                   fh.inputPitchDeg, fh.failure.c_str());
+            else
+                ImGui::TextWrapped("No ear opening found: the skull's own orientation was kept (tilt %.1f); check "
+                                   "the side view and correct with the tilt.", s.frankfurtTilt);
+            const char* names[4] = {"porion left", "porion right", "orbitale left", "orbitale right"};
+            const std::optional<Vec3>* points[4] = {&fh.porion[0], &fh.porion[1], &fh.orbitale[0], &fh.orbitale[1]};
+            for (int k = 0; k < 4; ++k)
+                if (*points[k])
+                    ImGui::Text("%s  %.1f %.1f %.1f", names[k], (*points[k])->x(), (*points[k])->y(), (*points[k])->z());
+                else
+                    ImGui::TextDisabled("%s  not found", names[k]);
+        }
+    }
     StepPanels::section("Extra dowels");
     ImGui::Checkbox("Click adds an extra dowel", &s.addExtra);
     ImGui::InputFloat("Extra depth (mm)", &s.extraDepth, 0.5f, 1.0f, "%.2f");

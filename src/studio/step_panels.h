@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "forensic/evaluation.h"
+#include "forensic/rhine_placement.h"
 #include "studio/studio_app.h"
 
 namespace likeness::studio {
@@ -31,6 +32,14 @@ struct StudioApp::PanelState {
     bool addExtra = false;             // the next click adds an extra dowel
     float extraDepth = 5, depth = 5, tilt = 0, azimuth = 0;
     std::string dataSet = "standard";
+    // The automatic placement: the user's Frankfurt tilt, and the job's result until it is applied.
+    struct AutoPlacement {
+        forensic::DowelSet dowels;
+        forensic::RhinePlacementReport report;
+        bool ready = false, applied = false;
+    };
+    float frankfurtTilt = 0;
+    std::shared_ptr<AutoPlacement> autoPlacement;
     // Sculpt
     int level = 1;
     float radius = 0;

@@ -79,6 +79,8 @@ void runScript(StudioWindow& window, StudioApp& app, const std::string& path, co
                     else
                         run(placeDowel(d.name, d.position));
                 }
+            } else if (op == "place_automatically") {
+                run(placeAutomatically(automaticDowels(document, c.value("frankfurt_tilt", 0.0))));
             } else if (op == "place") {
                 run(placeDowel(c.at("name").get<std::string>(), vec3Of(c.at("point"), context)));
             } else if (op == "step") {
@@ -213,7 +215,7 @@ void runScript(StudioWindow& window, StudioApp& app, const std::string& path, co
                 if (app.history().dirty()) throw Error(context + ": " + app.message());
             } else {
                 throw Error(context +
-                            ": unknown op (clear_dowels, place_from_case, place, step, fit, sculpt, variant, "
+                            ": unknown op (clear_dowels, place_from_case, place_automatically, place, step, fit, sculpt, variant, "
                             "undo, redo, export, growth, auto_weights, age, paint, growth_view, "
                             "move_landmark, check_interpenetration, use_grown_skull, render, save)");
             }

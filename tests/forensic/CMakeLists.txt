@@ -22,11 +22,12 @@ likeness_add_test_suite(likeness_forensic_tests
     reference_network_test.cpp
     vault_dowels_test.cpp
     rhine_placement_test.cpp
+    skull_projection_test.cpp
     surface_distance_test.cpp
     template_free_test.cpp
     template_head_test.cpp
     tissue_depth_table_test.cpp
-  LIBS likeness::forensic
+  LIBS likeness::forensic likeness::volume
   LABELS forensic)
 target_compile_definitions(likeness_forensic_tests PRIVATE LIKENESS_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 # The CGAL sample head (Debian libcgal-demo: data/meshes/head.off) for the default-template test.

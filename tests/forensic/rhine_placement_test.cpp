@@ -2,11 +2,13 @@
 // CGAL sample skull segmented from skull_2.9.inr (LIKENESS_CGAL_SKULL_MESH), each checked for complete
 // placement on the bone, left/right mirror symmetry through the fitted plane, the vertical order of the
 // midline and anthropometric distances. The figures in the comments were measured on these skulls.
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <set>
 
+#include <Eigen/Geometry>
 #include <catch2/catch.hpp>
 
 #include "core/error.h"
@@ -14,6 +16,8 @@
 #include "forensic/rhine_placement.h"
 #include "mesh/mesh_reader.h"
 #include "mesh/test_meshes.h"
+#include "volume/read_volume.h"
+#include "volume/tissue_surface.h"
 
 using namespace likeness;
 using namespace likeness::forensic;
@@ -200,4 +204,73 @@ TEST_CASE("Rhine placement on the CGAL sample skull (segmented from skull_2.9.in
 TEST_CASE("Rhine placement names the landmark when a rule finds no bone", "[rhine]") {
     const SkullModel sphere(mesh::test::icosphere(4, 80.0));
     CHECK_THROWS_WITH(placeRhineDowels(sphere), Catch::Contains("Rhine placement: "));
+}
+
+TEST_CASE("The Frankfurt horizontal on cthead: ear openings found, the skull levelled, the tilt turns it",
+          "[rhine][frankfurt][data]") {
+    const char* root = std::getenv("LIKENESS_SHARED_DATA");
+    const std::filesystem::path path = root ? std::filesystem::path(root) / "cthead/CThead.nhdr" : "";
+    if (!root || !std::filesystem::exists(path)) {
+        WARN("shared data not found; skipped");
+        SUCCEED("skipped");  // a skip, not a test without assertions
+        return;
+    }
+    const SkullModel skull(volume::extractBoneSurface(volume::readVolume(path.string()), {1300.0}).mesh);
+    RhinePlacementOptions options;  // cthead: superior −z, anterior −y, the subject's left −x
+    options.rotation << -1, 0, 0, 0, 0, -1, 0, -1, 0;
+    RhinePlacementReport level, tilted;
+    const DowelSet a = placeRhineDowels(skull, options, &level);
+    options.frankfurtTiltDeg = 5.0;
+    const DowelSet b = placeRhineDowels(skull, options, &tilted);
+    const FrankfurtEstimate& fh = level.frankfurt;
+    REQUIRE(fh.found);
+    CHECK(fh.applied);
+    for (int side = 0; side < 2; ++side) {
+        REQUIRE(fh.porion[side]);
+        REQUIRE(fh.orbitale[side]);
+    }
+    // Measured: the scan's frame pitched 10.8 deg; porions 1.5 mm apart from mirror images, Frankfurt lines
+    // 77–79 mm long.
+    std::printf("cthead Frankfurt: input pitch %.2f deg\n", fh.inputPitchDeg);
+    const SkullFrame& f = level.frame;
+    auto local = [&](const std::optional<Vec3>& p) { return f.toLocal(*p); };
+    const Vec3 meanLine = 0.5 * (local(fh.orbitale[0]) + local(fh.orbitale[1]) - local(fh.porion[0]) - local(fh.porion[1]));
+    CHECK(std::abs(std::atan2(meanLine.y(), meanLine.z())) < 1e-6);  // levelled: orbitale and porion at one height
+    for (int side = 0; side < 2; ++side) {
+        const Vec3 line = local(fh.orbitale[side]) - local(fh.porion[side]);
+        CHECK(std::abs(std::atan2(line.y(), line.z()) * 180.0 / M_PI) < 3.0);
+        CHECK(line.norm() > 65.0);
+        CHECK(line.norm() < 95.0);
+        CHECK((side == 0 ? 1 : -1) * local(fh.porion[side]).x() > 40.0);  // on its own side
+    }
+    const Vec3 pl = local(fh.porion[0]), pr = local(fh.porion[1]);
+    CHECK((Vec3(-pl.x(), pl.y(), pl.z()) - pr).norm() < 6.0);
+    // The tilt turns the frame about its left-right axis by exactly minus the tilt, the face up: in the tilted
+    // frame orbitale lies above porion.
+    const Mat3 turn = tilted.frame.rotation * level.frame.rotation.transpose();
+    CHECK((turn - Eigen::AngleAxisd(-5.0 * M_PI / 180.0, Vec3::UnitX()).toRotationMatrix()).norm() < 1e-9);
+    const Vec3 tiltedLine = tilted.frame.toLocal(*fh.orbitale[0]) - tilted.frame.toLocal(*fh.porion[0]);
+    CHECK(tiltedLine.y() > 0.0);
+    REQUIRE(a.dowels.size() == b.dowels.size());
+}
+
+TEST_CASE("Without an ear opening (the smoothed mean skull) the frame's own pitch is kept", "[rhine][frankfurt][data]") {
+    const char* root = std::getenv("LIKENESS_SHARED_DATA");
+    const std::filesystem::path path = root ? std::filesystem::path(root) / "mean-skull-skin/skull.obj" : "";
+    if (!root || !std::filesystem::exists(path)) {
+        WARN("shared data not found; skipped");
+        SUCCEED("skipped");  // a skip, not a test without assertions
+        return;
+    }
+    const SkullModel skull(mesh::readMesh(path.string()));
+    RhinePlacementReport with, without;
+    RhinePlacementOptions options;
+    const DowelSet a = placeRhineDowels(skull, options, &with);
+    options.frankfurt = false;
+    const DowelSet b = placeRhineDowels(skull, options, &without);
+    CHECK(!with.frankfurt.found);
+    CHECK(!with.frankfurt.applied);
+    CHECK(with.frankfurt.orbitale[0].has_value());  // the orbits are found; the meatus is too shallow
+    REQUIRE(a.dowels.size() == b.dowels.size());
+    for (std::size_t i = 0; i < a.dowels.size(); ++i) CHECK(a.dowels[i].position == b.dowels[i].position);
 }

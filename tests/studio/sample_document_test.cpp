@@ -3,6 +3,7 @@
 // switches and refits; a dowel drag refits through its tip and is one undo step; a previewed drag ends
 // in the faces of a document that never previewed.
 
+#include <Eigen/Geometry>
 #include <catch2/catch.hpp>
 
 #include "studio/case_commands.h"
@@ -200,5 +201,36 @@ TEST_CASE("The sample document", "[studio][sample]") {
         const mesh::TriangleMesh& back = doc.activeFace().mesh;
         REQUIRE(back.vertexCount() == hsplineFace.vertexCount());
         CHECK(maxDistance(back, hsplineFace) == 0.0);
+    }
+
+    SECTION("the automatic placement places every landmark, the tilt corrects it, and one undo restores the case") {
+        const std::string before = doc.savedForm();
+        forensic::RhinePlacementReport report;
+        const forensic::DowelSet placed = automaticDowels(doc, 0.0, &report);
+        REQUIRE(placed.dowels.size() == 32);
+        stack.execute(placeAutomatically(placed));
+        REQUIRE(doc.project().dowels.size() == 32);  // re-placed, none added
+        for (const forensic::Dowel& d : placed.dowels) {
+            const forensic::Dowel& now = doc.project().dowels[dowelNamed(doc, d.name)];
+            CHECK((now.position - d.position).norm() < 1e-6);  // on the bone already
+            CHECK(!now.hasDirection);                          // the skull normal again
+        }
+        CHECK(maxTip(doc.activeFace(), 32) < 0.05);  // the face follows the new dowels
+        // The user's tilt turns the frame the landmarks are found in: the vertical rules land elsewhere.
+        forensic::RhinePlacementReport tilted;
+        const forensic::DowelSet other = automaticDowels(doc, 8.0, &tilted);
+        const Mat3 turn = tilted.frame.rotation * report.frame.rotation.transpose();
+        CHECK(std::abs(Eigen::AngleAxisd(turn).angle() - 8.0 * M_PI / 180.0) < 1e-6);
+        double shift = 0;
+        for (std::size_t i = 0; i < other.dowels.size(); ++i)
+            shift = std::max(shift, (other.dowels[i].position - placed.dowels[i].position).norm());
+        CHECK(shift > 1.0);
+        stack.undo();
+        CHECK(doc.savedForm() == before);
+        // Another catalogue is not placed automatically; the document stays as it was.
+        stack.execute(setLandmarkSet("helmer"));
+        CHECK_THROWS_WITH(automaticDowels(doc, 0.0), Catch::Contains("only the Rhine catalogue"));
+        forensic::DowelSet wrong = placed;
+        CHECK_THROWS_WITH(stack.execute(placeAutomatically(wrong)), Catch::Contains("helmer"));
     }
 }

@@ -30,5 +30,5 @@ likeness_add_test_suite(likeness_volume_data_tests
 # The CGAL sample skull volume (Debian libcgal-demo: data/images/skull_2.9.inr), prepared by tools/setup.sh.
 set(LIKENESS_CGAL_SKULL "" CACHE FILEPATH "CGAL's data/images/skull_2.9.inr, for the sample skull test")
 if(LIKENESS_CGAL_SKULL)
-  set_property(TEST likeness_volume_data_tests APPEND PROPERTY ENVIRONMENT "LIKENESS_CGAL_SKULL=${LIKENESS_CGAL_SKULL}")
+  set_property(TEST likeness_volume_data_tests likeness_volume_tests APPEND PROPERTY ENVIRONMENT "LIKENESS_CGAL_SKULL=${LIKENESS_CGAL_SKULL}")
 endif()

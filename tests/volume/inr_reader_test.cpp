@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <cstdlib>
 #include <filesystem>
 
 #include "core/error.h"
@@ -71,10 +72,12 @@ TEST_CASE("Inrimage errors name the file and the problem", "[volume][inr]") {
     fails("nodim.inr", inrHeader("XDIM=2\nYDIM=2\nTYPE=float\nPIXSIZE=32 bits\nCPU=pc\n"), "'ZDIM'");
 }
 
-TEST_CASE("CGAL's skull_2.9.inr, when extracted to /tmp", "[volume][inr][data]") {
-    const std::string path = "/tmp/cgal/data/images/skull_2.9.inr";  // apt-get download libcgal-demo; not in the repo
-    if (!std::filesystem::exists(path)) {
-        WARN("no " << path << ": skipping the CGAL skull");
+TEST_CASE("CGAL's skull_2.9.inr (LIKENESS_CGAL_SKULL, prepared by tools/setup.sh)", "[volume][inr][data]") {
+    const char* env = std::getenv("LIKENESS_CGAL_SKULL");  // Debian libcgal-demo; not in the repo
+    const std::string path = env ? env : "";
+    if (path.empty() || !std::filesystem::exists(path)) {
+        WARN("LIKENESS_CGAL_SKULL not set or missing: skipping the CGAL skull");
+        SUCCEED("skipped");  // a skip, not a test without assertions
         return;
     }
     const Volume v = readInr(path);
