@@ -94,7 +94,7 @@ void StepPanels::drawDowels(StudioApp& app) {
         ImGui::TextWrapped("Orients the skull (symmetry plane, Frankfurt horizontal from the orbits and ear "
                            "openings), finds the landmarks in its front, side and base projections and "
                            "places them; every dowel stays editable.");
-        ImGui::InputFloat("Frankfurt tilt (deg)", &s.frankfurtTilt, 1.0f, 5.0f, "%.1f");
+        ImGui::InputFloat("Tilt (deg)", &s.frankfurtTilt, 1.0f, 5.0f, "%.1f");
         if (ImGui::IsItemHovered())
             ImGui::SetTooltip("Correct the estimated orientation: degrees about the left-right axis, positive "
                               "turns the face up. Place again to apply.");
