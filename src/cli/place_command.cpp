@@ -126,13 +126,20 @@ int runPlace(const PlaceOptions& o) {
             writePng(o.projections + "/" + name + ".png", image);
             for (const std::string& c : o.crops)
                 if (c.rfind(name + ":", 0) == 0) writeCrop(o.projections, c, view, image);
+            if (v == forensic::ProjectionView::Right && skull.closed()) {
+                // the mid-sagittal section in the right view's coordinates, for the midline landmarks
+                const RgbImage cut = view.section(0.0, o.gridMm, marks);
+                writePng(o.projections + "/midline.png", cut);
+                for (const std::string& c : o.crops)
+                    if (c.rfind("midline:", 0) == 0) writeCrop(o.projections, c, view, cut);
+            }
         }
         forensic::LandmarkPicks picks;
         picks.landmarkSet = set.landmarkSet;
         picks.frame = report.frame;
         picks.how = "the frame of the projections in this directory; add one pick per landmark";
         forensic::writeLandmarkPicks(o.projections + "/picks.json", picks);
-        std::printf("wrote the front, left, right and below projections (%.2f mm pixels, %.0f mm grid) and picks.json to %s\n",
+        std::printf("wrote the front, left, right and below projections, the mid-sagittal section (midline.png, in the right view's coordinates) (%.2f mm pixels, %.0f mm grid) and picks.json to %s\n",
                     o.pixelMm, o.gridMm, o.projections.c_str());
     }
     return 0;
@@ -152,7 +159,7 @@ void addPlaceCommand(CLI::App& app, Runner& run) {
     sub->add_flag("--marks", o->marks, "Mark the placed landmarks on the projections");
     sub->add_option("--grid", o->gridMm, "Grid spacing of the projections, mm")->capture_default_str();
     sub->add_option("--pixel", o->pixelMm, "Pixel size of the projections, mm")->capture_default_str();
-    sub->add_option("--crop", o->crops, "Also write a window VIEW:U0:U1:V0:V1:SCALE of a projection, enlarged");
+    sub->add_option("--crop", o->crops, "Also write a window VIEW:U0:U1:V0:V1:SCALE of a projection (VIEW front, left, right, below or midline), enlarged");
     sub->add_option("--picks", o->picks, "Back-project a manual placement (likeness-landmark-picks/1) instead of placing automatically");
     sub->add_option("--catalogue", o->catalogue, "Landmark catalogue (rhine)")->capture_default_str();
     sub->add_option("--frame", o->frame, "Skull axes that become the subject's left, up and anterior, e.g. \"x,-z,y\"")

@@ -76,6 +76,7 @@
 #include <functional>
 #include <limits>
 #include <optional>
+#include <tuple>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -91,6 +92,8 @@ constexpr int kOrbitGap = 10;           // samples (5 mm) of bone inside an orbi
 constexpr double kOrbitBreadth = 40.0;  // mm, an upper bound of the adult orbit breadth
 constexpr double kPorionBehindOrbitale = 78.0;  // mm
 constexpr double kPorionReach = 25.0;           // mm
+constexpr double kOcclusalCantDeg = 10.0;       // occlusal plane to the Frankfurt horizontal, rising backwards
+constexpr double kRamusReach = 50.0;            // mm in front of the porion: the ramus' anterior border at most
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 [[noreturn]] void fail(const std::string& landmark, const std::string& what) {
@@ -304,7 +307,9 @@ struct Pass {
     std::array<Vec3, 2> zygion, supraglenoid;  // local
 };
 
-Pass runRules(const SkullModel& skull, const Placer& F) {
+// `porion` (local, per side; from the Frankfurt estimate once the frame is level) anchors the rules of the
+// arch, the jaw joint and the ramus where it is known (see the header comment).
+Pass runRules(const SkullModel& skull, const Placer& F, const std::array<std::optional<Vec3>, 2>& porion = {}) {
     Pass pass;
     auto& out = pass.out;
     const mesh::AxisBox& box = F.box();
@@ -467,20 +472,35 @@ Pass runRules(const SkullModel& skull, const Placer& F) {
             if (h) prev = h;
         }
         need(im, "inferior-malar", "no lower border of the zygomatic body found");
+        const std::optional<Vec3>& ear = porion[side];
         std::optional<Vec3> zy;
-        for (double y = yBot - 15.0; y <= yBot + 3.0; y += 1.0)
-            for (double z = lo.z() - 60.0; z <= lo.z() - 10.0; z += 1.0) {
-                const auto h = F.lateral(s, y, z);
-                if (h && (!zy || s * h->x() > s * zy->x())) zy = h;
-            }
+        if (ear) {  // midway between the cheekbone (lateral-orbit) and the ear opening, around its height
+            const double zMid = 0.5 * (lo.z() + ear->z());
+            for (double y = ear->y() - 12.0; y <= ear->y() + 4.0; y += 1.0)
+                for (double z = zMid - 8.0; z <= zMid + 8.0; z += 1.0) {
+                    const auto h = F.lateral(s, y, z);
+                    if (h && (!zy || s * h->x() > s * zy->x())) zy = h;
+                }
+        } else {
+            for (double y = yBot - 15.0; y <= yBot + 3.0; y += 1.0)
+                for (double z = lo.z() - 60.0; z <= lo.z() - 10.0; z += 1.0) {
+                    const auto h = F.lateral(s, y, z);
+                    if (h && (!zy || s * h->x() > s * zy->x())) zy = h;
+                }
+        }
         need(zy, "zygomatic-arch", "no arch lateral of the temporal fossa");
-        const Vec3 sg = need(F.lateral(s, zy->y() + 5.0, zy->z() - 22.0), "supraglenoid", "no arch root");
+        const Vec3 sg = ear ? need(F.lateral(s, ear->y() + 1.0, ear->z() + 13.0), "supraglenoid", "no arch root")
+                            : need(F.lateral(s, zy->y() + 5.0, zy->z() - 22.0), "supraglenoid", "no arch root");
+        // The bite: level without the Frankfurt frame; in it, the occlusal plane rising backwards at the average
+        // 10 degrees to the Frankfurt horizontal.
+        const double rise = ear ? std::tan(kOcclusalCantDeg * M_PI / 180.0) : 0.0;
+        auto biteAt = [&](double z) { return yBite + rise * (zIncisor - z); };
         pass.zygion[side] = *zy;
         pass.supraglenoid[side] = sg;
         // teeth and ramus along the bite height
         std::vector<double> zs, ws;
         for (double z = zIncisor - 10.0; z >= zIncisor - 100.0; z -= kStep) {
-            const auto h = F.lateral(s, yBite, z);
+            const auto h = F.lateral(s, biteAt(z), z);
             zs.push_back(z);
             ws.push_back(h ? s * h->x() : kNaN);
         }
@@ -491,28 +511,41 @@ Pass runRules(const SkullModel& skull, const Placer& F) {
         std::nth_element(teeth.begin(), teeth.begin() + teeth.size() / 2, teeth.end());
         const double wTeeth = teeth[teeth.size() / 2];
         int ra = -1, rp = -1;
-        for (int i = 0; i < int(zs.size()); ++i) {
-            if (zs[i] > zIncisor - 30.0) continue;
-            const bool ramus = !std::isnan(ws[i]) && ws[i] > wTeeth + 6.0;
-            if (ra < 0 && ramus) ra = i;
-            if (ra >= 0 && (!ramus || zs[i] < zs[ra] - 35.0)) {  // a ramus is about 30 mm wide
-                rp = i - 1;
-                break;
+        if (ear) {
+            // Between the ear opening and 50 mm in front of it: the longest run lateral of the teeth (in front
+            // of it stand the teeth, and the streaks of dental fillings can stand out as far as the ramus).
+            std::vector<bool> lateral(zs.size(), false);
+            for (std::size_t i = 0; i < zs.size(); ++i)
+                lateral[i] = zs[i] <= ear->z() + kRamusReach && zs[i] >= ear->z() - 5.0 && !std::isnan(ws[i]) &&
+                             ws[i] > wTeeth + 6.0;
+            std::tie(ra, rp) = longestRun(lateral, 4);
+        } else {
+            for (int i = 0; i < int(zs.size()); ++i) {
+                if (zs[i] > zIncisor - 30.0) continue;
+                const bool ramus = !std::isnan(ws[i]) && ws[i] > wTeeth + 6.0;
+                if (ra < 0 && ramus) ra = i;
+                if (ra >= 0 && (!ramus || zs[i] < zs[ra] - 35.0)) {  // a ramus is about 30 mm wide
+                    rp = i - 1;
+                    break;
+                }
             }
         }
         if (ra < 0 || rp < 0) fail("occlusal-line" + sfx, "no ramus lateral of the teeth along the bite height");
-        const Vec3 ol = need(F.lateral(s, yBite, 0.5 * (zs[ra] + zs[rp])), "occlusal-line", "no ramus");
+        const double zRamus = 0.5 * (zs[ra] + zs[rp]);
+        const Vec3 ol = need(F.lateral(s, biteAt(zRamus), zRamus), "occlusal-line", "no ramus");
         const double zM2 = zs[ra] + 12.0;
         auto nearTeeth = [&](const Vec3& q) { return s * q.x() < wTeeth + 8.0; };
-        const double ySupra = 0.5 * (yBite + 7.0 + im->y());
+        const double ySupra = 0.5 * (biteAt(zM2) + 7.0 + im->y());
         const Vec3 sm = need(F.lateral(s, ySupra, zM2, nearTeeth), "supra-m2", "no maxilla above the second molar");
         const Vec3 border = need(F.below(s * wTeeth, zM2), "sub-m2", "no mandible under the second molar");
-        const double ySub = 0.5 * (yLowerTip - 7.0 + border.y());
+        const double ySub = 0.5 * (yLowerTip + rise * (zIncisor - zM2) - 7.0 + border.y());
         const Vec3 bm = need(F.lateral(s, ySub, zM2), "sub-m2", "no mandible below the second molar");
         std::optional<Vec3> go;
         for (const Vec3& v : skull.mesh().positions) {
             const Vec3 q = F.toLocal(v);
             if (s * q.x() < 0.2 * width || q.y() > yBite - 5.0 || q.z() > menton->z() - 25.0) continue;
+            // not the neck: in front of the ear opening, well lateral
+            if (ear && (q.z() < ear->z() || q.z() > ear->z() + kRamusReach || s * q.x() < 0.25 * width)) continue;
             if (!go || -q.y() - q.z() > -go->y() - go->z()) go = q;
         }
         need(go, "gonion", "no mandibular angle");
@@ -533,7 +566,7 @@ Pass runRules(const SkullModel& skull, const Placer& F) {
         o.push_back({"gonion" + sfx, *go, "vertex extreme down-and-back on the lateral mandible below the bite"});
         o.push_back(
             {"supra-m2" + sfx, sm, fmt("maxilla over the second molar (12 mm before the ramus), height %.1f", ySupra)});
-        o.push_back({"occlusal-line" + sfx, ol, fmt("middle of the ramus at the bite height %.1f", yBite)});
+        o.push_back({"occlusal-line" + sfx, ol, fmt("middle of the ramus at the bite height %.1f", ol.y())});
         o.push_back({"sub-m2" + sfx, bm, fmt("mandible under the second molar, height %.1f", ySub)});
     }
     for (std::size_t k = 0; k < sides[0].size(); ++k) {
@@ -699,8 +732,11 @@ DowelSet placeRhineDowels(const SkullModel& skull, const RhinePlacementOptions& 
         const Mat3 inputR = F.rotation();
         const Vec3 inputT = F.translation();
         F.pitch(pitch * M_PI / 180.0);
+        std::array<std::optional<Vec3>, 2> ear;
+        for (int side = 0; side < 2; ++side)
+            if (fh.found && fh.porion[side]) ear[side] = F.toLocal(*fh.porion[side]);
         try {
-            pass = runRules(skull, F);
+            pass = runRules(skull, F, ear);
             fh.applied = fh.found;
         } catch (const Error& e) {
             // The estimate alone (no tilt asked for) must not lose a placement the input frame gives.

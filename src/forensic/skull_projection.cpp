@@ -140,9 +140,37 @@ RgbImage SkullProjection::image(double gridMm, const std::vector<Vec2>& marks) c
             const double t = hi > lo ? (d - lo) / (hi - lo) : 0.0;
             const double light = 0.25 + 0.75 * shade_[std::size_t(r) * width_ + c];
             const auto g = std::uint8_t(std::lround(std::clamp(255.0 * light * (1.0 - 0.55 * t), 0.0, 255.0)));
-            put(im, c, r, {g, g, g});
+            // side views: bone beyond the mid-sagittal plane (the far side) tinted blue
+            const bool far = (view_ == ProjectionView::Left || view_ == ProjectionView::Right) && planeOffset_ + d > 0.0;
+            if (far) put(im, c, r, {std::uint8_t(g * 0.6), std::uint8_t(g * 0.7), g});
+            else put(im, c, r, {g, g, g});
         }
+    overlay(im, gridMm, marks);
+    return im;
+}
+
+RgbImage SkullProjection::section(double offsetMm, double gridMm, const std::vector<Vec2>& marks) const {
+    if (!skull_.closed()) throw Error("skull section: the skull mesh is not closed, so its inside is not defined");
+    RgbImage im;
+    im.width = width_;
+    im.height = height_;
+    im.rgb.assign(std::size_t(width_) * height_ * 3, 0);
+    for (int r = 0; r < height_; ++r)
+        for (int c = 0; c < width_; ++c) {
+            const Vec2 uv = uvOf(c, r);
+            if (skull_.scene().isInside(frame_.toSkull(uv.x() * right_ + uv.y() * up_ + offsetMm * direction_)))
+                put(im, c, r, {225, 225, 225});
+        }
+    overlay(im, gridMm, marks);
+    return im;
+}
+
+void SkullProjection::overlay(RgbImage& im, double gridMm, const std::vector<Vec2>& marks) const {
     if (gridMm > 0) {
+        // every 5th line labelled, or every 10 mm on a fine grid
+        const auto labelled = [&](int k) {
+            return gridMm < 10.0 ? std::abs(std::remainder(k * gridMm, 10.0)) < 1e-6 : k % 5 == 0;
+        };
         const int n0 = int(std::ceil(u0_ / gridMm)), n1 = int(std::floor(uvOf(width_ - 1, 0).x() / gridMm));
         for (int k = n0; k <= n1; ++k) {
             const int c = int(std::lround(pixelOf({k * gridMm, 0}).x()));
@@ -150,8 +178,8 @@ RgbImage SkullProjection::image(double gridMm, const std::vector<Vec2>& marks) c
             const std::array<std::uint8_t, 3> col =
                 k == 0 ? std::array<std::uint8_t, 3>{0, 200, 255}
                        : (major ? std::array<std::uint8_t, 3>{0, 150, 0} : std::array<std::uint8_t, 3>{0, 90, 0});
-            for (int r = 0; r < height_; ++r) put(im, c, r, col);
-            if (major) text(im, c + 2, 2, int(std::lround(k * gridMm)), {255, 255, 0});
+            for (int r = 0; r < height_; r += major ? 1 : 2) put(im, c, r, col);
+            if (labelled(k)) text(im, c + 2, 2, int(std::lround(k * gridMm)), {255, 255, 0});
         }
         const int m0 = int(std::ceil(uvOf(0, height_ - 1).y() / gridMm)), m1 = int(std::floor(v1_ / gridMm));
         for (int k = m0; k <= m1; ++k) {
@@ -160,8 +188,8 @@ RgbImage SkullProjection::image(double gridMm, const std::vector<Vec2>& marks) c
             const std::array<std::uint8_t, 3> col =
                 k == 0 ? std::array<std::uint8_t, 3>{0, 200, 255}
                        : (major ? std::array<std::uint8_t, 3>{0, 150, 0} : std::array<std::uint8_t, 3>{0, 90, 0});
-            for (int c = 0; c < width_; ++c) put(im, c, r, col);
-            if (major) text(im, 2, r + 2, int(std::lround(k * gridMm)), {255, 255, 0});
+            for (int c = 0; c < width_; c += major ? 1 : 2) put(im, c, r, col);
+            if (labelled(k)) text(im, 2, r + 2, int(std::lround(k * gridMm)), {255, 255, 0});
         }
     }
     for (const Vec2& m : marks) {
@@ -169,7 +197,6 @@ RgbImage SkullProjection::image(double gridMm, const std::vector<Vec2>& marks) c
         const int x = int(std::lround(p.x())), y = int(std::lround(p.y()));
         for (int k = -4; k <= 4; ++k) put(im, x + k, y, {255, 0, 0}), put(im, x, y + k, {255, 0, 0});
     }
-    return im;
 }
 
 }  // namespace likeness::forensic

@@ -65,12 +65,19 @@ class SkullProjection {
     // pixel's sample), in skull coordinates; nothing where the ray misses.
     std::optional<Vec3> backProject(const Vec2& uv) const;
 
-    // The projection shaded by a head-on light and dimmed with depth (misses black), a grid line every
+    // The projection shaded by a head-on light and dimmed with depth (misses black; in the side views bone
+    // beyond the mid-sagittal plane, the far side, tinted blue), a grid line every
     // `gridMm` (every 5th brighter and labelled in mm along the top and left edges) and
     // `marks` (image coordinates) as red crosses; for reading a manual placement off the image.
     RgbImage image(double gridMm = 10.0, const std::vector<Vec2>& marks = {}) const;
+    // The section of the skull by the plane direction · q = `offsetMm` (local; 0 for a side view is the
+    // mid-sagittal plane): bone light, the rest black, with the grid and marks of image(). One inside test
+    // per pixel. Throws Error for an open skull mesh.
+    RgbImage section(double offsetMm, double gridMm = 10.0, const std::vector<Vec2>& marks = {}) const;
 
   private:
+    void overlay(RgbImage& im, double gridMm, const std::vector<Vec2>& marks) const;
+
     const SkullModel& skull_;
     SkullFrame frame_;
     ProjectionView view_;

@@ -34,3 +34,10 @@ target_compile_definitions(likeness_bench_accuracy PRIVATE LIKENESS_BENCH_SAMPLE
 add_executable(likeness_bench_growth growth_bench.cpp)
 target_link_libraries(likeness_bench_growth PRIVATE likeness::growth likeness::options TBB::tbb)
 target_compile_definitions(likeness_bench_growth PRIVATE LIKENESS_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The automatic landmarks against the manual placements of tests/data/forensic/manual-landmarks (mean-skull-skin
+# and cthead from ../shared/data):
+#   cmake --build build --target likeness_bench_landmarks && build/bin/likeness_bench_landmarks
+add_executable(likeness_bench_landmarks landmark_bench.cpp)
+target_link_libraries(likeness_bench_landmarks PRIVATE likeness::forensic likeness::volume likeness::options TBB::tbb)
+target_compile_definitions(likeness_bench_landmarks PRIVATE LIKENESS_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

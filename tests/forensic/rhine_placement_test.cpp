@@ -2,6 +2,7 @@
 // CGAL sample skull segmented from skull_2.9.inr (LIKENESS_CGAL_SKULL_MESH), each checked for complete
 // placement on the bone, left/right mirror symmetry through the fitted plane, the vertical order of the
 // midline and anthropometric distances. The figures in the comments were measured on these skulls.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -13,6 +14,7 @@
 
 #include "core/error.h"
 #include "forensic/dowel_file.h"
+#include "forensic/landmark_picks.h"
 #include "forensic/rhine_placement.h"
 #include "mesh/mesh_reader.h"
 #include "mesh/test_meshes.h"
@@ -103,6 +105,30 @@ void checkMidlineOrder(const Measured& m) {
     }
 }
 
+
+// The mean and the largest distance (mm) of `automatic` from the manual placement of `name` (tests/data), and
+// the largest over the midline landmarks.
+struct ManualDistance {
+    double mean = 0, max = 0, midlineMax = 0;
+};
+ManualDistance fromManual(const SkullModel& skull, const DowelSet& automatic, const std::string& name) {
+    const std::string path = std::string(LIKENESS_ASSETS_DIR) + "/../tests/data/forensic/manual-landmarks/" + name + ".json";
+    const DowelSet manual = backProjectPicks(skull, readLandmarkPicks(path), path);
+    REQUIRE(manual.dowels.size() == 32);
+    ManualDistance out;
+    for (const Dowel& m : manual.dowels) {
+        const auto it = std::find_if(automatic.dowels.begin(), automatic.dowels.end(),
+                                     [&](const Dowel& a) { return a.name == m.name; });
+        REQUIRE(it != automatic.dowels.end());
+        const double d = (it->position - m.position).norm();
+        out.mean += d / manual.dowels.size();
+        out.max = std::max(out.max, d);
+        if (std::find(kMidline.begin(), kMidline.end(), m.name) != kMidline.end()) out.midlineMax = std::max(out.midlineMax, d);
+    }
+    std::printf("%s: automatic against manual landmarks: mean %.2f mm, max %.1f mm, midline max %.1f mm\n", name.c_str(),
+                out.mean, out.max, out.midlineMax);
+    return out;
+}
 }  // namespace
 
 TEST_CASE("Rhine placement on the mean skull: complete, symmetric, ordered, plausible", "[rhine][data]") {
@@ -252,6 +278,11 @@ TEST_CASE("The Frankfurt horizontal on cthead: ear openings found, the skull lev
     const Vec3 tiltedLine = tilted.frame.toLocal(*fh.orbitale[0]) - tilted.frame.toLocal(*fh.porion[0]);
     CHECK(tiltedLine.y() > 0.0);
     REQUIRE(a.dowels.size() == b.dowels.size());
+    // Against the manual placement (measured: mean 3.86 mm, max 15.9 mm at sub-m2-r, midline max 3.3 mm).
+    const ManualDistance m = fromManual(skull, a, "cthead");
+    CHECK(m.mean < 4.5);
+    CHECK(m.max < 20.0);
+    CHECK(m.midlineMax < 4.0);
 }
 
 TEST_CASE("Without an ear opening (the smoothed mean skull) the frame's own pitch is kept", "[rhine][frankfurt][data]") {
@@ -273,4 +304,9 @@ TEST_CASE("Without an ear opening (the smoothed mean skull) the frame's own pitc
     CHECK(with.frankfurt.orbitale[0].has_value());  // the orbits are found; the meatus is too shallow
     REQUIRE(a.dowels.size() == b.dowels.size());
     for (std::size_t i = 0; i < a.dowels.size(); ++i) CHECK(a.dowels[i].position == b.dowels[i].position);
+    // Against the manual placement (measured: mean 3.18 mm, max 7.1 mm at frontal-eminence-l, midline max 2.4 mm).
+    const ManualDistance m = fromManual(skull, a, "mean-skull-skin");
+    CHECK(m.mean < 3.5);
+    CHECK(m.max < 8.0);
+    CHECK(m.midlineMax < 3.0);
 }
