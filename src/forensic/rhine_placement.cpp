@@ -66,6 +66,18 @@
 //                   border (a +Y ray): the first bone of a lateral ray (the body of the mandible).
 //   gonion          the skull vertex extreme in the direction (0, −1, −1) (down and back) among those more
 //                   than 0.2 × width lateral, 5 mm below the bite and 25 mm behind menton: the angle.
+// With the Frankfurt frame (porion P known on a side, after the turn) the rules of the arch, the jaw joint and the
+// ramus are anchored on the ear opening instead (on a CT with the neck and dental filling streaks the ones
+// above find the arch's back end, a vertebra and streaks):
+//   zygomatic-arch  the most lateral hit of lateral rays midway between lateral-orbit and P (±8 mm), 12 mm
+//                   below to 4 mm above P: midway along the arch between the cheekbone and the ear opening.
+//   supraglenoid    the lateral surface 1 mm above and 13 mm in front of P: the arch root above the condyle.
+//   the bite        rises backwards at 10 degrees to the Frankfurt horizontal (the occlusal plane's average
+//                   cant) from the incisal height; the teeth and ramus scans and the molar heights follow it.
+//   occlusal-line   the ramus is the longest run (gaps up to 2 mm) more than 6 mm lateral of the teeth between
+//                   5 mm behind and 50 mm in front of P; the point is its middle on the bite.
+//   gonion          the vertex extreme as above among those between P and 50 mm in front of it and more than
+//                   0.25 × width lateral (not the cervical vertebrae).
 // Every point is then snapped to the closest skull point and given the stable skull normal (placeDowels).
 #include "forensic/rhine_placement.h"
 

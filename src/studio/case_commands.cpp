@@ -10,6 +10,7 @@
 #include "forensic/depth_lookup.h"
 #include "forensic/face_region.h"
 #include "forensic/tissue_depth_table.h"
+#include "raycast/ray_scene.h"
 #include "studio/project_file.h"
 
 namespace likeness::studio {
@@ -31,6 +32,8 @@ MeshSource absoluteMesh(MeshSource m, const std::string& what) {
 // Checks a plan against a head of `levels` levels (0: no template yet, the levels are not checked).
 void checkPlan(const PlanSpec& plan, int levels) {
     requireReconstructionMethod(plan.method, "fit plan");
+    for (std::size_t k = 0; k < plan.cylinderOutlines.size(); ++k)
+        requireCylinderOutline(plan.cylinderOutlines[k], "fit plan: cylinder outline " + std::to_string(k + 1));
     for (const fitting::FitStep& s : plan.steps) {
         if (!(s.displacementFraction > 0 && s.displacementFraction <= 1))
             throw Error("fit plan: level " + std::to_string(s.level) +
@@ -115,6 +118,35 @@ std::unique_ptr<Command> setLandmarkSet(const std::string& name) {
 std::unique_ptr<Command> setPlan(const PlanSpec& plan) {
     return replacePart("Change the fit plan", &Project::plan, [=](const Document& doc) {
         checkPlan(plan, templateLevels(doc));
+        return plan;
+    });
+}
+
+std::unique_ptr<Command> addCylinderOutline(const std::vector<Vec3>& points) {
+    return replacePart("Draw a cylinder outline", &Project::plan, [=](const Document& doc) {
+        if (!doc.project().skull) throw Error("cylinder outline: no skull loaded");
+        PlanSpec plan = doc.project().plan;
+        const std::string where = "cylinder outline " + std::to_string(plan.cylinderOutlines.size() + 1);
+        requireCylinderOutline(points, where);
+        std::vector<Vec3> outline;
+        for (const Vec3& q : points) {
+            const raycast::ClosestPoint c = doc.skull().scene().closestPoint(q);
+            if (c.distance > 5.0)
+                throw Error(where + ": a point lies " + std::to_string(c.distance) + " mm from the skull (it must be on it)");
+            outline.push_back(c.point);
+        }
+        plan.cylinderOutlines.push_back(std::move(outline));
+        return plan;
+    });
+}
+
+std::unique_ptr<Command> removeCylinderOutline(std::size_t index) {
+    return replacePart("Remove a cylinder outline", &Project::plan, [=](const Document& doc) {
+        PlanSpec plan = doc.project().plan;
+        if (index >= plan.cylinderOutlines.size())
+            throw Error("no cylinder outline " + std::to_string(index + 1) + " (the plan has " +
+                        std::to_string(plan.cylinderOutlines.size()) + ")");
+        plan.cylinderOutlines.erase(plan.cylinderOutlines.begin() + static_cast<std::ptrdiff_t>(index));
         return plan;
     });
 }

@@ -33,6 +33,11 @@ std::unique_ptr<Command> setLandmarkSet(const std::string& name);
 // Replaces the fit plan. Error for a DF outside (0, 1] or a level the template lacks.
 std::unique_ptr<Command> setPlan(const PlanSpec& plan);
 // Tangent-plane fitting on or off.
+// The cylinder method's hole outlines (PlanSpec::cylinderOutlines): `points` (at least 3, each on the
+// skull within 5 mm, snapped onto it) become one closed outline; Error otherwise, or without a skull.
+std::unique_ptr<Command> addCylinderOutline(const std::vector<Vec3>& points);
+// Removes outline `index` (0-based); Error for an index the plan lacks.
+std::unique_ptr<Command> removeCylinderOutline(std::size_t index);
 std::unique_ptr<Command> setTangentFitting(bool on);
 
 // ===== Variants =====

@@ -1,5 +1,6 @@
 #include "studio/document.h"
 
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -442,6 +443,12 @@ const Face& Document::otherMethodFace(const std::string& variant) const {
     if (placed.empty()) throw Error("no dowels placed (step 2, Dowels)");
     Json key = Json::array({method, meshKey(project_.skull->mesh), project_.landmarkSet});
     for (const forensic::Dowel& d : placed) key.push_back(geometryKey(d));
+    if (method == "cylinder")
+        for (const auto& outline : project_.plan.cylinderOutlines) {
+            Json points = Json::array();
+            for (const Vec3& q : outline) points.push_back(vec3ToJson(q));
+            key.push_back(std::move(points));
+        }
     const std::string k = key.dump();
     const std::vector<double> d = depths(variant);
     Cache::FaceEntry& entry = cache_->faces[variant];
@@ -469,11 +476,24 @@ const Face& Document::otherMethodFace(const std::string& variant) const {
                 k,
                 [&] {
                     const forensic::DowelSet set{project_.landmarkSet, placed};
-                    return std::make_unique<forensic::CylinderMethod>(
-                        model, forensic::cylinderFrameFromDowels(model.mesh(), set), placed);
+                    const forensic::CylinderFrame frame = forensic::cylinderFrameFromDowels(model.mesh(), set);
+                    forensic::CylinderOptions options;
+                    for (const auto& outline : project_.plan.cylinderOutlines) {  // skull points -> (θ, h)
+                        std::vector<Vec2> polygon;
+                        for (const Vec3& q : outline) {
+                            double theta = frame.angle(q);  // unwrapped along the outline (it may cross θ = ±π)
+                            if (!polygon.empty())
+                                theta = polygon.back().x() + std::remainder(theta - polygon.back().x(), 2.0 * M_PI);
+                            polygon.emplace_back(theta, frame.height(q));
+                        }
+                        options.fillOutlines.push_back(std::move(polygon));
+                    }
+                    return std::make_unique<forensic::CylinderMethod>(model, frame, placed, options);
                 },
                 true);
             forensic::CylinderVariant v = c.reconstruct(d);
+            face.holesFilled = c.report().holesFilled;
+            face.outlineFilled = c.report().outlineFilled;
             face.fitted.tips = std::move(v.tips);
             face.fitted.mesh = std::move(v.mesh);
         } else {

@@ -35,6 +35,9 @@ struct Face {
     spline::HierarchicalSurface surface;  // the fitted surface with the sculpt edits
     mesh::TriangleMesh mesh;              // `surface` tessellated, (u,v) per vertex
     double sculptMs = 0;                  // applying the edits and tessellating
+    // The cylinder method's grid: the vertices whose rays missed the skull (filled from neighbours) and those
+    // inside the user's outlines (filled the same way); -1 for the other methods.
+    int holesFilled = -1, outlineFilled = -1;
 };
 
 // The skull of the Growth workspace grown from GrowthAges::from to ::to (seed 002 eq. 1-3).

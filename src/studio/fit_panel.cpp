@@ -9,6 +9,7 @@
 #include <imgui.h>
 
 #include "forensic/reconstructor.h"
+#include "raycast/ray_scene.h"
 #include "studio/case_commands.h"
 #include "studio/step_panels.h"
 
@@ -44,6 +45,44 @@ void StepPanels::drawFit(StudioApp& app) {
             const Face& face = document.activeFace();
             ImGui::Text("%zu vertices, %zu triangles, made in %.1f ms", face.mesh.vertexCount(), face.mesh.faceCount(),
                         face.fitted.fitMs);
+            if (face.holesFilled >= 0)
+                ImGui::Text("Grid vertices filled: %d where rays missed, %d inside outlines", face.holesFilled,
+                            face.outlineFilled);
+        }
+        if (plan.method == "cylinder") {
+            StudioApp::PanelState& s = state(app);
+            section("Outlines (holes the rays should not follow)");
+            ImGui::TextWrapped("Where the skull is missing or too thin (temples, cheeks), outline the region on the "
+                               "skull: its grid vertices are filled from the rim as the holes are.");
+            if (!s.drawingOutline) {
+                if (ImGui::Button("Draw an outline")) {
+                    s.drawingOutline = true;
+                    s.outline.clear();
+                }
+            } else {
+                ImGui::Text("Click on the skull: %zu points", s.outline.size());
+                ImGui::BeginDisabled(s.outline.size() < 3);
+                if (ImGui::Button("Close the outline") && app.execute(addCylinderOutline(s.outline))) {
+                    s.drawingOutline = false;
+                    s.outline.clear();
+                }
+                ImGui::EndDisabled();
+                ImGui::SameLine();
+                if (ImGui::Button("Undo point") && !s.outline.empty()) s.outline.pop_back();
+                ImGui::SameLine();
+                if (ImGui::Button("Cancel")) {
+                    s.drawingOutline = false;
+                    s.outline.clear();
+                }
+            }
+            for (std::size_t k = 0; k < p.plan.cylinderOutlines.size(); ++k) {
+                ImGui::PushID(static_cast<int>(k));
+                ImGui::Text("Outline %zu: %zu points", k + 1, p.plan.cylinderOutlines[k].size());
+                ImGui::SameLine();
+                if (ImGui::SmallButton("Remove")) app.execute(removeCylinderOutline(k));
+                ImGui::PopID();
+            }
+            drawOutlines(app);
         }
         doneButton(app, 3, faceShown(app) ? "" : "Wait for the face");
         return;
@@ -151,6 +190,39 @@ void StepPanels::drawFit(StudioApp& app) {
         }
     }
     doneButton(app, 3, faceShown(app) ? "" : "Wait for the fit");
+}
+
+}  // namespace likeness::studio
+
+namespace likeness::studio {
+
+void StepPanels::fitMouse(StudioApp& app, const Vec2& pixel) {
+    StudioApp::PanelState& s = state(app);
+    Document& document = app.document();
+    if (!s.drawingOutline || document.project().plan.method != "cylinder" || !document.project().skull) return;
+    if (!ImGui::IsMouseClicked(ImGuiMouseButton_Left)) return;
+    const raycast::Hit hit = document.skull().scene().intersect(app.camera().rayThrough(pixel));
+    if (hit.hit) s.outline.push_back(hit.point);
+}
+
+void StepPanels::drawOutlines(StudioApp& app) {
+    StudioApp::PanelState& s = state(app);
+    ImDrawList* draw = ImGui::GetForegroundDrawList();
+    const float scale = ImGui::GetIO().DisplayFramebufferScale.x > 0 ? ImGui::GetIO().DisplayFramebufferScale.x : 1.0f;
+    auto polyline = [&](const std::vector<Vec3>& points, bool closed, ImU32 colour) {
+        std::vector<ImVec2> screen;
+        for (const Vec3& q : points) {
+            const Vec2 px = app.camera().project(q);
+            screen.emplace_back(static_cast<float>(px.x()) / scale, static_cast<float>(px.y()) / scale);
+        }
+        if (screen.size() >= 2)
+            draw->AddPolyline(screen.data(), static_cast<int>(screen.size()), colour,
+                              closed ? ImDrawFlags_Closed : ImDrawFlags_None, 2.0f);
+        for (const ImVec2& q : screen) draw->AddCircleFilled(q, 3.0f, colour);
+    };
+    for (const auto& outline : app.document().project().plan.cylinderOutlines)
+        polyline(outline, true, IM_COL32(255, 160, 40, 255));
+    if (s.drawingOutline) polyline(s.outline, false, IM_COL32(80, 220, 255, 255));
 }
 
 }  // namespace likeness::studio

@@ -82,6 +82,11 @@ struct PlanSpec {
     // "cylinder" (seed 001, a cylinder projected onto the skull). The other two give a mesh per variant
     // and have no surface to sculpt.
     std::string method = "hspline";
+    // The cylinder method's hole outlines the user drew on the skull (seed 001, section 15.2: temples and
+    // cheeks where the rays miss or meet thin bone): each a closed polygon of at least 3 skull points (mm,
+    // skull coordinates), filled from its rim like the holes (CylinderOptions::fillOutlines, in the cylinder
+    // frame's (θ, h) when the face is made).
+    std::vector<std::vector<Vec3>> cylinderOutlines;
     bool operator==(const PlanSpec&) const = default;
 };
 
@@ -89,6 +94,8 @@ struct PlanSpec {
 inline constexpr std::array<const char*, 3> kReconstructionMethods = {"hspline", "template-free", "cylinder"};
 // Throws Error("<where>: unknown method '<name>' (hspline, template-free or cylinder)") for another name.
 void requireReconstructionMethod(const std::string& name, const std::string& where);
+// Throws Error("<where>: ...") for a cylinder outline of fewer than 3 points or with a non-finite point.
+void requireCylinderOutline(const std::vector<Vec3>& outline, const std::string& where);
 
 // A control point of a level, by logical index (i, j).
 using ControlIndex = std::array<int, 2>;

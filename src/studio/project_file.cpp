@@ -190,6 +190,13 @@ const char* stepName(int step) {
     return step >= 1 && step <= kStepCount ? names[step - 1] : "?";
 }
 
+void requireCylinderOutline(const std::vector<Vec3>& outline, const std::string& where) {
+    if (outline.size() < 3)
+        throw Error(where + ": an outline needs at least 3 points (it has " + std::to_string(outline.size()) + ")");
+    for (const Vec3& q : outline)
+        if (!q.allFinite()) throw Error(where + ": an outline point is not finite");
+}
+
 void requireReconstructionMethod(const std::string& name, const std::string& where) {
     for (const char* m : kReconstructionMethods)
         if (name == m) return;
@@ -204,6 +211,16 @@ std::string projectFolder(const std::string& path) {
     return fs::absolute(fs::path(path)).lexically_normal().parent_path().string();
 }
 
+Json outlinesToJson(const std::vector<std::vector<Vec3>>& outlines) {
+    Json out = Json::array();
+    for (const auto& outline : outlines) {
+        Json points = Json::array();
+        for (const Vec3& q : outline) points.push_back(vec3ToJson(q));
+        out.push_back(std::move(points));
+    }
+    return out;
+}
+
 Json planToJson(const PlanSpec& plan) {
     Json steps = Json::array();
     for (const fitting::FitStep& s : plan.steps) steps.push_back({{"level", s.level}, {"df", s.displacementFraction}});
@@ -213,7 +230,8 @@ Json planToJson(const PlanSpec& plan) {
             {"data_sets", std::move(sets)},
             {"tangents", plan.tangents},
             {"extra_dowels", plan.extraDowels},
-            {"method", plan.method}};
+            {"method", plan.method},
+            {"cylinder_outlines", outlinesToJson(plan.cylinderOutlines)}};
 }
 
 Json projectToJson(const Project& p, const std::string& folder) {
@@ -353,6 +371,26 @@ Project projectFromJson(const Json& doc, const std::string& folder, const std::s
                 requireReconstructionMethod(p.plan.method, "method");
             } catch (const Error& e) {
                 plan.failField("method", e.what());
+            }
+        }
+        if (plan.has("cylinder_outlines")) {
+            const Json& outlines = plan.array("cylinder_outlines");
+            for (std::size_t k = 0; k < outlines.size(); ++k) {
+                const std::string where = "plan.cylinder_outlines[" + std::to_string(k) + "]";
+                if (!outlines[k].is_array()) throw Error(context + ": " + where + ": expected an array of [x, y, z]");
+                std::vector<Vec3> outline;
+                for (std::size_t i = 0; i < outlines[k].size(); ++i) {
+                    const Json& q = outlines[k][i];
+                    const std::string at = where + "[" + std::to_string(i) + "]";
+                    if (!q.is_array() || q.size() != 3) throw Error(context + ": " + at + ": expected [x, y, z]");
+                    outline.push_back(Vec3(r.numberOf(q[0], at), r.numberOf(q[1], at), r.numberOf(q[2], at)));
+                }
+                try {
+                    requireCylinderOutline(outline, where);
+                } catch (const Error& e) {
+                    throw Error(context + ": " + e.what());
+                }
+                p.plan.cylinderOutlines.push_back(std::move(outline));
             }
         }
     }

@@ -101,6 +101,9 @@ void StepPanels::viewMouse(StudioApp& app, const Vec2& pixel) {
         case 2:
             dowelsMouse(app, pixel);
             break;
+        case 3:
+            fitMouse(app, pixel);
+            break;
         case 4:
             sculptMouse(app, pixel);
             break;

@@ -39,6 +39,9 @@ struct StudioApp::PanelState {
         bool ready = false, applied = false;
     };
     float frankfurtTilt = 0;
+    // Fit: the cylinder outline being drawn (skull points), while drawing is on.
+    bool drawingOutline = false;
+    std::vector<Vec3> outline;
     std::shared_ptr<AutoPlacement> autoPlacement;
     // Sculpt
     int level = 1;
@@ -125,6 +128,9 @@ class StepPanels {
     static void viewButtons(StudioApp& app);
     static void dowelsMouse(StudioApp& app, const Vec2& pixel);
     static void sculptMouse(StudioApp& app, const Vec2& pixel);
+    static void fitMouse(StudioApp& app, const Vec2& pixel);
+    // The cylinder outlines (the plan's and the one being drawn) over the view, in the foreground.
+    static void drawOutlines(StudioApp& app);
 
     static StudioApp::PanelState& state(StudioApp& app) { return *app.panel_; }
     static BackgroundJob& job(StudioApp& app) { return app.job_; }

@@ -79,6 +79,14 @@ void runScript(StudioWindow& window, StudioApp& app, const std::string& path, co
                     else
                         run(placeDowel(d.name, d.position));
                 }
+            } else if (op == "method") {
+                PlanSpec plan = document.project().plan;
+                plan.method = c.at("name").get<std::string>();
+                run(setPlan(plan));
+            } else if (op == "cylinder_outline") {
+                std::vector<Vec3> points;
+                for (const Json& q : c.at("points")) points.push_back(vec3Of(q, context));
+                run(addCylinderOutline(points));
             } else if (op == "place_automatically") {
                 run(placeAutomatically(automaticDowels(document, c.value("frankfurt_tilt", 0.0))));
             } else if (op == "place") {
@@ -216,6 +224,7 @@ void runScript(StudioWindow& window, StudioApp& app, const std::string& path, co
             } else {
                 throw Error(context +
                             ": unknown op (clear_dowels, place_from_case, place_automatically, place, step, fit, sculpt, variant, "
+                            "method, cylinder_outline, "
                             "undo, redo, export, growth, auto_weights, age, paint, growth_view, "
                             "move_landmark, check_interpenetration, use_grown_skull, render, save)");
             }

@@ -3,7 +3,9 @@
 // the same commands as the panels, with renders and saves in between. The file:
 //   {"format": "likeness-studio-script/1", "commands": [
 //     {"op": "clear_dowels"}, {"op": "place_from_case", "file": "dowels.json"},
-//     {"op": "place", "name": "nasion", "point": [x,y,z]}, {"op": "step", "to": 3}, {"op": "fit"},
+//     {"op": "place", "name": "nasion", "point": [x,y,z]}, {"op": "place_automatically", "frankfurt_tilt"?: deg},
+//     {"op": "method", "name": "hspline"|"template-free"|"cylinder"}, {"op": "cylinder_outline", "points":
+//     [[x,y,z], ...]}, {"op": "step", "to": 3}, {"op": "fit"},
 //     {"op": "sculpt", "level": -1, "at": "nose-tip" | [x,y,z], "delta": [x,y,z] | "offset_mm": 3, "radius": 0},
 //     {"op": "variant", "name": "obese"}, {"op": "undo"}, {"op": "redo"},
 //     {"op": "export", "mesh"?, "report"?, "turntable"?, "sheet"?},

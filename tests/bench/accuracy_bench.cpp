@@ -226,10 +226,12 @@ int main(int argc, char** argv) {
                 const Variant v = recon.reconstruct(keptDepths);
                 int overMissing = 0;
                 for (const ExtraDowel& x : recon.extraDowels()) overMissing += removed(x.dowel.position) ? 1 : 0;
-                Row row{c.name + " (" + damageName + ", " + std::to_string(kept.size()) + " dowels, " +
-                            std::to_string(recon.extraDowels().size()) + " extras, " + std::to_string(overMissing) +
-                            " over missing bone)",
-                        "rhine male normal", "H-spline + extras", {}, clock.elapsedMs()};
+                // The default options (no extra dowels; with --extra, those over missing bone would be counted).
+                Row row{c.name + " (" + damageName + ", " + std::to_string(kept.size()) + " dowels" +
+                            (recon.extraDowels().empty() ? std::string()
+                                                         : ", " + std::to_string(overMissing) + " extras over missing bone") +
+                            ")",
+                        "rhine male normal", "H-spline", {}, clock.elapsedMs()};
                 row.eval = evaluateReconstruction(v.mesh, c.skin, &region);
                 printRow(row);
                 if (!meshDir.empty())

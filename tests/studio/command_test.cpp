@@ -104,6 +104,16 @@ std::vector<Kind> commandKinds(const CaseFiles& files, const TempFolder& tmp) {
                      plan.method = "cylinder";
                      return setPlan(plan);
                  }});
+    k.push_back({"draw a cylinder outline", {}, [](const Document& doc) {
+                     return addCylinderOutline({doc.project().dowels[0].position, doc.project().dowels[10].position,
+                                                doc.project().dowels[11].position});
+                 }});
+    k.push_back({"remove a cylinder outline",
+                 [](const Document& doc) {
+                     return addCylinderOutline({doc.project().dowels[0].position, doc.project().dowels[10].position,
+                                                doc.project().dowels[11].position});
+                 },
+                 [](const Document&) { return removeCylinderOutline(0); }});
     k.push_back({"choose tables", {}, [](const Document&) {
                      VariantSet v;
                      v.variants = {{"thin", "rhine:american-black:female:emaciated"},

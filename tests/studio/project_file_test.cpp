@@ -48,6 +48,7 @@ Project everyPart(const fs::path& folder) {
     p.plan.dataSetLevels["nose"] = {2};
     p.plan.tangents = false;
     p.plan.method = "template-free";
+    p.plan.cylinderOutlines = {{Vec3(1, 2, 3), Vec3(4, 5, 6.5), Vec3(-7, 8, 9)}};
     p.sculpt.refined[2] = {{10, 20}, {11, 20}};
     p.sculpt.offsets[0][{3, 4}] = Vec3(0.1, -0.2, 0.3);
     p.sculpt.offsets[3][{40, 52}] = Vec3(0, 0, 1.0 / 7.0);
@@ -229,6 +230,10 @@ TEST_CASE("Corrupt project files give errors naming the file and the field", "[s
                Contains(path) && Contains("variants.fill"));
     CHECK_THAT(errorFor("\"method\": \"template-free\"", "\"method\": \"clay\""),
                Contains(path) && Contains("plan.method") && Contains("clay"));
+    CHECK_THAT(errorFor("\"cylinder_outlines\": [", "\"cylinder_outlines\": [[[0, 0, 0], [1, 1, 1]], "),
+               Contains(path) && Contains("plan.cylinder_outlines[0]") && Contains("at least 3 points"));
+    CHECK_THAT(errorFor("\"cylinder_outlines\": [", "\"cylinder_outlines\": [[[0, 0], [1, 1, 1], [2, 2, 2]], "),
+               Contains(path) && Contains("plan.cylinder_outlines[0][0]") && Contains("expected [x, y, z]"));
     CHECK_THAT(errorFor("\"table_files\": [", "\"table_files\": [3, "),
                Contains(path) && Contains("variants.table_files[0]: expected a file name"));
     CHECK_THAT(errorFor("\"table_files\": [", "\"table_files\": \"a.csv\", \"x\": ["),

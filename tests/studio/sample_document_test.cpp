@@ -233,4 +233,32 @@ TEST_CASE("The sample document", "[studio][sample]") {
         forensic::DowelSet wrong = placed;
         CHECK_THROWS_WITH(stack.execute(placeAutomatically(wrong)), Catch::Contains("helmer"));
     }
+
+    SECTION("a cylinder outline fills the grid inside it from its rim; it is saved, undone and checked") {
+        PlanSpec plan = doc.project().plan;
+        plan.method = "cylinder";
+        stack.execute(setPlan(plan));
+        const Face plain = doc.face("normal");
+        REQUIRE(plain.outlineFilled == 0);
+        // A triangle over the forehead, through three dowels.
+        const std::vector<Vec3> outline = {doc.project().dowels[dowelNamed(doc, "supraglabella")].position,
+                                           doc.project().dowels[dowelNamed(doc, "frontal-eminence-l")].position + Vec3(0, 0, 30),
+                                           doc.project().dowels[dowelNamed(doc, "frontal-eminence-r")].position + Vec3(0, 0, 30)};
+        CHECK_THROWS_WITH(stack.execute(addCylinderOutline(outline)), Catch::Contains("from the skull"));
+        const std::vector<Vec3> onBone = {doc.project().dowels[dowelNamed(doc, "supraglabella")].position,
+                                          doc.project().dowels[dowelNamed(doc, "frontal-eminence-l")].position,
+                                          doc.project().dowels[dowelNamed(doc, "frontal-eminence-r")].position};
+        stack.execute(addCylinderOutline(onBone));
+        const Face& filled = doc.face("normal");
+        CHECK(filled.outlineFilled > 5);
+        REQUIRE(filled.mesh.vertexCount() == plain.mesh.vertexCount());
+        CHECK(maxDistance(filled.mesh, plain.mesh) > 0.0);
+        TempFolder tmp("outline");
+        stack.save(tmp.file("outline.likeness.json"));
+        CHECK(Document::open(tmp.file("outline.likeness.json")).project().plan.cylinderOutlines.size() == 1);
+        stack.undo();
+        CHECK(maxDistance(doc.face("normal").mesh, plain.mesh) == 0.0);
+        CHECK_THROWS_WITH(stack.execute(removeCylinderOutline(0)), Catch::Contains("no cylinder outline 1"));
+        CHECK_THROWS_WITH(stack.execute(addCylinderOutline({onBone[0], onBone[1]})), Catch::Contains("at least 3 points"));
+    }
 }
