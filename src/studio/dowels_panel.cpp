@@ -133,6 +133,20 @@ void StepPanels::drawDowels(StudioApp& app) {
                     ImGui::Text("%s  %.1f %.1f %.1f", names[k], (*points[k])->x(), (*points[k])->y(), (*points[k])->z());
                 else
                     ImGui::TextDisabled("%s  not found", names[k]);
+            // In the view: each side's Frankfurt line, porion to orbitale, and the points.
+            ImDrawList* draw = ImGui::GetForegroundDrawList();
+            const float scale = ImGui::GetIO().DisplayFramebufferScale.x > 0 ? ImGui::GetIO().DisplayFramebufferScale.x : 1.0f;
+            auto screen = [&](const Vec3& q) {
+                const Vec2 px = app.camera().project(q);
+                return ImVec2(static_cast<float>(px.x()) / scale, static_cast<float>(px.y()) / scale);
+            };
+            const ImU32 colour = IM_COL32(255, 90, 200, 255);
+            for (int side = 0; side < 2; ++side) {
+                if (fh.porion[side] && fh.orbitale[side])
+                    draw->AddLine(screen(*fh.porion[side]), screen(*fh.orbitale[side]), colour, 1.5f);
+                for (const auto* q : {&fh.porion[side], &fh.orbitale[side]})
+                    if (*q) draw->AddCircle(screen(**q), 5.0f, colour, 0, 2.0f);
+            }
         }
     }
     StepPanels::section("Extra dowels");

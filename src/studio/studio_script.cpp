@@ -88,7 +88,13 @@ void runScript(StudioWindow& window, StudioApp& app, const std::string& path, co
                 for (const Json& q : c.at("points")) points.push_back(vec3Of(q, context));
                 run(addCylinderOutline(points));
             } else if (op == "place_automatically") {
-                run(placeAutomatically(automaticDowels(document, c.value("frankfurt_tilt", 0.0))));
+                auto& s = StepPanels::state(app);  // the Dowels panel shows the result as after its button
+                auto result = std::make_shared<std::remove_reference_t<decltype(*s.autoPlacement)>>();
+                s.frankfurtTilt = static_cast<float>(c.value("frankfurt_tilt", 0.0));
+                result->dowels = automaticDowels(document, s.frankfurtTilt, &result->report);
+                result->ready = result->applied = true;
+                run(placeAutomatically(result->dowels));
+                s.autoPlacement = result;
             } else if (op == "place") {
                 run(placeDowel(c.at("name").get<std::string>(), vec3Of(c.at("point"), context)));
             } else if (op == "step") {
