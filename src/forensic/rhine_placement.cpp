@@ -64,8 +64,10 @@
 //                   of the teeth (not the cheekbone lateral of it).
 //   sub-m2          there, halfway between the lower gum line (bite − 7 mm) and the mandible's lower
 //                   border (a +Y ray): the first bone of a lateral ray (the body of the mandible).
-//   gonion          the skull vertex extreme in the direction (0, −1, −1) (down and back) among those more
-//                   than 0.2 × width lateral, 5 mm below the bite and 25 mm behind menton: the angle.
+//   gonion          in the side projection (lateral rays, 1 mm steps, from 5 mm below menton to 5 mm below
+//                   the bite and 25–130 mm behind menton), the bone more than 0.2 × width lateral that lies
+//                   furthest in the direction (0, −1, −1) (down and back), refined to the skull vertex
+//                   furthest that way within 6 mm: the outer edge of the angle.
 // With the Frankfurt frame (porion P known on a side, after the turn) the rules of the arch, the jaw joint and the
 // ramus are anchored on the ear opening instead (on a CT with the neck and dental filling streaks the ones
 // above find the arch's back end, a vertebra and streaks):
@@ -76,8 +78,8 @@
 //                   cant) from the incisal height; the teeth and ramus scans and the molar heights follow it.
 //   occlusal-line   the ramus is the longest run (gaps up to 2 mm) more than 6 mm lateral of the teeth between
 //                   5 mm behind and 50 mm in front of P; the point is its middle on the bite.
-//   gonion          the vertex extreme as above among those between P and 50 mm in front of it and more than
-//                   0.25 × width lateral (not the cervical vertebrae).
+//   gonion          as above between P and 50 mm in front of it, more than 0.25 × width lateral (not the
+//                   cervical vertebrae).
 // Every point is then snapped to the closest skull point and given the stable skull normal (placeDowels).
 #include "forensic/rhine_placement.h"
 
@@ -552,13 +554,29 @@ Pass runRules(const SkullModel& skull, const Placer& F, const std::array<std::op
         const Vec3 border = need(F.below(s * wTeeth, zM2), "sub-m2", "no mandible under the second molar");
         const double ySub = 0.5 * (yLowerTip + rise * (zIncisor - zM2) - 7.0 + border.y());
         const Vec3 bm = need(F.lateral(s, ySub, zM2), "sub-m2", "no mandible below the second molar");
+        // gonion: in the side projection, the bone seen below the bite and behind the chin that lies furthest
+        // down and back (the outer edge of the angle)
         std::optional<Vec3> go;
-        for (const Vec3& v : skull.mesh().positions) {
-            const Vec3 q = F.toLocal(v);
-            if (s * q.x() < 0.2 * width || q.y() > yBite - 5.0 || q.z() > menton->z() - 25.0) continue;
-            // not the neck: in front of the ear opening, well lateral
-            if (ear && (q.z() < ear->z() || q.z() > ear->z() + kRamusReach || s * q.x() < 0.25 * width)) continue;
-            if (!go || -q.y() - q.z() > -go->y() - go->z()) go = q;
+        {
+            const double z0 = ear ? ear->z() : std::max(box.min.z(), menton->z() - 130.0);
+            const double z1 = ear ? ear->z() + kRamusReach : menton->z() - 25.0;
+            const double lateralMin = (ear ? 0.25 : 0.2) * width;  // with the ear known: not the neck either
+            for (double y = menton->y() - 5.0; y <= yBite - 5.0; y += 1.0)
+                for (double z = z0; z <= z1; z += 1.0) {
+                    const auto h = F.lateral(s, y, z);
+                    if (!h || s * h->x() < lateralMin) continue;
+                    if (!go || -h->y() - h->z() > -go->y() - go->z()) go = h;
+                }
+            // refined on the mesh near it: the vertex furthest down and back within 6 mm (exact under any
+            // rigid pre-transform, where the 1 mm grid is not)
+            if (go) {
+                const Vec3 seen = *go;
+                for (const Vec3& v : skull.mesh().positions) {
+                    const Vec3 q = F.toLocal(v);
+                    if ((q - seen).squaredNorm() > 36.0 || s * q.x() < lateralMin) continue;
+                    if (-q.y() - q.z() > -go->y() - go->z()) go = q;
+                }
+            }
         }
         need(go, "gonion", "no mandibular angle");
 
