@@ -4,6 +4,7 @@
 // left, right and inferior projections with a mm grid (and a picks file of the frame they were made in), from
 // which a manual placement is read; `--picks` back-projects such a placement instead of placing automatically.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -48,10 +49,24 @@ void writeCrop(const std::string& dir, const std::string& spec, const forensic::
     std::vector<std::string> f;
     while (std::getline(in, part, ':')) f.push_back(part);
     if (f.size() != 6) throw Error("--crop " + spec + ": expected VIEW:U0:U1:V0:V1:SCALE");
-    const Vec2 a = view.pixelOf({std::stod(f[1]), std::stod(f[4])}), b = view.pixelOf({std::stod(f[2]), std::stod(f[3])});
-    const int scale = std::max(1, std::stoi(f[5]));
-    const int c0 = std::max(0, int(a.x())), r0 = std::max(0, int(a.y()));
-    const int c1 = std::min(image.width - 1, int(b.x())), r1 = std::min(image.height - 1, int(b.y()));
+    double n[5];
+    for (int k = 0; k < 5; ++k) {
+        std::size_t used = 0;
+        try {
+            n[k] = std::stod(f[k + 1], &used);
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        if (used != f[k + 1].size() || !std::isfinite(n[k]))
+            throw Error("--crop " + spec + ": '" + f[k + 1] + "' is not a number");
+    }
+    const int scale = int(n[4]);
+    if (scale < 1 || scale > 16 || scale != n[4]) throw Error("--crop " + spec + ": SCALE must be a whole number 1-16");
+    if (!(n[0] < n[1]) || !(n[2] < n[3])) throw Error("--crop " + spec + ": expected U0 < U1 and V0 < V1");
+    const Vec2 a = view.pixelOf({std::max(n[0], -1e4), std::min(n[3], 1e4)});
+    const Vec2 b = view.pixelOf({std::min(n[1], 1e4), std::max(n[2], -1e4)});
+    const int c0 = int(std::clamp(a.x(), 0.0, double(image.width))), r0 = int(std::clamp(a.y(), 0.0, double(image.height)));
+    const int c1 = int(std::clamp(b.x(), -1.0, double(image.width - 1))), r1 = int(std::clamp(b.y(), -1.0, double(image.height - 1)));
     if (c1 <= c0 || r1 <= r0) throw Error("--crop " + spec + ": the window is outside the image");
     RgbImage out;
     out.width = (c1 - c0 + 1) * scale;
@@ -70,6 +85,12 @@ void writeCrop(const std::string& dir, const std::string& spec, const forensic::
 
 int runPlace(const PlaceOptions& o) {
     if (o.catalogue != "rhine") throw Error("--catalogue: only \"rhine\" is placed automatically");
+    if (!(o.pixelMm >= 0.05 && o.pixelMm <= 10.0)) throw Error("--pixel: expected 0.05-10 mm");
+    if (!(o.gridMm == 0.0 || (o.gridMm >= 0.5 && o.gridMm <= 500.0))) throw Error("--grid: expected 0 (none) or 0.5-500 mm");
+    for (const std::string& c : o.crops) {
+        const std::string view = c.substr(0, c.find(':'));
+        if (view != "midline") forensic::parseProjectionView(view);  // throws for an unknown view
+    }
     const forensic::SkullModel skull(mesh::readMesh(o.skull));
     if (!o.picks.empty()) {
         const forensic::LandmarkPicks picks = forensic::readLandmarkPicks(o.picks);
@@ -91,7 +112,8 @@ int runPlace(const PlaceOptions& o) {
                 report.symmetryRmsMm);
     const forensic::FrankfurtEstimate& fh = report.frankfurt;
     if (!options.frankfurt) std::printf("Frankfurt horizontal: not estimated (--no-frankfurt), tilt %.1f deg\n", o.tilt);
-    else if (!fh.found) std::printf("Frankfurt horizontal: not found (no ear opening or orbit floor); kept the frame's pitch, tilt %.1f deg\n", o.tilt);
+    else if (!fh.found) std::printf("Frankfurt horizontal: not found (%s); kept the frame's pitch, tilt %.1f deg\n",
+                                    fh.failure.empty() ? "no ear opening or orbit floor" : fh.failure.c_str(), o.tilt);
     else if (!fh.applied) std::printf("Frankfurt horizontal: found (the input frame pitched %.1f deg), but in that frame %s; kept the frame's pitch\n",
                      fh.inputPitchDeg, fh.failure.c_str());
     else std::printf("Frankfurt horizontal: the input frame pitched %.1f deg (orbitale above porion), turned by %.1f deg\n",

@@ -11,6 +11,8 @@ Json readJsonFile(const std::string& path) {
         return Json::parse(text);
     } catch (const Json::parse_error& e) {
         throwFileError(path, std::string("not valid JSON: ") + e.what());
+    } catch (const Json::exception& e) {  // e.g. a number out of range (1e999)
+        throwFileError(path, std::string("not valid JSON: ") + e.what());
     }
 }
 

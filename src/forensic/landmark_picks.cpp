@@ -1,6 +1,8 @@
 #include "forensic/landmark_picks.h"
 
+#include <cmath>
 #include <map>
+#include <set>
 #include <memory>
 
 #include "core/error.h"
@@ -11,32 +13,56 @@ namespace likeness::forensic {
 
 namespace {
 constexpr const char* kFormat = "likeness-landmark-picks/1";
+
+double finiteNumber(const Json& v, const std::string& where) {
+    if (!v.is_number()) throw Error(where + ": expected a number");
+    const double x = v.get<double>();
+    if (!std::isfinite(x)) throw Error(where + ": not a finite number");
+    return x;
 }
+
+std::string text(const Json& doc, const std::string& key, const std::string& where, bool required) {
+    if (!doc.contains(key)) {
+        if (required) throw Error(where + ": missing field '" + key + "'");
+        return {};
+    }
+    if (!doc[key].is_string()) throw Error(where + ": '" + key + "' must be a string");
+    return doc[key].get<std::string>();
+}
+}  // namespace
 
 LandmarkPicks readLandmarkPicks(const std::string& path) {
     const Json doc = readJsonFile(path);
     requireFormat(doc, kFormat, path);
     LandmarkPicks out;
-    out.landmarkSet = doc.value("landmark_set", "");
-    out.how = doc.value("how", "");
+    out.landmarkSet = text(doc, "landmark_set", path, false);
+    out.how = text(doc, "how", path, false);
     const Json& frame = requireField(doc, "frame", path);
     const Json& rotation = requireField(frame, "rotation", path + ": frame");
     if (!rotation.is_array() || rotation.size() != 9) throw Error(path + ": frame.rotation must hold 9 numbers");
-    for (int k = 0; k < 9; ++k) out.frame.rotation(k / 3, k % 3) = rotation[k].get<double>();
+    for (int k = 0; k < 9; ++k) out.frame.rotation(k / 3, k % 3) = finiteNumber(rotation[k], path + ": frame.rotation");
     if (!(out.frame.rotation * out.frame.rotation.transpose()).isApprox(Mat3::Identity(), 1e-6) ||
         out.frame.rotation.determinant() < 0)
         throw Error(path + ": frame.rotation is not a rotation");
     out.frame.translation = vec3FromJson(requireField(frame, "translation", path + ": frame"), path + ": frame.translation");
-    for (const Json& p : requireField(doc, "picks", path)) {
+    const Json& picks = requireField(doc, "picks", path);
+    if (!picks.is_array()) throw Error(path + ": picks must be an array");
+    std::set<std::string> names;
+    for (std::size_t i = 0; i < picks.size(); ++i) {
+        const Json& p = picks[i];
+        const std::string at = path + ": picks[" + std::to_string(i) + "]";
+        if (!p.is_object()) throw Error(at + ": expected an object");
         LandmarkPick pick;
-        pick.name = requireField(p, "name", path + ": pick").get<std::string>();
+        pick.name = text(p, "name", at, true);
         const std::string context = path + ": pick " + pick.name;
+        if (!names.insert(pick.name).second) throw Error(context + ": given twice");
         try {
-            pick.view = parseProjectionView(requireField(p, "view", context).get<std::string>());
+            pick.view = parseProjectionView(text(p, "view", context, true));
         } catch (const Error& e) {
             throw Error(context + ": " + e.what());
         }
-        pick.uv = {requireField(p, "u", context).get<double>(), requireField(p, "v", context).get<double>()};
+        pick.uv = {finiteNumber(requireField(p, "u", context), context + ": u"),
+                   finiteNumber(requireField(p, "v", context), context + ": v")};
         out.picks.push_back(pick);
     }
     return out;

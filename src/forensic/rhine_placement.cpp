@@ -107,6 +107,7 @@ constexpr double kOrbitBreadth = 40.0;  // mm, an upper bound of the adult orbit
 constexpr double kPorionBehindOrbitale = 78.0;  // mm
 constexpr double kPorionReach = 25.0;           // mm
 constexpr double kOcclusalCantDeg = 10.0;       // occlusal plane to the Frankfurt horizontal, rising backwards
+constexpr double kFrankfurtMaxPitchDeg = 30.0;   // a larger estimate is taken for a wrong one
 constexpr double kRamusReach = 50.0;            // mm in front of the porion: the ramus' anterior border at most
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -591,9 +592,15 @@ Pass runRules(const SkullModel& skull, const Placer& F, const std::array<std::op
             {"inferior-malar" + sfx, *im, fmt("last zygomatic point before the rays jump behind it, x %.1f", um)});
         o.push_back({"lateral-orbit" + sfx, lo,
                      fmt("45-degree ray 10 mm below the orbit centre at the lateral rim (%.1f mm)", uLat)});
-        o.push_back({"zygomatic-arch" + sfx, *zy, "most lateral hit of lateral rays around the orbit-floor level"});
-        o.push_back({"supraglenoid" + sfx, sg, "lateral surface 5 mm above and 22 mm behind zygion"});
-        o.push_back({"gonion" + sfx, *go, "vertex extreme down-and-back on the lateral mandible below the bite"});
+        o.push_back({"zygomatic-arch" + sfx, *zy,
+                     ear ? "most lateral hit of lateral rays midway between lateral-orbit and the ear opening"
+                         : "most lateral hit of lateral rays around the orbit-floor level"});
+        o.push_back({"supraglenoid" + sfx, sg,
+                     ear ? "lateral surface 1 mm above and 13 mm in front of porion (the arch root)"
+                         : "lateral surface 5 mm above and 22 mm behind zygion"});
+        o.push_back({"gonion" + sfx, *go,
+                     ear ? "side projection: furthest down-and-back on the lateral mandible in front of the ear opening"
+                         : "side projection: furthest down-and-back on the lateral mandible below the bite"});
         o.push_back(
             {"supra-m2" + sfx, sm, fmt("maxilla over the second molar (12 mm before the ramus), height %.1f", ySupra)});
         o.push_back({"occlusal-line" + sfx, ol, fmt("middle of the ramus at the bite height %.1f", ol.y())});
@@ -609,11 +616,11 @@ Pass runRules(const SkullModel& skull, const Placer& F, const std::array<std::op
 
 // ==== Frankfurt horizontal ====
 // Orbitale: the lowest point of the orbit's lower margin, from vertical front-projection scans across the
-// middle 70 % of the orbit's breadth (the bottom of the deep run through the orbit centre); the point is the
-// rim just below it.
+// middle 70 % of the orbit's breadth (the bottom of the deep run through the orbit centre; the point is the
+// rim just below it), ignoring columns more than 8 mm below the columns' median.
 std::optional<Vec3> findOrbitale(const Placer& F, const Orbit& o, int s, double zN) {
     const double yc = 0.5 * (o.yTop + o.yBot);
-    std::optional<Vec3> best;
+    std::vector<Vec3> rims;
     const double u0 = o.uMed + 0.15 * (o.uLat - o.uMed), u1 = o.uLat - 0.15 * (o.uLat - o.uMed);
     for (double u = u0; u <= u1; u += kStep) {
         double y = yc, lastDeep = yc;
@@ -627,9 +634,18 @@ std::optional<Vec3> findOrbitale(const Placer& F, const Orbit& o, int s, double 
                 break;
             }
         }
-        const auto rim = F.front(s * u, lastDeep - kStep);
-        if (rim && (!best || rim->y() < best->y())) best = rim;
+        if (const auto rim = F.front(s * u, lastDeep - kStep)) rims.push_back(*rim);
     }
+    if (rims.empty()) return std::nullopt;
+    // A column whose scan ran on past the orbit floor (into the maxillary sinus) lies far below the others:
+    // the lowest of the columns within 8 mm of their median height.
+    std::vector<double> heights;
+    for (const Vec3& r : rims) heights.push_back(r.y());
+    std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
+    const double median = heights[heights.size() / 2];
+    std::optional<Vec3> best;
+    for (const Vec3& r : rims)
+        if (r.y() >= median - 8.0 && (!best || r.y() < best->y())) best = r;
     return best;
 }
 
@@ -753,18 +769,28 @@ DowelSet placeRhineDowels(const SkullModel& skull, const RhinePlacementOptions& 
             if (porion[side]) fh.porion[side] = F.toSkull(*porion[side]);
         }
         if (o && p) {
-            fh.found = true;
-            fh.inputPitchDeg = std::atan2(o->y() - p->y(), o->z() - p->z()) * 180.0 / M_PI;
+            const double pitchDeg = std::atan2(o->y() - p->y(), o->z() - p->z()) * 180.0 / M_PI;
+            const double length = std::hypot(o->y() - p->y(), o->z() - p->z());
+            if (std::abs(pitchDeg) > kFrankfurtMaxPitchDeg || length < 55.0 || length > 110.0) {
+                fh.failure = fmt("the estimate is implausible (pitch %.1f deg, porion-orbitale %.1f mm)", pitchDeg, length);
+            } else {
+                fh.found = true;
+                fh.inputPitchDeg = pitchDeg;
+            }
         }
     }
     const double pitch = (fh.found ? fh.inputPitchDeg : 0.0) - options.frankfurtTiltDeg;
-    if (pitch != 0.0) {
+    if (pitch != 0.0 || fh.found) {
         const Mat3 inputR = F.rotation();
         const Vec3 inputT = F.translation();
-        F.pitch(pitch * M_PI / 180.0);
+        if (pitch != 0.0) F.pitch(pitch * M_PI / 180.0);
+        // The ear anchors of the second pass; one found porion stands, mirrored, for the other side too, so
+        // that both sides follow the same rules.
         std::array<std::optional<Vec3>, 2> ear;
         for (int side = 0; side < 2; ++side)
             if (fh.found && fh.porion[side]) ear[side] = F.toLocal(*fh.porion[side]);
+        for (int side = 0; side < 2; ++side)
+            if (!ear[side] && ear[1 - side]) ear[side] = Vec3(-ear[1 - side]->x(), ear[1 - side]->y(), ear[1 - side]->z());
         try {
             pass = runRules(skull, F, ear);
             fh.applied = fh.found;
@@ -774,8 +800,6 @@ DowelSet placeRhineDowels(const SkullModel& skull, const RhinePlacementOptions& 
             F.setFrame(inputR, inputT);
             fh.failure = e.what();
         }
-    } else {
-        fh.applied = fh.found;
     }
     const std::vector<Placed>& out = pass.out;
 

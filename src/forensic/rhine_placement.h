@@ -40,8 +40,9 @@ struct FrankfurtEstimate {
     // The angle of the orbitale − porion line (side means) above the horizontal of the symmetry-fitted input
     // frame, degrees: the skull was turned by this minus the tilt.
     double inputPitchDeg = 0.0;
-    // Whether the landmarks were located in the Frankfurt frame. Not when nothing was found, or when a rule
-    // found no bone there (then `failure` says which, and the input frame's placement is returned).
+    // Whether the landmarks were located in the Frankfurt frame. Not when nothing was found, when the estimate
+    // was implausible (over 30 degrees, or a porion-orbitale line outside 55-110 mm), or when a rule found no
+    // bone in that frame; `failure` says which of the last two, and the input frame's placement is returned.
     bool applied = false;
     std::string failure;
 };

@@ -22,6 +22,15 @@ std::optional<std::size_t> dowelNamed(const Project& p, const std::string& name)
 
 }  // namespace
 
+std::string StepPanels::skullKey(const Project& p) {
+    if (!p.skull) return {};
+    std::string key = p.skull->mesh.path + " " + std::to_string(p.skull->mesh.scale);
+    if (p.orientation)
+        for (const Vec3* v : {&p.orientation->front, &p.orientation->up})
+            for (int k = 0; k < 3; ++k) key += " " + std::to_string((*v)[k]);
+    return key;
+}
+
 void StepPanels::drawDowels(StudioApp& app) {
     StudioApp::PanelState& s = state(app);
     Document& document = app.document();
@@ -100,6 +109,8 @@ void StepPanels::drawDowels(StudioApp& app) {
                               "turns the face up. Place again to apply.");
         if (ImGui::Button("Place automatically") && p.skull && !app.job_.running()) {
             auto result = std::make_shared<StudioApp::PanelState::AutoPlacement>();
+            result->tilt = s.frankfurtTilt;
+            result->skullKey = skullKey(p);
             s.autoPlacement = result;
             const Document* doc = &document;
             const double tilt = s.frankfurtTilt;
@@ -110,22 +121,27 @@ void StepPanels::drawDowels(StudioApp& app) {
             });
             if (!app.interactive_) app.finishBackgroundWork();
         }
-        if (s.autoPlacement && s.autoPlacement->ready && !s.autoPlacement->applied && !app.job_.running()) {
+        // (the job's thread writes the result; it is read once the job has ended)
+        if (s.autoPlacement && !app.job_.running() && s.autoPlacement->ready && !s.autoPlacement->applied) {
             s.autoPlacement->applied = true;
             app.execute(placeAutomatically(s.autoPlacement->dowels));
         }
+        // Shown for the skull it was made on only.
+        if (s.autoPlacement && s.autoPlacement->skullKey != skullKey(p)) s.autoPlacement.reset();
         if (s.autoPlacement && s.autoPlacement->applied) {
-            const forensic::FrankfurtEstimate& fh = s.autoPlacement->report.frankfurt;
+            const StudioApp::PanelState::AutoPlacement& placement = *s.autoPlacement;
+            const forensic::FrankfurtEstimate& fh = placement.report.frankfurt;
             if (fh.applied)
                 ImGui::TextWrapped("Frankfurt horizontal found: the skull was turned %.1f deg (tilt %.1f).",
-                                   fh.inputPitchDeg - s.frankfurtTilt, s.frankfurtTilt);
+                                   fh.inputPitchDeg - placement.tilt, placement.tilt);
             else if (fh.found)
                 ImGui::TextWrapped("Frankfurt horizontal found (%.1f deg), but in that frame %s: the skull's own "
                                    "orientation was kept; check the side view and correct with the tilt.",
                                    fh.inputPitchDeg, fh.failure.c_str());
             else
-                ImGui::TextWrapped("No ear opening found: the skull's own orientation was kept (tilt %.1f); check "
-                                   "the side view and correct with the tilt.", s.frankfurtTilt);
+                ImGui::TextWrapped("No Frankfurt horizontal (%s): the skull's own orientation was kept (tilt %.1f); "
+                                   "check the side view and correct with the tilt.",
+                                   fh.failure.empty() ? "no ear opening found" : fh.failure.c_str(), placement.tilt);
             const char* names[4] = {"porion left", "porion right", "orbitale left", "orbitale right"};
             const std::optional<Vec3>* points[4] = {&fh.porion[0], &fh.porion[1], &fh.orbitale[0], &fh.orbitale[1]};
             for (int k = 0; k < 4; ++k)

@@ -36,6 +36,8 @@ struct StudioApp::PanelState {
     struct AutoPlacement {
         forensic::DowelSet dowels;
         forensic::RhinePlacementReport report;
+        double tilt = 0;        // the Frankfurt tilt it was made with
+        std::string skullKey;   // StepPanels::skullKey of the project it was made for
         bool ready = false, applied = false;
     };
     float frankfurtTilt = 0;
@@ -129,6 +131,8 @@ class StepPanels {
     static void dowelsMouse(StudioApp& app, const Vec2& pixel);
     static void sculptMouse(StudioApp& app, const Vec2& pixel);
     static void fitMouse(StudioApp& app, const Vec2& pixel);
+    // The skull and its orientation, as text: what a shown automatic placement belongs to.
+    static std::string skullKey(const Project& p);
     // The cylinder outlines (the plan's and the one being drawn) over the view, in the foreground.
     static void drawOutlines(StudioApp& app);
 

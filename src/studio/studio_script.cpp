@@ -91,6 +91,8 @@ void runScript(StudioWindow& window, StudioApp& app, const std::string& path, co
                 auto& s = StepPanels::state(app);  // the Dowels panel shows the result as after its button
                 auto result = std::make_shared<std::remove_reference_t<decltype(*s.autoPlacement)>>();
                 s.frankfurtTilt = static_cast<float>(c.value("frankfurt_tilt", 0.0));
+                result->tilt = s.frankfurtTilt;
+                result->skullKey = StepPanels::skullKey(document.project());
                 result->dowels = automaticDowels(document, s.frankfurtTilt, &result->report);
                 result->ready = result->applied = true;
                 run(placeAutomatically(result->dowels));

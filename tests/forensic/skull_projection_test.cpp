@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 
 #include "core/error.h"
@@ -69,7 +71,8 @@ TEST_CASE("Each projection looks along its axis; back-projection lands on the bo
 
 TEST_CASE("A picks file round-trips and back-projects onto the skull; a pick that misses is named", "[projection]") {
     const SkullModel skull = sphereSkull(Vec3::Zero());
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "likeness-picks-test";
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("likeness-picks-test-" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
     const std::string path = (dir / "picks.json").string();
     LandmarkPicks picks;
@@ -102,5 +105,16 @@ TEST_CASE("A picks file round-trips and back-projects onto the skull; a pick tha
     std::ofstream(path) << R"({"format": "likeness-landmark-picks/1", "frame": {"rotation": [1,0,0, 0,1,0, 0,0,1],
         "translation": [0,0,0]}, "picks": [{"name": "nasion", "view": "top", "u": 0, "v": 0}]})";
     CHECK_THROWS_WITH(readLandmarkPicks(path), Catch::Contains("nasion") && Catch::Contains("top"));
+    std::ofstream(path) << R"({"format": "likeness-landmark-picks/1", "frame": {"rotation": [1,0,0, 0,1,0, 0,0,1],
+        "translation": [0,0,0]}, "picks": [{"name": "nasion", "view": "front", "u": "zero", "v": 0}]})";
+    CHECK_THROWS_AS(readLandmarkPicks(path), Error);
+    CHECK_THROWS_WITH(readLandmarkPicks(path), Catch::Contains("nasion") && Catch::Contains("expected a number"));
+    std::ofstream(path) << R"({"format": "likeness-landmark-picks/1", "frame": {"rotation": [1,0,0, 0,1,0, 0,0,1],
+        "translation": [0,0,0]}, "picks": [{"name": "nasion", "view": "front", "u": 0, "v": 1e999}]})";
+    CHECK_THROWS_AS(readLandmarkPicks(path), Error);
+    std::ofstream(path) << R"({"format": "likeness-landmark-picks/1", "frame": {"rotation": [1,0,0, 0,1,0, 0,0,1],
+        "translation": [0,0,0]}, "picks": [{"name": "nasion", "view": "front", "u": 0, "v": 0},
+        {"name": "nasion", "view": "left", "u": 0, "v": 0}]})";
+    CHECK_THROWS_WITH(readLandmarkPicks(path), Catch::Contains("nasion") && Catch::Contains("given twice"));
     std::filesystem::remove_all(dir);
 }
