@@ -1,5 +1,7 @@
 #include "core/json_file.h"
 
+#include <cmath>
+
 #include "core/atomic_file.h"
 #include "core/error.h"
 
@@ -14,6 +16,13 @@ Json readJsonFile(const std::string& path) {
     } catch (const Json::exception& e) {  // e.g. a number out of range (1e999)
         throwFileError(path, std::string("not valid JSON: ") + e.what());
     }
+}
+
+double finiteNumber(const Json& value, const std::string& context) {
+    if (!value.is_number()) throw Error(context + ": expected a number");
+    const double x = value.get<double>();
+    if (!std::isfinite(x)) throw Error(context + ": not a finite number");
+    return x;
 }
 
 void writeJsonFile(const std::string& path, const Json& value, int indent) {

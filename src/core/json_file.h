@@ -24,6 +24,9 @@ void requireFormat(const Json& doc, const std::string& expected, const std::stri
 // Returns doc[key], throwing Error("<context>: missing field 'key'") when absent.
 const Json& requireField(const Json& doc, const std::string& key, const std::string& context);
 
+// Reads a finite number; Error("<context>: expected a number" or "...: not a finite number") otherwise.
+double finiteNumber(const Json& value, const std::string& context);
+
 // Reads a 3-vector written as [x, y, z]; errors name `context`.
 Vec3 vec3FromJson(const Json& value, const std::string& context);
 Json vec3ToJson(const Vec3& v);

@@ -18,13 +18,6 @@ namespace {
 
 constexpr const char* kFormat = "likeness-dowels/1";
 
-double finiteNumber(const Json& value, const std::string& context) {
-    if (!value.is_number()) throw Error(context + ": expected a number");
-    const double x = value.get<double>();
-    if (!std::isfinite(x)) throw Error(context + ": not a finite number");
-    return x;
-}
-
 Vec3 finiteVec3(const Json& value, const std::string& context) {
     const Vec3 v = vec3FromJson(value, context);
     if (!v.allFinite()) throw Error(context + ": not finite");

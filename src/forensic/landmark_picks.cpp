@@ -14,13 +14,6 @@ namespace likeness::forensic {
 namespace {
 constexpr const char* kFormat = "likeness-landmark-picks/1";
 
-double finiteNumber(const Json& v, const std::string& where) {
-    if (!v.is_number()) throw Error(where + ": expected a number");
-    const double x = v.get<double>();
-    if (!std::isfinite(x)) throw Error(where + ": not a finite number");
-    return x;
-}
-
 std::string text(const Json& doc, const std::string& key, const std::string& where, bool required) {
     if (!doc.contains(key)) {
         if (required) throw Error(where + ": missing field '" + key + "'");

@@ -318,8 +318,7 @@ struct Orbit {
 };
 struct Pass {
     std::vector<Placed> out;
-    std::array<Orbit, 2> orbit;             // [0] the left (+x), [1] the right
-    std::array<Vec3, 2> zygion, supraglenoid;  // local
+    std::array<Orbit, 2> orbit;  // [0] the left (+x), [1] the right
 };
 
 // `porion` (local, per side; from the Frankfurt estimate once the frame is level) anchors the rules of the
@@ -510,8 +509,6 @@ Pass runRules(const SkullModel& skull, const Placer& F, const std::array<std::op
         // 10 degrees to the Frankfurt horizontal.
         const double rise = ear ? std::tan(kOcclusalCantDeg * M_PI / 180.0) : 0.0;
         auto biteAt = [&](double z) { return yBite + rise * (zIncisor - z); };
-        pass.zygion[side] = *zy;
-        pass.supraglenoid[side] = sg;
         // teeth and ramus along the bite height
         std::vector<double> zs, ws;
         for (double z = zIncisor - 10.0; z >= zIncisor - 100.0; z -= kStep) {

@@ -38,13 +38,11 @@ struct Result {
 };
 
 std::map<std::string, double> distances(const DowelSet& automatic, const DowelSet& manual) {
-    std::map<std::string, Vec3> at;
-    for (const Dowel& d : automatic.dowels) at[d.name] = d.position;
     std::map<std::string, double> out;
     for (const Dowel& d : manual.dowels) {
-        const auto it = at.find(d.name);
-        if (it == at.end()) throw Error("the automatic placement lacks " + d.name);
-        out[d.name] = (it->second - d.position).norm();
+        const Dowel* a = automatic.find(d.name);
+        if (!a) throw Error("the automatic placement lacks " + d.name);
+        out[d.name] = (a->position - d.position).norm();
     }
     return out;
 }

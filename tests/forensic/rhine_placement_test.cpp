@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <set>
 
 #include <Eigen/Geometry>
@@ -32,6 +33,14 @@ const std::vector<std::string> kMidline = {"supraglabella",   "glabella",       
 const std::vector<std::string> kBilateral = {"frontal-eminence", "supraorbital",   "suborbital",   "inferior-malar",
                                              "lateral-orbit",    "zygomatic-arch", "supraglenoid", "gonion",
                                              "supra-m2",         "occlusal-line",  "sub-m2"};
+
+// The shared-data file `relative` (LIKENESS_SHARED_DATA), or nothing when it is absent.
+std::optional<std::filesystem::path> sharedData(const std::string& relative) {
+    const char* root = std::getenv("LIKENESS_SHARED_DATA");
+    if (!root) return std::nullopt;
+    const std::filesystem::path path = std::filesystem::path(root) / relative;
+    return std::filesystem::exists(path) ? std::optional(path) : std::nullopt;
+}
 
 struct Measured {
     double maxMirrorMm = 0.0;  // largest |reflect(left) − right| over the 11 pairs
@@ -117,10 +126,9 @@ ManualDistance fromManual(const SkullModel& skull, const DowelSet& automatic, co
     REQUIRE(manual.dowels.size() == 32);
     ManualDistance out;
     for (const Dowel& m : manual.dowels) {
-        const auto it = std::find_if(automatic.dowels.begin(), automatic.dowels.end(),
-                                     [&](const Dowel& a) { return a.name == m.name; });
-        REQUIRE(it != automatic.dowels.end());
-        const double d = (it->position - m.position).norm();
+        const Dowel* a = automatic.find(m.name);
+        REQUIRE(a);
+        const double d = (a->position - m.position).norm();
         out.mean += d / manual.dowels.size();
         out.max = std::max(out.max, d);
         if (std::find(kMidline.begin(), kMidline.end(), m.name) != kMidline.end()) out.midlineMax = std::max(out.midlineMax, d);
@@ -132,13 +140,13 @@ ManualDistance fromManual(const SkullModel& skull, const DowelSet& automatic, co
 }  // namespace
 
 TEST_CASE("Rhine placement on the mean skull: complete, symmetric, ordered, plausible", "[rhine][data]") {
-    const char* root = std::getenv("LIKENESS_SHARED_DATA");
-    const std::filesystem::path path = root ? std::filesystem::path(root) / "mean-skull-skin/skull.obj" : "";
-    if (!root || !std::filesystem::exists(path)) {
+    const auto data = sharedData("mean-skull-skin/skull.obj");
+    if (!data) {
         WARN("shared data not found; skipped");
         SUCCEED("skipped");  // a skip, not a test without assertions
         return;
     }
+    const std::filesystem::path path = *data;
     const SkullModel skull(mesh::readMesh(path.string()));
     const Measured m = placeAndMeasure(skull, {});
     checkMidlineOrder(m);
@@ -158,13 +166,13 @@ TEST_CASE("Rhine placement on the mean skull: complete, symmetric, ordered, plau
 }
 
 TEST_CASE("Rhine placement follows a rigid pre-transform: the same points on a rotated mean skull", "[rhine][data]") {
-    const char* root = std::getenv("LIKENESS_SHARED_DATA");
-    const std::filesystem::path path = root ? std::filesystem::path(root) / "mean-skull-skin/skull.obj" : "";
-    if (!root || !std::filesystem::exists(path)) {
+    const auto data = sharedData("mean-skull-skin/skull.obj");
+    if (!data) {
         WARN("shared data not found; skipped");
         SUCCEED("skipped");  // a skip, not a test without assertions
         return;
     }
+    const std::filesystem::path path = *data;
     mesh::TriangleMesh anatomical = mesh::readMesh(path.string());
     mesh::TriangleMesh turned = anatomical;
     Mat3 R;  // skull = R × anatomical + t: the skull lies face down along −Y, crown along +Z (as CGAL's)
@@ -234,13 +242,13 @@ TEST_CASE("Rhine placement names the landmark when a rule finds no bone", "[rhin
 
 TEST_CASE("The Frankfurt horizontal on cthead: ear openings found, the skull levelled, the tilt turns it",
           "[rhine][frankfurt][data]") {
-    const char* root = std::getenv("LIKENESS_SHARED_DATA");
-    const std::filesystem::path path = root ? std::filesystem::path(root) / "cthead/CThead.nhdr" : "";
-    if (!root || !std::filesystem::exists(path)) {
+    const auto data = sharedData("cthead/CThead.nhdr");
+    if (!data) {
         WARN("shared data not found; skipped");
         SUCCEED("skipped");  // a skip, not a test without assertions
         return;
     }
+    const std::filesystem::path path = *data;
     const SkullModel skull(volume::extractBoneSurface(volume::readVolume(path.string()), {1300.0}).mesh);
     RhinePlacementOptions options;  // cthead: superior −z, anterior −y, the subject's left −x
     options.rotation << -1, 0, 0, 0, 0, -1, 0, -1, 0;
@@ -255,8 +263,8 @@ TEST_CASE("The Frankfurt horizontal on cthead: ear openings found, the skull lev
         REQUIRE(fh.porion[side]);
         REQUIRE(fh.orbitale[side]);
     }
-    // Measured: the scan's frame pitched 10.8 deg; porions 1.5 mm apart from mirror images, Frankfurt lines
-    // 77–79 mm long.
+    // Measured: the scan's frame pitched 10.8 deg; porions 5.1 mm from mirror images, Frankfurt lines 84.5 and
+    // 81.1 mm long (left, right).
     std::printf("cthead Frankfurt: input pitch %.2f deg\n", fh.inputPitchDeg);
     const SkullFrame& f = level.frame;
     auto local = [&](const std::optional<Vec3>& p) { return f.toLocal(*p); };
@@ -270,7 +278,10 @@ TEST_CASE("The Frankfurt horizontal on cthead: ear openings found, the skull lev
         CHECK((side == 0 ? 1 : -1) * local(fh.porion[side]).x() > 40.0);  // on its own side
     }
     const Vec3 pl = local(fh.porion[0]), pr = local(fh.porion[1]);
-    CHECK((Vec3(-pl.x(), pl.y(), pl.z()) - pr).norm() < 6.0);
+    const double mirror = (Vec3(-pl.x(), pl.y(), pl.z()) - pr).norm();
+    std::printf("cthead Frankfurt: porions %.1f mm from mirror images, lines %.1f and %.1f mm\n", mirror,
+                (local(fh.orbitale[0]) - pl).norm(), (local(fh.orbitale[1]) - pr).norm());
+    CHECK(mirror < 6.0);
     // The tilt turns the frame about its left-right axis by exactly minus the tilt, the face up: in the tilted
     // frame orbitale lies above porion.
     const Mat3 turn = tilted.frame.rotation * level.frame.rotation.transpose();
@@ -286,13 +297,13 @@ TEST_CASE("The Frankfurt horizontal on cthead: ear openings found, the skull lev
 }
 
 TEST_CASE("Without an ear opening (the smoothed mean skull) the frame's own pitch is kept", "[rhine][frankfurt][data]") {
-    const char* root = std::getenv("LIKENESS_SHARED_DATA");
-    const std::filesystem::path path = root ? std::filesystem::path(root) / "mean-skull-skin/skull.obj" : "";
-    if (!root || !std::filesystem::exists(path)) {
+    const auto data = sharedData("mean-skull-skin/skull.obj");
+    if (!data) {
         WARN("shared data not found; skipped");
         SUCCEED("skipped");  // a skip, not a test without assertions
         return;
     }
+    const std::filesystem::path path = *data;
     const SkullModel skull(mesh::readMesh(path.string()));
     RhinePlacementReport with, without;
     RhinePlacementOptions options;

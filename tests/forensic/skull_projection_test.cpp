@@ -1,5 +1,6 @@
 // Orthographic skull projections and their back-projection (seed 000, section III.A), on a sphere whose
 // views are known in closed form, and the manual-placement picks file that is read off them.
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -55,15 +56,19 @@ TEST_CASE("Each projection looks along its axis; back-projection lands on the bo
         const Vec3 expected = c + 20.0 * e.right + std::sqrt(50.0 * 50.0 - 20.0 * 20.0) * e.towardViewer;
         CHECK((q - expected).norm() < 0.1);  // the icosphere's chord error at 50 mm radius, level 5
         CHECK((view.project(*hit) - uv).norm() < 1e-9);
-        // The depth image agrees with the exact ray at a pixel centre, and misses outside the silhouette.
-        const Vec2 px = view.pixelOf(uv);
-        const int col = int(std::lround(px.x())), row = int(std::lround(px.y()));
-        const auto exact = view.backProject(view.uvOf(col, row));
-        REQUIRE(exact);
+        // The depth image follows the sphere: between the pixel nearest the centre and the pixel 20 mm right
+        // the depth grows by the sagitta difference; outside the silhouette the rays miss.
+        const auto nearest = [&](const Vec2& at) {
+            const Vec2 px = view.pixelOf(at);
+            return std::array<int, 2>{int(std::lround(px.x())), int(std::lround(px.y()))};
+        };
+        const auto p0 = nearest(uvCentre), p1 = nearest(uv);
+        const double r0 = (view.uvOf(p0[0], p0[1]) - uvCentre).norm(), r1 = (view.uvOf(p1[0], p1[1]) - uvCentre).norm();
+        const double deeper = std::sqrt(50.0 * 50.0 - r0 * r0) - std::sqrt(50.0 * 50.0 - r1 * r1);
+        CHECK(view.depth(p1[0], p1[1]) - view.depth(p0[0], p0[1]) == Approx(deeper).margin(0.1));
         const Vec2 corner = view.pixelOf(uvCentre + Vec2(45, 45));
         CHECK(std::isnan(view.depth(int(corner.x()), int(corner.y()))));
         CHECK(!view.backProject(uvCentre + Vec2(45, 45)));
-        CHECK(std::isfinite(view.depth(col, row)));
         // The image has the sphere's extent plus the margins, at 0.5 mm.
         CHECK(view.width() == Approx(110.0 / 0.5 + 1).margin(2));
     }
