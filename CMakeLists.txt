@@ -29,6 +29,19 @@ target_compile_definitions(likeness_options INTERFACE LIKENESS_VERSION="${PROJEC
                                                       LIKENESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 include(third_party/dependencies.cmake)
+
+# One folder = one namespace = one target, and a target sees only the headers of the modules it links:
+# likeness_module(<target> <folder>) gives <target> its own include directory, build/include/<folder>, holding
+# one link <folder> -> src/<folder>, so `#include "<folder>/x.h"` resolves only where the target (or a module it
+# links PUBLIC) is linked. The arrows of docs/architecture.md are the target_link_libraries lines.
+function(likeness_module target folder)
+  set(root ${CMAKE_BINARY_DIR}/include/${folder})
+  if(NOT EXISTS ${root}/${folder})
+    file(MAKE_DIRECTORY ${root})
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/src/${folder} ${root}/${folder} SYMBOLIC)
+  endif()
+  target_include_directories(${target} PUBLIC ${root})
+endfunction()
 add_subdirectory(src)
 
 if(LIKENESS_TESTS)

@@ -16,6 +16,7 @@ $as_root apt-get install -y -q --no-install-recommends $packages
 tools/fetch_sample.sh build/sample
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DLIKENESS_CGAL_SKULL="$here/build/sample/data/images/skull_2.9.inr" \
-  -DLIKENESS_CGAL_HEAD="$here/build/sample/data/meshes/head.off" "$@"
+  -DLIKENESS_CGAL_HEAD="$here/build/sample/data/meshes/head.off" \
+  -DLIKENESS_CGAL_SKULL_MESH="$here/build/sample/skull.ply" -DLIKENESS_SAMPLE_DIR="$here/build/sample" "$@"
 cmake --build build
 tools/prepare_sample.sh

@@ -2,7 +2,6 @@ add_executable(likeness
   main.cpp
   demo_command.cpp
   eval_command.cpp
-  eval_landmarks.cpp
   frame_option.cpp
   grow_command.cpp
   place_command.cpp
@@ -17,7 +16,8 @@ add_executable(likeness
   template_command.cpp
   weights_command.cpp
 )
-target_link_libraries(likeness PRIVATE likeness::studio_document likeness::growth likeness::forensic likeness::fitting likeness::spline likeness::volume likeness::raycast
+likeness_module(likeness cli)
+target_link_libraries(likeness PRIVATE likeness::project likeness::reconstruction likeness::growth likeness::methods likeness::evaluation likeness::forensic likeness::fitting likeness::spline likeness::volume likeness::raycast
                                        likeness::mesh likeness::core CLI11::CLI11 PkgConfig::stb TBB::tbb)
 # The sample case tools/setup.sh prepares (overridden at run time by LIKENESS_SAMPLE_DIR).
 target_compile_definitions(likeness PRIVATE LIKENESS_DEFAULT_SAMPLE_DIR="${CMAKE_BINARY_DIR}/sample")

@@ -6,15 +6,15 @@
 #include <string>
 
 #include "cli/commands.h"
-#include "cli/eval_landmarks.h"
 #include "core/error.h"
 #include "core/json_file.h"
-#include "forensic/evaluation.h"
-#include "forensic/face_measures.h"
-#include "forensic/face_region.h"
-#include "forensic/heatmap.h"
-#include "forensic/naive_offset.h"
-#include "forensic/outer_surface.h"
+#include "evaluation/evaluation.h"
+#include "evaluation/face_measures.h"
+#include "evaluation/face_region.h"
+#include "evaluation/heatmap.h"
+#include "evaluation/naive_offset.h"
+#include "evaluation/outer_surface.h"
+#include "forensic/dowel_file.h"
 #include "mesh/mesh_reader.h"
 #include "mesh/mesh_writer.h"
 #include "raycast/ray_scene.h"
@@ -39,16 +39,16 @@ constexpr const char* kRule =
     "between beneath-chin and supraglabella (+/-15 mm), in front of the supraglenoid plane (+10 mm), "
     "within the zygomatic arches (+10 mm); sub-regions by nearest landmark";
 
-void printRows(const forensic::Evaluation& e) {
+void printRows(const evaluation::Evaluation& e) {
     std::printf("%-10s %-13s %9s %8s %8s %9s %8s %8s %8s %8s %9s %10s\n", "region", "direction", "area_cm2", "mean_mm",
                 "rms_mm", "median_mm", "p95_mm", "max_mm", "<=2.5mm", "<=5mm", "signed_mm", "symmetric");
-    const auto line = [](const char* region, const char* direction, const forensic::DistanceStatistics& s,
+    const auto line = [](const char* region, const char* direction, const evaluation::DistanceStatistics& s,
                          const std::string& symmetric) {
         std::printf("%-10s %-13s %9.1f %8.3f %8.3f %9.3f %8.3f %8.3f %7.1f%% %7.1f%% %+9.3f %10s\n", region, direction,
                     s.area / 100.0, s.meanAbsolute, s.rms, s.median, s.p95, s.max, 100.0 * s.within2_5mm,
                     100.0 * s.within5mm, s.signedMean, symmetric.c_str());
     };
-    for (const forensic::RegionEvaluation& r : e.regions) {
+    for (const evaluation::RegionEvaluation& r : e.regions) {
         char symmetric[32];
         std::snprintf(symmetric, sizeof symmetric, "%.3f", r.symmetricMean);
         line(r.name.c_str(), "truth->recon", r.truthToReconstruction, symmetric);
@@ -67,57 +67,59 @@ int runEval(const EvalOptions& o) {
 
     const mesh::TriangleMesh truth = mesh::readMesh(o.truth);
     const mesh::TriangleMesh recon = mesh::readMesh(o.recon);
-    std::vector<EvalDowel> dowels;
-    if (!o.dowels.empty()) dowels = readEvalDowels(o.dowels);
-    std::optional<forensic::FaceRegion> region;
+    std::vector<forensic::Dowel> dowels;
+    if (!o.dowels.empty()) dowels = forensic::readDowelFile(o.dowels).dowels;
+    std::optional<evaluation::FaceRegion> region;
     if (regionMode == "face") {
-        std::vector<forensic::FaceLandmark> landmarks;
-        for (const EvalDowel& d : dowels)
+        std::vector<evaluation::FaceLandmark> landmarks;
+        for (const forensic::Dowel& d : dowels)
             if (!d.name.empty()) landmarks.push_back({d.name, d.position});
-        region.emplace(landmarks, forensic::FaceRegionOptions{}, o.dowels);
+        region.emplace(landmarks, evaluation::FaceRegionOptions{}, o.dowels);
     }
-    const forensic::FaceRegion* regionPtr = region ? &*region : nullptr;
+    const evaluation::FaceRegion* regionPtr = region ? &*region : nullptr;
 
-    forensic::EvaluationOptions eo;
+    evaluation::EvaluationOptions eo;
     eo.sampling.spacing = o.spacing;
     eo.truthName = o.truth;
     eo.reconstructionName = o.recon;
     eo.outerSurfacesOnly = !o.allSurfaces;
-    const forensic::Evaluation evaluation = forensic::evaluateReconstruction(recon, truth, regionPtr, eo);
+    const evaluation::Evaluation evaluation = evaluation::evaluateReconstruction(recon, truth, regionPtr, eo);
 
-    std::optional<forensic::Evaluation> baseline;
+    std::optional<evaluation::Evaluation> baseline;
     std::size_t baselineDropped = 0;
     if (!o.skull.empty()) {
         const mesh::TriangleMesh skull = mesh::readMesh(o.skull);
-        std::vector<forensic::OffsetDowel> depths;
-        for (const EvalDowel& d : dowels) {
-            if (!d.depth)
+        std::vector<evaluation::OffsetDowel> depths;
+        for (const forensic::Dowel& d : dowels) {
+            if (!d.depthMm)
                 throw Error(o.dowels + ": dowel '" + (d.name.empty() ? std::string("(unnamed)") : d.name) +
                             "' has no depth_mm (the naive baseline for --skull needs every depth)");
-            depths.push_back({d.position, *d.depth});
+            depths.push_back({d.position, *d.depthMm});
         }
-        const forensic::NaiveOffsetResult naive = forensic::naiveOffsetReconstruction(skull, depths);
+        const evaluation::NaiveOffsetResult naive = evaluation::naiveOffsetReconstruction(skull, depths);
         baselineDropped = naive.droppedVertices;
         if (!o.baselineOut.empty()) mesh::writeMesh(o.baselineOut, naive.mesh);
-        forensic::EvaluationOptions bo = eo;
+        evaluation::EvaluationOptions bo = eo;
         bo.reconstructionName = "naive baseline from " + o.skull;
-        baseline = forensic::evaluateReconstruction(naive.mesh, truth, regionPtr, bo);
+        baseline = evaluation::evaluateReconstruction(naive.mesh, truth, regionPtr, bo);
     }
     if (!o.heatmap.empty()) {
-        const raycast::RayScene reconScene(o.allSurfaces ? recon : forensic::outerSurface(recon, eo.outer));
-        const mesh::TriangleMesh skin = o.allSurfaces ? truth : forensic::outerSurface(truth, eo.outer);
-        mesh::writeMesh(o.heatmap, forensic::heatmapMesh(skin, reconScene, regionPtr));
+        const raycast::RayScene reconScene(o.allSurfaces ? recon : evaluation::outerSurface(recon, eo.outer));
+        const mesh::TriangleMesh skin = o.allSurfaces ? truth : evaluation::outerSurface(truth, eo.outer);
+        mesh::writeMesh(o.heatmap, evaluation::heatmapMesh(skin, reconScene, regionPtr));
     }
 
     // Seed 000's Table I measures on the skull, the reconstruction and the truth.
-    std::vector<forensic::MeasureLandmark> measureLandmarks;
-    for (const EvalDowel& d : dowels)
-        if (!d.name.empty()) measureLandmarks.push_back({d.name, d.position, d.direction});
-    std::vector<forensic::FaceMeasure> measures;
+    std::vector<evaluation::MeasureLandmark> measureLandmarks;
+    for (const forensic::Dowel& d : dowels)
+        if (!d.name.empty())
+            measureLandmarks.push_back(
+                {d.name, d.position, d.hasDirection ? std::optional(d.direction) : std::nullopt});
+    std::vector<evaluation::FaceMeasure> measures;
     if (!measureLandmarks.empty()) {  // the faces' scenes only when there are landmarks to measure
         const raycast::RayScene reconFace(recon), truthFace(truth);
         const std::vector<const raycast::RayScene*> measuredFaces{&reconFace, &truthFace};
-        measures = forensic::tableOneMeasures(measureLandmarks, measuredFaces);
+        measures = evaluation::tableOneMeasures(measureLandmarks, measuredFaces);
     }
     const auto measureMm = [](const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); };
 
@@ -125,7 +127,7 @@ int runEval(const EvalOptions& o) {
                                           : std::string("all: whole surfaces compared (") +
                                                 (o.dowels.empty() ? "no landmarks given" : "--region all") + ")";
     if (o.json) {
-        Json j = forensic::evaluationToJson(evaluation);
+        Json j = evaluation::evaluationToJson(evaluation);
         j["format"] = "likeness-eval/1";
         j["units"] = "mm";
         j["truth"] = o.truth;
@@ -134,14 +136,14 @@ int runEval(const EvalOptions& o) {
         j["sampling_mm"] = o.spacing;
         j["sign"] = "positive where the reconstruction lies outside the true skin";
         if (baseline) {
-            Json b = forensic::evaluationToJson(*baseline);
+            Json b = evaluation::evaluationToJson(*baseline);
             b["skull"] = o.skull;
             b["dropped_inner_vertices"] = baselineDropped;
             j["naive_baseline"] = b;
         }
         if (!o.heatmap.empty()) j["heatmap"] = o.heatmap;
         Json measureList = Json::array();
-        for (const forensic::FaceMeasure& m : measures)
+        for (const evaluation::FaceMeasure& m : measures)
             measureList.push_back({{"name", m.name},
                                    {"from", m.from},
                                    {"to", m.to},
@@ -156,7 +158,7 @@ int runEval(const EvalOptions& o) {
                 o.recon.c_str(), recon.faceCount());
     std::printf("region: %s\n", regionNote.c_str());
     if (evaluation.truthOuter && evaluation.reconstructionOuter) {
-        const forensic::OuterSurfaceReport &t = *evaluation.truthOuter, &r = *evaluation.reconstructionOuter;
+        const evaluation::OuterSurfaceReport &t = *evaluation.truthOuter, &r = *evaluation.reconstructionOuter;
         std::printf(
             "outer surfaces (inner ones left out; --all-surfaces keeps them): truth %d of %d triangles, %.1f "
             "of %.1f cm²; reconstruction %d of %d triangles, %.1f of %.1f cm²\n",
@@ -183,7 +185,7 @@ int runEval(const EvalOptions& o) {
             std::snprintf(buf, sizeof buf, "%.1f", v.value_or(0.0));
             return v ? std::string(buf) : std::string("-");
         };
-        for (const forensic::FaceMeasure& m : measures)
+        for (const evaluation::FaceMeasure& m : measures)
             std::printf("  %-20s %s – %s: skull %.1f, reconstruction %s, truth %s\n", m.name.c_str(), m.from.c_str(),
                         m.to.c_str(), m.skullMm, text(m.facesMm[0]).c_str(), text(m.facesMm[1]).c_str());
     }

@@ -1,47 +1,49 @@
 // `likeness project`: studio projects from the command line. `new` writes a project (likeness-project/1)
 // for a case — by default the sample case — so the studio and the headless renders can open it; `fit`
-// opens a project and fits every variant, printing the residuals at the dowel tips.
+// reads a project and reconstructs every variant through the project's method, printing each face's figures
+// (for the H-spline, the residuals at the dowel tips). The studio's sculpt edits are its own: `fit` reports
+// the faces the method makes.
 #include <cstdio>
 #include <memory>
 
 #include "cli/commands.h"
 #include "cli/sample_directory.h"
 #include "core/stopwatch.h"
-#include "studio/case_document.h"
-#include "studio/document.h"
+#include "project/project_case.h"
+#include "project/project_file.h"
+#include "reconstruction/make_method.h"
 
 namespace likeness::cli {
 namespace {
 
 struct ProjectNewArgs {
-    studio::CaseFiles files;
+    project::CaseFiles files;
     std::string out;
 };
 
 int runProjectNew(ProjectNewArgs a) {
-    const studio::CaseFiles sample = studio::sampleCase(sampleDirectory());
+    const project::CaseFiles sample = project::sampleCase(sampleDirectory());
     if (a.files.skull.empty()) a.files.skull = sample.skull;
     if (a.files.dowels.empty()) a.files.dowels = sample.dowels;
     if (a.files.templateHead.empty()) a.files.templateHead = sample.templateHead;
-    studio::Document doc = studio::documentFromCase(a.files);
-    doc.save(a.out);
-    std::printf("wrote %s: %zu dowels, %zu variants (active %s)\n", a.out.c_str(), doc.project().dowels.size(),
-                doc.project().variants.variants.size(), doc.project().variants.active.c_str());
+    const project::Project p = project::projectFromCase(a.files);
+    project::writeProject(a.out, p);
+    std::printf("wrote %s: %zu dowels, %zu variants (active %s)\n", a.out.c_str(), p.dowels.size(),
+                p.variants.variants.size(), p.variants.active.c_str());
     return 0;
 }
 
 int runProjectFit(const std::string& path) {
     Stopwatch clock;
-    const studio::Document doc = studio::Document::open(path);
-    const std::size_t standard = doc.project().dowels.size();
-    for (const studio::VariantChoice& v : doc.project().variants.variants) {
-        const studio::Face& face = doc.face(v.name);
-        double maxTip = 0;
-        for (std::size_t i = 0; i < standard; ++i) maxTip = std::max(maxTip, face.fitted.fit.residuals[i].distance);
-        std::printf("  %-12s %-42s tips max %.3f mm, fit %.1f ms, %zu faces\n", v.name.c_str(), v.table.c_str(), maxTip,
-                    face.fitted.fitMs, face.mesh.faceCount());
+    const reconstruction::Case c = project::loadProjectCase(project::readProject(path), path);
+    const std::unique_ptr<methods::ReconstructionMethod> method = reconstruction::makeMethod(c);
+    for (const reconstruction::DepthVariant& v : c.variants) {
+        const methods::MethodFace face = method->face(v.depths);
+        std::printf("  %-12s %-42s %s, %zu faces\n", v.name.c_str(), v.tableId.c_str(),
+                    method->faceSummary(face).c_str(), face.mesh.faceCount());
     }
-    std::printf("%s: set-up %.1f ms, %.0f ms in all\n", path.c_str(), doc.reconstructor().setupMs(), clock.elapsedMs());
+    std::printf("%s (%s): set-up %.1f ms, %.0f ms in all\n", path.c_str(), methods::methodName(c.method),
+                method->setupMs(), clock.elapsedMs());
     return 0;
 }
 

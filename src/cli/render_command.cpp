@@ -254,13 +254,13 @@ int runRender(RenderArgs a) {
     if (scene.meshes.empty() && scene.dowels.empty()) throw Error("nothing to render");
 
     // Orientation: --frame, else the dowels' names, else the file's own axes.
-    render::AnatomicalFrame frame;
+    AnatomicalFrame frame;
     std::string frameSource = "the file's axes (+Y up, +Z anterior)";
     if (!a.frame.empty()) {
-        frame = render::AnatomicalFrame::fromRotation(parseFrameOption(a.frame));
+        frame = AnatomicalFrame::fromRotation(parseFrameOption(a.frame));
         frameSource = "--frame " + a.frame;
-    } else if (const std::optional<Mat3> R = forensic::anatomicalFrameFromDowels(content.named)) {
-        frame = render::AnatomicalFrame::fromRotation(*R);
+    } else if (const std::optional<AnatomicalFrame> named = forensic::anatomicalFrameFromDowels(content.named)) {
+        frame = AnatomicalFrame::fromRotation(named->rotation);
         frameSource = "the dowels' landmarks";
     }
     render::Camera camera;
@@ -281,8 +281,8 @@ int runRender(RenderArgs a) {
         "render: %s, %d x %d, %s view, %zu meshes, %zu dowels; oriented by %s (up %.2f %.2f %.2f, anterior "
         "%.2f %.2f %.2f); %s\n",
         a.out.c_str(), image.width, image.height, std::string(render::standardViewName(view)).c_str(),
-        scene.meshes.size(), scene.dowels.size(), frameSource.c_str(), frame.up.x(), frame.up.y(), frame.up.z(),
-        frame.anterior.x(), frame.anterior.y(), frame.anterior.z(), context.description().c_str());
+        scene.meshes.size(), scene.dowels.size(), frameSource.c_str(), frame.up().x(), frame.up().y(), frame.up().z(),
+        frame.anterior().x(), frame.anterior().y(), frame.anterior().z(), context.description().c_str());
     if (a.benchFrames > 0) benchmark(renderer, scene, camera, size[0], size[1], a.samples, a.benchFrames);
     return 0;
 }

@@ -6,9 +6,9 @@
 
 #include "cli/commands.h"
 #include "core/stopwatch.h"
-#include "forensic/template_head.h"
 #include "mesh/mesh_reader.h"
 #include "mesh/mesh_writer.h"
+#include "methods/template_head.h"
 #include "spline/tessellate.h"
 
 namespace likeness::cli {
@@ -20,8 +20,8 @@ struct TemplateBuildArgs {
     std::string out;
     double scale = 0.0;  // 0: the landmark file's transform scale
     std::string surfaceMesh;
-    int faceLevels = forensic::HeadMeshFitOptions{}.faceLevels;
-    int reparameterisations = forensic::HeadMeshFitOptions{}.reparameterisations;
+    int faceLevels = methods::HeadMeshFitOptions{}.faceLevels;
+    int reparameterisations = methods::HeadMeshFitOptions{}.reparameterisations;
 };
 
 int runTemplateBuild(const TemplateBuildArgs& a) {
@@ -34,21 +34,21 @@ int runTemplateBuild(const TemplateBuildArgs& a) {
         landmarks.transform.translation *= a.scale / landmarks.transform.scale;
         landmarks.transform.scale = a.scale;
     }
-    forensic::TemplateBuildOptions options;
+    methods::TemplateBuildOptions options;
     options.sourceMesh = std::filesystem::path(a.mesh).filename().string();
     options.fit.faceLevels = a.faceLevels;
     options.fit.reparameterisations = a.reparameterisations;
-    const forensic::TemplateBuild build = forensic::buildTemplate(m, landmarks, options);
-    const forensic::TemplateHead& t = build.head;
-    forensic::writeTemplate(a.out, t);
+    const methods::TemplateBuild build = methods::buildTemplate(m, landmarks, options);
+    const methods::TemplateHead& t = build.head;
+    methods::writeTemplate(a.out, t);
 
     std::printf("mesh: %s, %zu triangles; scale %.4g mm per unit\n", a.mesh.c_str(), m.faceCount(), t.transform.scale);
     std::printf("template: %d levels, %dx%d cells at level 0\n", t.surface.levelCount(), t.surface.domain(0).cellsU,
                 t.surface.domain(0).cellsV);
-    std::fputs(forensic::formatHeadFitReport(build.report).c_str(), stdout);
+    std::fputs(methods::formatHeadFitReport(build.report).c_str(), stdout);
     double worst = 0.0;
     std::string worstName;
-    for (const forensic::TemplateLandmark& l : t.landmarks)
+    for (const methods::TemplateLandmark& l : t.landmarks)
         if (l.distance > worst) {
             worst = l.distance;
             worstName = l.name;

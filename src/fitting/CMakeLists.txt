@@ -7,4 +7,5 @@ add_library(likeness_fitting
   surface_fitter.cpp
 )
 add_library(likeness::fitting ALIAS likeness_fitting)
+likeness_module(likeness_fitting fitting)
 target_link_libraries(likeness_fitting PUBLIC likeness::spline PRIVATE TBB::tbb)

@@ -2,7 +2,8 @@
 //  - a plan of (level, DF) steps; at each step the residual at every bound constraint is scaled by
 //    the step's displacement fraction and fitted at that level; what remains goes to the next step;
 //  - the scattered route distributes each step by equations 6–8 (positions) and then 10–11 (the u
-//    and v partials, toward their projections onto the target tangent plane, keeping their length);
+//    and v partials, toward their projections onto the target tangent plane: the smallest change that
+//    puts each partial in the plane, which shortens it; see tangentCorrection);
 //  - the least-norm route solves, per step, for the smallest displacement of the level's unknowns
 //    meeting every position row and moving each partial to the same projected target;
 //  - the last step iterates until the largest residual is within tolerance or the iteration cap.

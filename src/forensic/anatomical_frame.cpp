@@ -25,7 +25,7 @@ std::optional<Vec3> meanOf(const DowelSet& dowels, const std::array<std::string_
 
 }  // namespace
 
-std::optional<Mat3> anatomicalFrameFromDowels(const DowelSet& dowels) {
+std::optional<AnatomicalFrame> anatomicalFrameFromDowels(const DowelSet& dowels) {
     Vec3 left = Vec3::Zero();
     for (const Dowel& d : dowels.dowels)
         if (endsWith(d.name, "-l"))
@@ -39,11 +39,11 @@ std::optional<Mat3> anatomicalFrameFromDowels(const DowelSet& dowels) {
     up -= up.dot(left) * left;
     if (up.norm() < 1e-9) return std::nullopt;
     up.normalize();
-    Mat3 R;
-    R.row(0) = left.transpose();
-    R.row(1) = up.transpose();
-    R.row(2) = left.cross(up).transpose();
-    return R;
+    AnatomicalFrame frame;
+    frame.rotation.row(0) = left.transpose();
+    frame.rotation.row(1) = up.transpose();
+    frame.rotation.row(2) = left.cross(up).transpose();
+    return frame;
 }
 
 }  // namespace likeness::forensic

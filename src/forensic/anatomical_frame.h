@@ -4,6 +4,7 @@
 
 #include <optional>
 
+#include "core/anatomical_frame.h"
 #include "core/types.h"
 #include "forensic/dowel.h"
 
@@ -11,8 +12,8 @@ namespace likeness::forensic {
 
 // Left: the mean of the `<point>-l` minus `<point>-r` pairs; up: from the chin (mental-eminence,
 // beneath-chin, pogonion, gnathion) to the brow (supraglabella, glabella, nasion, ophryon), made orthogonal
-// to left; anterior = left × up. Returns R with anatomical = R × skull (rows: left, up, anterior; the
-// convention of `likeness place --frame`), or nothing without a bilateral pair, a brow and a chin point.
-std::optional<Mat3> anatomicalFrameFromDowels(const DowelSet& dowels);
+// to left; anterior = left × up. Returns the frame (its rotation's rows: left, up, anterior; no translation),
+// or nothing without a bilateral pair, a brow and a chin point.
+std::optional<AnatomicalFrame> anatomicalFrameFromDowels(const DowelSet& dowels);
 
 }  // namespace likeness::forensic

@@ -25,7 +25,7 @@ struct LandmarkPick {
 struct LandmarkPicks {
     std::string landmarkSet;
     std::string how;
-    SkullFrame frame;
+    AnatomicalFrame frame;
     std::vector<LandmarkPick> picks;
 };
 

@@ -65,11 +65,15 @@ ReferenceNetwork readReferenceNetwork(const std::string& path) {
     return net;
 }
 
-ReferenceNetwork loadReferenceNetwork(const std::string& assets, const std::string& catalogue) {
+std::string referenceNetworkFile(const std::string& assets, const std::string& catalogue) {
     const std::string path = assets + "/networks/" + catalogue + ".json";
     if (!std::filesystem::exists(path))
         throw Error(path + ": no reference triangle network for catalogue '" + catalogue + "'");
-    return readReferenceNetwork(path);
+    return path;
+}
+
+ReferenceNetwork loadReferenceNetwork(const std::string& assets, const std::string& catalogue) {
+    return readReferenceNetwork(referenceNetworkFile(assets, catalogue));
 }
 
 NetworkTopology networkTopology(const std::vector<std::array<int, 3>>& triangles) {

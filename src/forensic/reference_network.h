@@ -41,6 +41,10 @@ struct NetworkTopology {
 // triangle that is not three distinct names, or a repeated triangle.
 ReferenceNetwork readReferenceNetwork(const std::string& path);
 
+// `<assets>/networks/<catalogue>.json`, the catalogue's network file; throws Error naming the path when there
+// is none.
+std::string referenceNetworkFile(const std::string& assets, const std::string& catalogue);
+
 // Loads `<assets>/networks/<catalogue>.json`; throws Error naming the path when there is none.
 ReferenceNetwork loadReferenceNetwork(const std::string& assets, const std::string& catalogue);
 

@@ -55,7 +55,7 @@ struct RhinePlacementReport {
     std::vector<std::string> methods;    // per dowel (same order as the DowelSet): the rule that placed it
     std::vector<double> snapDistanceMm;  // per dowel: how far the rule's point moved to reach the skull
     FrankfurtEstimate frankfurt;
-    SkullFrame frame;  // the frame the landmarks were located in (symmetry plane x = 0, Frankfurt-level)
+    AnatomicalFrame frame;  // the frame the landmarks were located in (symmetry plane x = 0, Frankfurt-level)
 };
 
 // Places the 32 Rhine dowels (names as in rhine.json, landmarkSet "rhine") on the skull, bases on the

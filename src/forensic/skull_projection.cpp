@@ -29,7 +29,7 @@ ProjectionView parseProjectionView(const std::string& name) {
     throw Error("projection view \"" + name + "\": expected front, left, right or below");
 }
 
-SkullProjection::SkullProjection(const SkullModel& skull, const SkullFrame& frame, ProjectionView view,
+SkullProjection::SkullProjection(const SkullModel& skull, const AnatomicalFrame& frame, ProjectionView view,
                                  const SkullProjectionOptions& options)
     : skull_(skull), frame_(frame), view_(view), pixel_(options.pixelMm) {
     if (!(pixel_ > 0.0)) throw Error("skull projection: the pixel size must be positive");

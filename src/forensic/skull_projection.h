@@ -9,21 +9,12 @@
 #include <string>
 #include <vector>
 
+#include "core/anatomical_frame.h"
 #include "core/png_file.h"
 #include "core/types.h"
 #include "forensic/skull_model.h"
 
 namespace likeness::forensic {
-
-// The anatomical frame (+X the subject's left, +Y up, +Z anterior) of a skull: local = rotation × skull +
-// translation.
-struct SkullFrame {
-    Mat3 rotation = Mat3::Identity();
-    Vec3 translation = Vec3::Zero();
-
-    Vec3 toLocal(const Vec3& p) const { return rotation * p + translation; }
-    Vec3 toSkull(const Vec3& q) const { return rotation.transpose() * (q - translation); }
-};
 
 // Where the viewer stands. Image coordinates (u, v), mm: u to the viewer's right, v up the image.
 //   front  looking along −Z (posteriorly): u = x (the subject's left is on the right), v = y
@@ -44,7 +35,7 @@ struct SkullProjectionOptions {
 class SkullProjection {
   public:
     // Casts one ray per pixel (Embree, in parallel): O(pixels · log F).
-    SkullProjection(const SkullModel& skull, const SkullFrame& frame, ProjectionView view,
+    SkullProjection(const SkullModel& skull, const AnatomicalFrame& frame, ProjectionView view,
                     const SkullProjectionOptions& options = {});
 
     ProjectionView view() const { return view_; }
@@ -79,7 +70,7 @@ class SkullProjection {
     void overlay(RgbImage& im, double gridMm, const std::vector<Vec2>& marks) const;
 
     const SkullModel& skull_;
-    SkullFrame frame_;
+    AnatomicalFrame frame_;
     ProjectionView view_;
     Vec3 direction_, right_, up_;  // local frame: the view direction and the image axes
     double planeOffset_ = 0;       // the image plane: direction · q = planeOffset_ (in front of the skull)

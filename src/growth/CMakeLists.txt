@@ -14,4 +14,5 @@ add_library(likeness_growth
   weight_transfer.cpp
 )
 add_library(likeness::growth ALIAS likeness_growth)
+likeness_module(likeness_growth growth)
 target_link_libraries(likeness_growth PUBLIC likeness::raycast likeness::mesh likeness::core PRIVATE TBB::tbb)

@@ -26,6 +26,7 @@ add_library(likeness_mesh
   decimate.cpp
 )
 add_library(likeness::mesh ALIAS likeness_mesh)
+likeness_module(likeness_mesh mesh)
 target_link_libraries(likeness_mesh
   PUBLIC likeness::core
   PRIVATE TinyGLTF::TinyGLTF meshoptimizer::meshoptimizer)

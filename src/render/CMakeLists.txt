@@ -16,8 +16,8 @@ add_library(likeness_render
   standard_view.cpp
 )
 add_library(likeness::render ALIAS likeness_render)
-# raycast for the Ray type that Camera::rayThrough returns (picking).
-target_link_libraries(likeness_render PUBLIC likeness::raycast likeness::mesh likeness::core glm::glm
+likeness_module(likeness_render render)
+target_link_libraries(likeness_render PUBLIC likeness::mesh likeness::core glm::glm
                                       PRIVATE PkgConfig::epoxy ${CMAKE_DL_LIBS})
 # The source tree's shaders/, found at run time when LIKENESS_SHADERS is not set (shader_directory.h).
 target_compile_definitions(likeness_render PRIVATE LIKENESS_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")

@@ -37,7 +37,7 @@ void Camera::lookFrom(StandardView view, const AnatomicalFrame& frame) {
     const ViewDirection d = viewDirection(view, frame);
     toEye_ = d.toEye.normalized();
     up_ = (d.up - d.up.dot(toEye_) * toEye_).normalized();
-    orbitAxis_ = frame.up.normalized();
+    orbitAxis_ = frame.up().normalized();
 }
 
 void Camera::fit(const mesh::AxisBox& box, double margin) {
@@ -111,7 +111,7 @@ Vec2 Camera::project(const Vec3& world) const {
     return {0.5 * (x + 1.0) * width_, 0.5 * (1.0 - y) * height_};
 }
 
-raycast::Ray Camera::rayThrough(const Vec2& pixel) const {
+ViewRay Camera::rayThrough(const Vec2& pixel) const {
     const glm::dmat4 inverse = glm::inverse(projection() * view());
     const double x = 2.0 * pixel.x() / width_ - 1.0, y = 1.0 - 2.0 * pixel.y() / height_;
     const auto unproject = [&](double z) {
@@ -119,7 +119,7 @@ raycast::Ray Camera::rayThrough(const Vec2& pixel) const {
         return Vec3(p.x / p.w, p.y / p.w, p.z / p.w);
     };
     const Vec3 nearPoint = unproject(-1.0), farPoint = unproject(1.0);
-    raycast::Ray ray;
+    ViewRay ray;
     ray.origin = nearPoint;
     ray.direction = (farPoint - nearPoint).normalized();
     ray.tNear = 0.0;

@@ -2,16 +2,24 @@
 // The viewer of a scene: an eye orbiting a target, perspective or orthographic, over a viewport of pixels.
 // Pixel coordinates run x right and y down from the image's top-left corner; pixel (i, j) covers
 // [i, i+1) × [j, j+1), so its centre is (i + 0.5, j + 0.5), and they match captured images row for row.
-// Picking goes through rayThrough() and likeness::raycast, never through GL read-back.
+// Picking goes through rayThrough(), whose plain ray the caller casts (the studio on likeness::raycast), never
+// through GL read-back.
 
 #include <glm/glm.hpp>
 
 #include "core/types.h"
 #include "mesh/triangle_mesh.h"
-#include "raycast/ray.h"
 #include "render/standard_view.h"
 
 namespace likeness::render {
+
+// The points origin + t * direction, tNear <= t <= tFar, seen at one pixel: plain data, for a ray caster.
+struct ViewRay {
+    Vec3 origin = Vec3::Zero();      // on the near plane, mm
+    Vec3 direction = Vec3::UnitZ();  // unit, away from the eye
+    double tNear = 0.0;
+    double tFar = 0.0;  // at the far plane, mm
+};
 
 class Camera {
   public:
@@ -59,8 +67,8 @@ class Camera {
     // The pixel where `world` appears (pixel coordinates above; outside the viewport when off screen).
     Vec2 project(const Vec3& world) const;
     // The ray of points seen at `pixel`: from the near plane, unit direction away from the eye, tFar at
-    // the far plane (mm). For picking on a raycast::RayScene.
-    raycast::Ray rayThrough(const Vec2& pixel) const;
+    // the far plane (mm). For picking (the studio casts it on a raycast::RayScene).
+    ViewRay rayThrough(const Vec2& pixel) const;
 
   private:
     int width_ = 1280, height_ = 800;

@@ -4,13 +4,6 @@
 
 namespace likeness::render {
 
-AnatomicalFrame AnatomicalFrame::fromRotation(const Mat3& sceneToAnatomical) {
-    AnatomicalFrame frame;
-    frame.up = sceneToAnatomical.row(1).transpose().normalized();
-    frame.anterior = sceneToAnatomical.row(2).transpose().normalized();
-    return frame;
-}
-
 StandardView standardViewNamed(std::string_view name) {
     if (name == "front") return StandardView::Front;
     if (name == "back") return StandardView::Back;
@@ -40,7 +33,7 @@ std::string_view standardViewName(StandardView view) {
 }
 
 ViewDirection viewDirection(StandardView view, const AnatomicalFrame& frame) {
-    const Vec3 up = frame.up, anterior = frame.anterior, left = frame.left();
+    const Vec3 up = frame.up(), anterior = frame.anterior(), left = frame.left();
     switch (view) {
         case StandardView::Front:
             return {anterior, up};

@@ -8,22 +8,10 @@
 #include <string>
 #include <string_view>
 
+#include "core/anatomical_frame.h"
 #include "core/types.h"
 
 namespace likeness::render {
-
-// Which directions of the scene (skull coordinates) are up and anterior; the subject's left is
-// up × anterior. Both unit and orthogonal.
-struct AnatomicalFrame {
-    Vec3 up = Vec3::UnitY();
-    Vec3 anterior = Vec3::UnitZ();
-
-    // From a rotation that maps scene coordinates into the anatomical frame (anatomical = R × scene, the
-    // convention of `likeness place --frame` and forensic::RhinePlacementOptions): its rows are the scene's
-    // left, up and anterior directions.
-    static AnatomicalFrame fromRotation(const Mat3& sceneToAnatomical);
-    Vec3 left() const { return up.cross(anterior); }
-};
 
 enum class StandardView { Front, Back, Left, Right, Top, ThreeQuarter };
 

@@ -10,4 +10,5 @@ add_library(likeness_spline
   control_net.cpp
 )
 add_library(likeness::spline ALIAS likeness_spline)
+likeness_module(likeness_spline spline)
 target_link_libraries(likeness_spline PUBLIC likeness::core likeness::mesh)

@@ -1,23 +1,5 @@
-# The studio's document, commands and project file: no GL and no ImGui, so it builds (and its tests run)
-# whatever LIKENESS_STUDIO says; the window and panels link it.
-add_library(likeness_studio_document
-  case_commands.cpp
-  case_document.cpp
-  command_stack.cpp
-  document.cpp
-  dowel_commands.cpp
-  growth_colours.cpp
-  growth_commands.cpp
-  project_file.cpp
-  sculpt.cpp
-  sculpt_commands.cpp
-)
-add_library(likeness::studio_document ALIAS likeness_studio_document)
-target_link_libraries(likeness_studio_document PUBLIC likeness::forensic likeness::growth likeness::fitting likeness::spline likeness::raycast
-                                                      likeness::mesh likeness::core)
-
-# The studio application; the document layer (likeness::studio_document) comes first in this file.
-if(LIKENESS_STUDIO AND TARGET likeness::studio_document)
+# The studio application (GL, GLFW and ImGui live here, never in src/document).
+if(LIKENESS_STUDIO)
   # Dear ImGui's GLFW and OpenGL 3 backends from the Debian package's sources (not copied into the tree), on
   # libepoxy's GL declarations instead of their own loader.
   add_library(likeness_imgui_backends STATIC
@@ -52,7 +34,8 @@ if(LIKENESS_STUDIO AND TARGET likeness::studio_document)
     variants_panel.cpp
   )
   add_library(likeness::studio_app ALIAS likeness_studio_app)
-  target_link_libraries(likeness_studio_app PUBLIC likeness::studio_document likeness::render likeness::volume
+  likeness_module(likeness_studio_app studio)
+target_link_libraries(likeness_studio_app PUBLIC likeness::document likeness::render likeness::volume
                                             PRIVATE likeness_imgui_backends)
 
   add_executable(likeness-studio studio_main.cpp)

@@ -4,11 +4,11 @@
 #include <imgui_stdlib.h>
 
 #include "core/error.h"
-#include "forensic/evaluation.h"
-#include "forensic/face_region.h"
-#include "forensic/heatmap.h"
+#include "evaluation/evaluation.h"
+#include "evaluation/face_region.h"
+#include "evaluation/heatmap.h"
 #include "raycast/ray_scene.h"
-#include "studio/case_commands.h"
+#include "document/case_commands.h"
 #include "studio/step_panels.h"
 
 namespace likeness::studio {
@@ -22,7 +22,7 @@ void colourBar(double clampMm) {
     constexpr int kSteps = 64;
     for (int k = 0; k < kSteps; ++k) {
         const double d = clampMm * (2.0 * (k + 0.5) / kSteps - 1.0);
-        const mesh::Rgb8 c = forensic::heatmapColor(d, clampMm);
+        const mesh::Rgb8 c = evaluation::heatmapColor(d, clampMm);
         draw->AddRectFilled(ImVec2(origin.x + width * k / kSteps, origin.y),
                             ImVec2(origin.x + width * (k + 1) / kSteps + 1, origin.y + height),
                             IM_COL32(c[0], c[1], c[2], 255));
@@ -35,7 +35,7 @@ void colourBar(double clampMm) {
     ImGui::Text("+%.0f mm (outside)", clampMm);
 }
 
-void statisticsRow(const char* name, const forensic::DistanceStatistics& d) {
+void statisticsRow(const char* name, const evaluation::DistanceStatistics& d) {
     ImGui::TableNextRow();
     ImGui::TableNextColumn();
     ImGui::TextUnformatted(name);
@@ -49,14 +49,14 @@ void statisticsRow(const char* name, const forensic::DistanceStatistics& d) {
 
 void StepPanels::drawCompare(StudioApp& app) {
     StudioApp::PanelState& s = state(app);
-    Document& document = app.document();
-    const Project& p = document.project();
+    document::Document& document = app.document();
+    const project::Project& p = document.project();
     ImGui::InputTextWithHint("True skin", "skin.ply", &s.truthPath);
     ImGui::InputFloat("Units to mm", &s.truthScale, 0, 0, "%.3f");
-    if (ImGui::Button("Load")) app.execute(setGroundTruth(MeshSource{s.truthPath, s.truthScale}));
+    if (ImGui::Button("Load")) app.execute(document::setGroundTruth(project::MeshSource{s.truthPath, s.truthScale}));
     if (p.truth) {
         ImGui::SameLine();
-        if (ImGui::Button("Clear")) app.execute(setGroundTruth(std::nullopt));
+        if (ImGui::Button("Clear")) app.execute(document::setGroundTruth(std::nullopt));
         ImGui::TextWrapped("Truth: %s", p.truth->path.c_str());
     }
     if (p.truth && faceShown(app)) {
@@ -70,27 +70,27 @@ void StepPanels::drawCompare(StudioApp& app) {
             s.compareKey = key;
             auto comparison = std::make_shared<StudioApp::PanelState::Comparison>();
             s.comparison = comparison;
-            Document* doc = &document;
+            document::Document* doc = &document;
             app.job_.start("Comparing the face with the true skin", [doc, comparison](const BackgroundJob::Progress& progress) {
                 progress(0.1, "the outer surfaces and the distances both ways");
                 const mesh::TriangleMesh& face = doc->activeFace().mesh;
                 // The face region of the dowels, as `likeness eval` uses; everything without its landmarks.
-                std::vector<forensic::FaceLandmark> landmarks;
+                std::vector<evaluation::FaceLandmark> landmarks;
                 for (const forensic::Dowel& d : doc->placedDowels())
                     if (!d.name.empty()) landmarks.push_back({d.name, d.position});
-                std::optional<forensic::FaceRegion> region;
+                std::optional<evaluation::FaceRegion> region;
                 try {
-                    region.emplace(landmarks, forensic::FaceRegionOptions{}, "the project's dowels");
+                    region.emplace(landmarks, evaluation::FaceRegionOptions{}, "the project's dowels");
                 } catch (const Error&) {
                     region.reset();
                 }
                 comparison->faceRegion = region.has_value();
                 comparison->evaluation =
-                    forensic::evaluateReconstruction(face, doc->truthMesh(), region ? &*region : nullptr);
+                    evaluation::evaluateReconstruction(face, doc->truthMesh(), region ? &*region : nullptr);
                 progress(0.7, "the heat map");
                 const raycast::RayScene reconstruction(face);
                 comparison->heatMap = std::make_shared<const mesh::TriangleMesh>(
-                    forensic::heatmapMesh(doc->truthMesh(), reconstruction, nullptr));
+                    evaluation::heatmapMesh(doc->truthMesh(), reconstruction, nullptr));
             });
             if (!app.interactive_) app.finishBackgroundWork();
             app.invalidateView();
@@ -98,11 +98,11 @@ void StepPanels::drawCompare(StudioApp& app) {
         if (s.comparison && s.comparison->evaluation) {
             section(s.comparison->faceRegion ? "Distance, truth to face (face region of the dowels)"
                                              : "Distance, truth to face (everything: the dowels lack the face region's landmarks)");
-            colourBar(forensic::HeatmapOptions().clampMm);
+            colourBar(evaluation::HeatmapOptions().clampMm);
             if (ImGui::BeginTable("eval", 6, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
                 for (const char* h : {"mm", "mean", "rms", "p95", "max", "%<2.5"}) ImGui::TableSetupColumn(h);
                 ImGui::TableHeadersRow();
-                const forensic::RegionEvaluation& r = s.comparison->evaluation->regions.front();
+                const evaluation::RegionEvaluation& r = s.comparison->evaluation->regions.front();
                 statisticsRow("truth>face", r.truthToReconstruction);
                 statisticsRow("face>truth", r.reconstructionToTruth);
                 ImGui::EndTable();

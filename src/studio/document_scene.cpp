@@ -4,7 +4,7 @@
 
 namespace likeness::studio {
 
-render::Scene documentScene(const Document& document, const ViewMeshes& meshes, const ViewOptions& options,
+render::Scene documentScene(const document::Document& document, const ViewMeshes& meshes, const ViewOptions& options,
                             bool fitted) {
     render::Scene scene;
     if (meshes.skull && options.showSkull) {
@@ -37,13 +37,14 @@ render::Scene documentScene(const Document& document, const ViewMeshes& meshes, 
             scene.meshes.push_back(std::move(face));
         }
     }
-    const Face* face = fitted ? &document.activeFace() : nullptr;
+    const document::Face* face = fitted ? &document.activeFace() : nullptr;
     if (options.showDowels && document.project().skull) {
         const std::vector<forensic::Dowel>& dowels = document.placedDowels();
         const std::vector<double> depths = document.project().variants.active.empty()
                                                ? std::vector<double>()
                                                : document.depths(document.project().variants.active);
-        const bool hspline = document.project().plan.method == "hspline";  // the others have no (u,v) per dowel
+        const bool hspline =
+            document.project().plan.method == methods::Method::HSpline;  // the others have no (u,v) per dowel
         const std::vector<Vec2>* uvs = face && hspline ? &document.reconstructor().parameters() : nullptr;
         for (std::size_t i = 0; i < dowels.size(); ++i) {
             render::SceneDowel d;

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "render/scene.h"
-#include "studio/document.h"
+#include "document/document.h"
 
 namespace likeness::studio {
 
@@ -49,7 +49,7 @@ struct ViewMeshes {
 
 // The scene of `document` as the studio shows it. Reads only what the document has already derived
 // (dowels, the active face's fit when `fitted`); never starts a fit.
-render::Scene documentScene(const Document& document, const ViewMeshes& meshes, const ViewOptions& options,
+render::Scene documentScene(const document::Document& document, const ViewMeshes& meshes, const ViewOptions& options,
                             bool fitted);
 
 }  // namespace likeness::studio

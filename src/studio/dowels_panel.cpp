@@ -7,14 +7,15 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include "studio/pick_ray.h"
 #include "raycast/ray_scene.h"
-#include "studio/dowel_commands.h"
+#include "document/dowel_commands.h"
 #include "studio/step_panels.h"
 
 namespace likeness::studio {
 namespace {
 
-std::optional<std::size_t> dowelNamed(const Project& p, const std::string& name) {
+std::optional<std::size_t> dowelNamed(const project::Project& p, const std::string& name) {
     for (std::size_t i = 0; i < p.dowels.size(); ++i)
         if (p.dowels[i].name == name) return i;
     return std::nullopt;
@@ -22,7 +23,7 @@ std::optional<std::size_t> dowelNamed(const Project& p, const std::string& name)
 
 }  // namespace
 
-std::string StepPanels::skullKey(const Project& p) {
+std::string StepPanels::skullKey(const project::Project& p) {
     if (!p.skull) return {};
     std::string key = p.skull->mesh.path + " " + std::to_string(p.skull->mesh.scale);
     if (p.orientation)
@@ -33,8 +34,8 @@ std::string StepPanels::skullKey(const Project& p) {
 
 void StepPanels::drawDowels(StudioApp& app) {
     StudioApp::PanelState& s = state(app);
-    Document& document = app.document();
-    const Project& p = document.project();
+    document::Document& document = app.document();
+    const project::Project& p = document.project();
     const forensic::LandmarkCatalogue& catalogue = document.catalogue();
     int unplaced = 0;
     for (const forensic::Landmark& l : catalogue.landmarks()) unplaced += dowelNamed(p, l.name) ? 0 : 1;
@@ -70,7 +71,7 @@ void StepPanels::drawDowels(StudioApp& app) {
     if (s.dowel && *s.dowel < p.dowels.size()) {
         const std::size_t i = *s.dowel;
         StepPanels::section("Selected dowel");
-        const std::array<double, 2> angles = dowelAngles(document, i);
+        const std::array<double, 2> angles = document::dowelAngles(document, i);
         if (!ImGui::IsAnyItemActive()) {
             s.tilt = static_cast<float>(angles[0]);
             s.azimuth = static_cast<float>(angles[1]);
@@ -79,23 +80,23 @@ void StepPanels::drawDowels(StudioApp& app) {
         turned |= ImGui::SliderFloat("Azimuth", &s.azimuth, -180.0f, 180.0f, "%.1f deg");
         if (ImGui::IsItemActivated()) nextDrag(app);
         if (turned)
-            app.execute(setDowelDirection(i, dowelDirectionFromAngles(document, i, s.tilt, s.azimuth), drag(app)));
-        if (ImGui::Button("Reset to skull normal")) app.execute(resetDowelDirection(i));
+            app.execute(document::setDowelDirection(i, document::dowelDirectionFromAngles(document, i, s.tilt, s.azimuth), drag(app)));
+        if (ImGui::Button("Reset to skull normal")) app.execute(document::resetDowelDirection(i));
         const std::vector<double> depths =
             p.variants.active.empty() ? std::vector<double>() : document.depths(p.variants.active);
         if (i < depths.size())
             ImGui::Text("Depth %.2f mm (%s)", depths[i], p.dowels[i].depthMm ? "typed" : "from the table");
         ImGui::InputFloat("Depth (mm)", &s.depth, 0.5f, 1.0f, "%.2f");
         ImGui::SameLine();
-        if (ImGui::Button("Set")) app.execute(setDowelDepth(i, static_cast<double>(s.depth)));
+        if (ImGui::Button("Set")) app.execute(document::setDowelDepth(i, static_cast<double>(s.depth)));
         if (!p.dowels[i].name.empty() && ImGui::Button("Depth from the table"))
-            app.execute(setDowelDepth(i, std::nullopt));
+            app.execute(document::setDowelDepth(i, std::nullopt));
         ImGui::InputText("Data set", &s.dataSet);
         ImGui::SameLine();
-        if (ImGui::Button("Assign")) app.execute(assignDataSet({i}, s.dataSet));
+        if (ImGui::Button("Assign")) app.execute(document::assignDataSet({i}, s.dataSet));
         ImGui::Text("In data set \"%s\"", p.dowels[i].set.c_str());
         if (ImGui::Button("Remove dowel")) {
-            if (app.execute(removeDowel(i))) s.dowel.reset();
+            if (app.execute(document::removeDowel(i))) s.dowel.reset();
         }
     }
     if (catalogue.name() == "rhine") {
@@ -112,11 +113,11 @@ void StepPanels::drawDowels(StudioApp& app) {
             result->tilt = s.frankfurtTilt;
             result->skullKey = skullKey(p);
             s.autoPlacement = result;
-            const Document* doc = &document;
+            const document::Document* doc = &document;
             const double tilt = s.frankfurtTilt;
             app.job_.start("Placing the landmarks automatically", [doc, result, tilt](const BackgroundJob::Progress& progress) {
                 progress(0.1, "orienting the skull and locating the landmarks");
-                result->dowels = automaticDowels(*doc, tilt, &result->report);
+                result->dowels = document::automaticDowels(*doc, tilt, &result->report);
                 result->ready = true;
             });
             if (!app.interactive_) app.finishBackgroundWork();
@@ -124,7 +125,7 @@ void StepPanels::drawDowels(StudioApp& app) {
         // (the job's thread writes the result; it is read once the job has ended)
         if (s.autoPlacement && !app.job_.running() && s.autoPlacement->ready && !s.autoPlacement->applied) {
             s.autoPlacement->applied = true;
-            app.execute(placeAutomatically(s.autoPlacement->dowels));
+            app.execute(document::placeAutomatically(s.autoPlacement->dowels));
         }
         // Shown for the skull it was made on only.
         if (s.autoPlacement && s.autoPlacement->skullKey != skullKey(p)) s.autoPlacement.reset();
@@ -173,10 +174,10 @@ void StepPanels::drawDowels(StudioApp& app) {
 
 void StepPanels::dowelsMouse(StudioApp& app, const Vec2& pixel) {
     StudioApp::PanelState& s = state(app);
-    Document& document = app.document();
-    const Project& p = document.project();
+    document::Document& document = app.document();
+    const project::Project& p = document.project();
     if (!p.skull) return;
-    const raycast::Hit hit = document.skull().scene().intersect(app.camera().rayThrough(pixel));
+    const raycast::Hit hit = document.skull().scene().intersect(pickRay(app.camera(), pixel));
     if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
         // A dowel base under the cursor (within 10 px) is picked for dragging; else the click places.
         std::optional<std::size_t> near;
@@ -190,14 +191,14 @@ void StepPanels::dowelsMouse(StudioApp& app, const Vec2& pixel) {
             s.dowel = near;
             s.landmark = p.dowels[*near].name;
         } else if (hit.hit && s.addExtra) {
-            if (app.execute(addExtraDowel(hit.point, s.extraDepth))) s.dowel = document.project().dowels.size() - 1;
+            if (app.execute(document::addExtraDowel(hit.point, s.extraDepth))) s.dowel = document.project().dowels.size() - 1;
         } else if (hit.hit && !s.landmark.empty()) {
-            if (app.execute(placeDowel(s.landmark, hit.point))) s.dowel = dowelNamed(document.project(), s.landmark);
+            if (app.execute(document::placeDowel(s.landmark, hit.point))) s.dowel = dowelNamed(document.project(), s.landmark);
         }
         return;
     }
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Left) && s.dowel && hit.hit && *s.dowel < p.dowels.size())
-        app.execute(moveDowel(*s.dowel, hit.point, drag(app)));
+        app.execute(document::moveDowel(*s.dowel, hit.point, drag(app)));
 }
 
 }  // namespace likeness::studio

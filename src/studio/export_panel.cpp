@@ -8,7 +8,7 @@
 #include "core/error.h"
 #include "core/json_file.h"
 #include "core/png_file.h"
-#include "studio/case_commands.h"
+#include "document/case_commands.h"
 #include "studio/step_panels.h"
 #include "studio/studio_export.h"
 
@@ -17,7 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string besideProject(const Document& document, const std::string& name) {
+std::string besideProject(const document::Document& document, const std::string& name) {
     const fs::path folder = document.path().empty() ? fs::current_path() : fs::path(document.path()).parent_path();
     return (folder / name).string();
 }
@@ -26,8 +26,8 @@ std::string besideProject(const Document& document, const std::string& name) {
 
 void StepPanels::drawExport(StudioApp& app) {
     StudioApp::PanelState& s = state(app);
-    Document& document = app.document();
-    const ExportSettings& e = document.project().exports;
+    document::Document& document = app.document();
+    const project::ExportSettings& e = document.project().exports;
     if (s.exportPath.empty()) s.exportPath = e.mesh.empty() ? besideProject(document, "reconstruction.glb") : e.mesh;
     if (s.reportPath.empty()) s.reportPath = besideProject(document, "report.json");
     if (s.turntableFolder.empty()) s.turntableFolder = besideProject(document, "turntable");
@@ -56,9 +56,9 @@ void StepPanels::drawExport(StudioApp& app) {
     section("Mesh (.glb/.gltf: skull and every variant; .obj/.ply/.stl: the shown face)");
     ImGui::InputText("File##export", &s.exportPath);
     if (ImGui::Button("Export mesh")) {
-        ExportSettings next = e;
+        project::ExportSettings next = e;
         next.mesh = s.exportPath;
-        if (next == e || app.execute(setExportSettings(next))) {
+        if (next == e || app.execute(document::setExportSettings(next))) {
             const std::string path = document.project().exports.mesh.empty() ? s.exportPath : document.project().exports.mesh;
             inBackground("Exporting " + path, [&document, path] { exportMesh(document, path); }, "Wrote " + path);
         }
@@ -74,9 +74,9 @@ void StepPanels::drawExport(StudioApp& app) {
     int angles = e.turntableAngles;
     ImGui::InputInt("Turntable angles", &angles);
     if (ImGui::IsItemDeactivatedAfterEdit() && angles != e.turntableAngles) {
-        ExportSettings next = e;
+        project::ExportSettings next = e;
         next.turntableAngles = angles;
-        app.execute(setExportSettings(next));
+        app.execute(document::setExportSettings(next));
     }
     ImGui::InputText("Folder", &s.turntableFolder);
     if (ImGui::Button("Write turntable"))

@@ -8,19 +8,20 @@
 
 #include <imgui.h>
 
-#include "forensic/reconstructor.h"
+#include "methods/reconstructor.h"
+#include "studio/pick_ray.h"
 #include "raycast/ray_scene.h"
-#include "studio/case_commands.h"
+#include "document/case_commands.h"
 #include "studio/step_panels.h"
 
 namespace likeness::studio {
 
 void StepPanels::drawFit(StudioApp& app) {
-    Document& document = app.document();
-    const Project& p = document.project();
+    document::Document& document = app.document();
+    const project::Project& p = document.project();
     const int levels = document.templateHead().surface.levelCount();
-    PlanSpec plan = p.plan;
-    if (plan.steps.empty()) plan.steps = forensic::defaultPlan(levels).steps;
+    project::PlanSpec plan = p.plan;
+    if (plan.steps.empty()) plan.steps = methods::defaultPlan(levels).steps;
     bool changed = false;
     section("Method");
     {
@@ -28,28 +29,28 @@ void StepPanels::drawFit(StudioApp& app) {
         static const char* const kLabels[] = {"H-spline template fitted through the tips (seed 002)",
                                               "Template-free network projected onto the skull (seed 000)",
                                               "Cylinder projected onto the skull (seed 001)"};
-        static_assert(std::size(kLabels) == kReconstructionMethods.size());
-        for (std::size_t m = 0; m < kReconstructionMethods.size(); ++m) {
-            const char* method = kReconstructionMethods[m];
+        static_assert(std::size(kLabels) == methods::kMethods.size());
+        for (std::size_t m = 0; m < methods::kMethods.size(); ++m) {
+            const methods::Method method = methods::kMethods[m];
             if (ImGui::RadioButton(kLabels[m], plan.method == method) && plan.method != method) {
-                PlanSpec next = p.plan;
+                project::PlanSpec next = p.plan;
                 next.method = method;
-                app.execute(setPlan(next));
+                app.execute(document::setPlan(next));
             }
         }
     }
-    if (plan.method != "hspline") {
+    if (plan.method != methods::Method::HSpline) {
         ImGui::TextWrapped("The plan below belongs to the H-spline method; the %s method takes the dowels and "
-                           "depths as they are.", plan.method.c_str());
+                           "depths as they are.", methods::methodName(plan.method));
         if (faceShown(app)) {
-            const Face& face = document.activeFace();
+            const document::Face& face = document.activeFace();
             ImGui::Text("%zu vertices, %zu triangles, made in %.1f ms", face.mesh.vertexCount(), face.mesh.faceCount(),
                         face.fitted.fitMs);
             if (face.holesFilled >= 0)
                 ImGui::Text("Grid vertices filled: %d where rays missed, %d inside outlines", face.holesFilled,
                             face.outlineFilled);
         }
-        if (plan.method == "cylinder") {
+        if (plan.method == methods::Method::Cylinder) {
             StudioApp::PanelState& s = state(app);
             section("Outlines (holes the rays should not follow)");
             ImGui::TextWrapped("Where the skull is missing or too thin (temples, cheeks), outline the region on the "
@@ -62,7 +63,7 @@ void StepPanels::drawFit(StudioApp& app) {
             } else {
                 ImGui::Text("Click on the skull: %zu points", s.outline.size());
                 ImGui::BeginDisabled(s.outline.size() < 3);
-                if (ImGui::Button("Close the outline") && app.execute(addCylinderOutline(s.outline))) {
+                if (ImGui::Button("Close the outline") && app.execute(document::addCylinderOutline(s.outline))) {
                     s.drawingOutline = false;
                     s.outline.clear();
                 }
@@ -79,7 +80,7 @@ void StepPanels::drawFit(StudioApp& app) {
                 ImGui::PushID(static_cast<int>(k));
                 ImGui::Text("Outline %zu: %zu points", k + 1, p.plan.cylinderOutlines[k].size());
                 ImGui::SameLine();
-                if (ImGui::SmallButton("Remove")) app.execute(removeCylinderOutline(k));
+                if (ImGui::SmallButton("Remove")) app.execute(document::removeCylinderOutline(k));
                 ImGui::PopID();
             }
             drawOutlines(app);
@@ -136,13 +137,13 @@ void StepPanels::drawFit(StudioApp& app) {
     std::erase_if(plan.dataSetLevels, [](const auto& entry) { return entry.second.empty(); });
     changed |= ImGui::Checkbox("Fit the tangent planes (face perpendicular to the dowels)", &plan.tangents);
     changed |= ImGui::Checkbox("Extra dowels between the standard ones", &plan.extraDowels);
-    if (changed) app.execute(setPlan(plan));
+    if (changed) app.execute(document::setPlan(plan));
 
     section("Residuals per dowel (mm at the tip, degrees of the normal)");
     if (!faceShown(app)) {
         ImGui::TextDisabled("Fitting...");
     } else {
-        const Face& face = document.activeFace();
+        const document::Face& face = document.activeFace();
         const render::ResidualRamp ramp;
         // The project's dowels first; after them the automatic extra and vault guides, which the fit
         // follows only as far as the levels they are bound to allow (soft), so their residuals are apart.
@@ -160,7 +161,7 @@ void StepPanels::drawFit(StudioApp& app) {
         ImGui::Text("dowels: max %.3f mm, mean %.3f mm; %d iterations%s", dowelMax, dowelMean,
                     face.fitted.fit.iterations, face.fitted.fit.converged ? "" : " (not converged)");
         if (all.size() > own) {
-            const forensic::Reconstructor& recon = document.reconstructor();
+            const methods::Reconstructor& recon = document.reconstructor();
             const std::size_t extras = recon.extraDowels().size(), vault = recon.vaultDowels().size();
             const auto [guideMax, guideMean] = stats(own, all.size());
             const std::string what = (extras ? std::to_string(extras) + " extra" : std::string()) +
@@ -198,10 +199,10 @@ namespace likeness::studio {
 
 void StepPanels::fitMouse(StudioApp& app, const Vec2& pixel) {
     StudioApp::PanelState& s = state(app);
-    Document& document = app.document();
-    if (!s.drawingOutline || document.project().plan.method != "cylinder" || !document.project().skull) return;
+    document::Document& document = app.document();
+    if (!s.drawingOutline || document.project().plan.method != methods::Method::Cylinder || !document.project().skull) return;
     if (!ImGui::IsMouseClicked(ImGuiMouseButton_Left)) return;
-    const raycast::Hit hit = document.skull().scene().intersect(app.camera().rayThrough(pixel));
+    const raycast::Hit hit = document.skull().scene().intersect(pickRay(app.camera(), pixel));
     if (hit.hit) s.outline.push_back(hit.point);
 }
 

@@ -11,23 +11,24 @@
 #include <imgui_stdlib.h>
 
 #include "core/error.h"
+#include "document/growth_colours.h"
+#include "document/growth_commands.h"
 #include "growth/growth_landmark.h"
-#include "studio/growth_colours.h"
-#include "studio/growth_commands.h"
+#include "project/project_file.h"
 #include "studio/growth_scene.h"
-#include "studio/project_file.h"
+#include "studio/pick_ray.h"
 #include "studio/step_panels.h"
 
 namespace likeness::studio {
 namespace {
 
-const growth::GrowthLandmark* activeLandmark(const GrowthPart& g, const std::string& name) {
+const growth::GrowthLandmark* activeLandmark(const project::GrowthPart& g, const std::string& name) {
     for (const growth::GrowthLandmark& l : g.landmarks.landmarks)
         if (l.name == name) return &l;
     return nullptr;
 }
 
-std::string freeName(const GrowthPart& g) {
+std::string freeName(const project::GrowthPart& g) {
     for (std::size_t k = g.landmarks.landmarks.size() + 1;; ++k) {
         const std::string name = "landmark-" + std::to_string(k);
         if (!g.landmarks.find(name)) return name;
@@ -56,9 +57,9 @@ void drawStart(StudioApp& app, State& s) {
     ImGui::InputTextWithHint("Landmarks", "optional likeness-growth-landmarks/1", &s.growthLandmarksPath);
     ImGui::InputTextWithHint("Weights", "optional likeness-growth-weights/1", &s.growthWeightsPath);
     if (ImGui::Button("Start the Growth workspace", ImVec2(-1, 0))) {
-        std::optional<MeshSource> mesh;
-        if (s.growthOwnMesh) mesh = MeshSource{absolutePath(s.growthMeshPath), s.growthMeshScale};
-        app.execute(startGrowth(mesh, s.growthLandmarksPath, s.growthWeightsPath));
+        std::optional<project::MeshSource> mesh;
+        if (s.growthOwnMesh) mesh = project::MeshSource{project::absolutePath(s.growthMeshPath), s.growthMeshScale};
+        app.execute(document::startGrowth(mesh, s.growthLandmarksPath, s.growthWeightsPath));
     }
 }
 
@@ -66,21 +67,21 @@ void drawStart(StudioApp& app, State& s) {
 
 void StepPanels::drawGrowth(StudioApp& app) {
     StudioApp::PanelState& s = state(app);
-    Document& document = app.document();
-    const Project& p = document.project();
+    document::Document& document = app.document();
+    const project::Project& p = document.project();
     ViewOptions& view = app.viewOptions();
     if (!p.growth) {
         drawStart(app, s);
         return;
     }
-    const GrowthPart& g = *p.growth;
+    const project::GrowthPart& g = *p.growth;
     if (!activeLandmark(g, s.growthLandmark))
         s.growthLandmark = g.landmarks.landmarks.empty() ? std::string() : g.landmarks.landmarks.front().name;
     view.growthLandmark = s.growthLandmark;
 
     try {
         const mesh::TriangleMesh& initial = document.growthSkull().mesh();
-        const GrownSkull& grown = document.grownSkull();
+        const document::GrownSkull& grown = document.grownSkull();
         ImGui::TextWrapped("%s: %zu vertices, %zu growth landmarks; grown in %.1f ms",
                            g.mesh ? g.mesh->path.c_str() : "the project's skull", initial.vertexCount(),
                            g.landmarks.landmarks.size(), grown.growMs);
@@ -98,7 +99,7 @@ void StepPanels::drawGrowth(StudioApp& app) {
     if (ImGui::IsItemActivated()) nextDrag(app);
     aged |= ImGui::SliderFloat("Age shown", &s.ageTo, 0.0f, 25.0f, "%.1f years");
     if (ImGui::IsItemActivated()) nextDrag(app);
-    if (aged) app.execute(setGrowthAges({s.ageFrom, s.ageTo}, drag(app)));
+    if (aged) app.execute(document::setGrowthAges({s.ageFrom, s.ageTo}, drag(app)));
 
     section("Tool");
     ImGui::RadioButton("Landmark Picker", &s.growthTool, 0);
@@ -109,7 +110,7 @@ void StepPanels::drawGrowth(StudioApp& app) {
     if (ImGui::BeginChild("growth-landmarks", ImVec2(0, ImGui::GetTextLineHeightWithSpacing() * 7), true)) {
         for (std::size_t i = 0; i < g.landmarks.landmarks.size(); ++i) {
             const growth::GrowthLandmark& l = g.landmarks.landmarks[i];
-            const mesh::Rgb8 c = landmarkColour(i);
+            const mesh::Rgb8 c = document::landmarkColour(i);
             ImGui::ColorButton(("##colour" + std::to_string(i)).c_str(),
                                ImVec4(c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f, 1), ImGuiColorEditFlags_NoTooltip,
                                ImVec2(ImGui::GetTextLineHeight(), ImGui::GetTextLineHeight()));
@@ -134,17 +135,17 @@ void StepPanels::drawGrowth(StudioApp& app) {
         if (s.renameFor != l->name) s.renameTo = s.renameFor = l->name;
         ImGui::InputText("Name", &s.renameTo);
         ImGui::SameLine();
-        if (ImGui::Button("Rename") && app.execute(renameGrowthLandmark(l->name, s.renameTo)))
+        if (ImGui::Button("Rename") && app.execute(document::renameGrowthLandmark(l->name, s.renameTo)))
             s.growthLandmark = s.renameTo;
         const Vec3 at = growth::positionAt(*l, g.ages.to, g.landmarks.interpolation);
         if (!ImGui::IsAnyItemActive())
             for (int k = 0; k < 3; ++k) s.keyPosition[k] = static_cast<float>(at[k]);
         ImGui::InputFloat3("At the age shown (mm)", s.keyPosition, "%.2f");
         if (ImGui::Button("Set the position at this age"))
-            app.execute(
-                setLandmarkPosition(l->name, g.ages.to, Vec3(s.keyPosition[0], s.keyPosition[1], s.keyPosition[2])));
+            app.execute(document::setLandmarkPosition(l->name, g.ages.to,
+                                                      Vec3(s.keyPosition[0], s.keyPosition[1], s.keyPosition[2])));
         ImGui::SameLine();
-        if (ImGui::Button("Remove landmark")) app.execute(removeGrowthLandmark(l->name));
+        if (ImGui::Button("Remove landmark")) app.execute(document::removeGrowthLandmark(l->name));
         std::string keys;
         for (const growth::Keyframe& k : l->keyframes)
             keys += (keys.empty() ? "" : ", ") + std::to_string(k.age).substr(0, 4);
@@ -162,7 +163,8 @@ void StepPanels::drawGrowth(StudioApp& app) {
         ImGui::SliderFloat(s.brushMode == 4 ? "Weight" : "Strength", &s.brushStrength, 0.0f, 1.0f, "%.2f");
         if (s.brushMode == 4 && !s.growthLandmark.empty() &&
             ImGui::Button(("Flood the " + std::string(s.growthLayer ? "shift" : "expansion") + " layer").c_str()))
-            app.execute(floodWeights(s.growthLandmark, static_cast<WeightLayer>(s.growthLayer), s.brushStrength));
+            app.execute(document::floodWeights(s.growthLandmark, static_cast<document::WeightLayer>(s.growthLayer),
+                                               s.brushStrength));
         if (s.brushMode != 4) ImGui::TextDisabled("Left drag on the skull paints the active landmark's layer");
 
         section("Automatic weights");
@@ -176,7 +178,7 @@ void StepPanels::drawGrowth(StudioApp& app) {
             o.falloff = static_cast<growth::Falloff>(s.autoFalloff);
             o.linearPrecision = s.linearPrecision;
             o.expansionShare = s.expansionShare;
-            app.execute(automaticGrowthWeights(o));
+            app.execute(document::automaticGrowthWeights(o));
         }
     }
 
@@ -213,23 +215,24 @@ void StepPanels::drawGrowth(StudioApp& app) {
     }
 
     section("Reconstruction");
-    if (ImGui::Button("Use the grown skull for the reconstruction", ImVec2(-1, 0))) app.execute(useGrownSkull());
+    if (ImGui::Button("Use the grown skull for the reconstruction", ImVec2(-1, 0)))
+        app.execute(document::useGrownSkull());
     if (g.originalSkull) ImGui::TextDisabled("Original skull: %s", g.originalSkull->mesh.path.c_str());
 }
 
 void StepPanels::growthMeshes(StudioApp& app, ViewMeshes& meshes) {
     const StudioApp::PanelState& s = state(app);
-    Document& document = app.document();
-    const GrowthPart& g = *document.project().growth;
+    document::Document& document = app.document();
+    const project::GrowthPart& g = *document.project().growth;
     const ViewOptions& view = app.viewOptions();
     auto initial = std::make_shared<mesh::TriangleMesh>(document.growthSkull().mesh());
     auto grown = std::make_shared<mesh::TriangleMesh>(document.grownSkull().mesh);
     std::vector<mesh::Rgb8> colours;
     const growth::LandmarkWeights* active = g.layers.weights.find(s.growthLandmark);
     if (s.colouring == GrowthColouring::ActiveLayer && active)
-        colours = layerColours(s.growthLayer == 0 ? active->expansion : active->shift);
+        colours = document::layerColours(s.growthLayer == 0 ? active->expansion : active->shift);
     else if (s.colouring == GrowthColouring::Influence && !g.layers.weights.layers.empty())
-        colours = influenceColours(g.layers.weights);
+        colours = document::influenceColours(g.layers.weights);
     if (colours.size() != initial->vertexCount()) colours.clear();
 
     std::vector<int> red;
@@ -244,7 +247,8 @@ void StepPanels::growthMeshes(StudioApp& app, ViewMeshes& meshes) {
         if (!colours.empty()) initial->colors = std::move(colours), meshes.initialColours = true;
         if (!red.empty()) grown->colors.assign(grown->vertexCount(), kGrownOverlayColour), meshes.grownColours = true;
     } else if (!colours.empty() || !red.empty()) {
-        grown->colors = colours.empty() ? std::vector<mesh::Rgb8>(grown->vertexCount(), kUnweightedColour) : colours;
+        grown->colors =
+            colours.empty() ? std::vector<mesh::Rgb8>(grown->vertexCount(), document::kUnweightedColour) : colours;
         meshes.grownColours = true;
     }
     for (int v : red) grown->colors[static_cast<std::size_t>(v)] = kInterpenetrationColour;
@@ -254,7 +258,7 @@ void StepPanels::growthMeshes(StudioApp& app, ViewMeshes& meshes) {
 
 void StepPanels::checkInterpenetration(StudioApp& app) {
     if (app.job_.running()) return;
-    Document* document = &app.document();
+    document::Document* document = &app.document();
     app.job_.start("Checking interpenetration", [document](const BackgroundJob::Progress& progress) {
         progress(0.1, "casting every edge of the grown skull through it");
         document->growthInterpenetration();
@@ -267,13 +271,13 @@ void StepPanels::checkInterpenetration(StudioApp& app) {
 
 void StepPanels::growthMouse(StudioApp& app, const Vec2& pixel) {
     StudioApp::PanelState& s = state(app);
-    Document& document = app.document();
+    document::Document& document = app.document();
     if (!document.project().growth) return;
-    const GrowthPart& g = *document.project().growth;
+    const project::GrowthPart& g = *document.project().growth;
     const bool clicked = ImGui::IsMouseClicked(ImGuiMouseButton_Left);
     const bool dragging = ImGui::IsMouseDragging(ImGuiMouseButton_Left);
     if (!clicked && !dragging) return;
-    const raycast::Ray ray = app.camera().rayThrough(pixel);
+    const raycast::Ray ray = pickRay(app.camera(), pixel);
     const bool overlay = app.viewOptions().growthOverlay;
     const mesh::TriangleMesh& initial = document.growthSkull().mesh();
     const mesh::TriangleMesh& shown = overlay ? initial : document.grownSkull().mesh;
@@ -291,14 +295,14 @@ void StepPanels::growthMouse(StudioApp& app, const Vec2& pixel) {
                 if (d < best) best = d, s.growthLandmark = l.name, s.draggingTip = true;
             }
             if (s.draggingTip || !hit.hit) return;
-            const int vertex = nearestVertex(shown, hit);
+            const int vertex = document::nearestVertex(shown, hit);
             for (const growth::GrowthLandmark& l : g.landmarks.landmarks)
                 if (l.vertex == vertex) {
                     s.growthLandmark = l.name;
                     return;
                 }
             const std::string name = s.newLandmark.empty() ? freeName(g) : s.newLandmark;
-            if (app.execute(addGrowthLandmark(name, vertex))) {
+            if (app.execute(document::addGrowthLandmark(name, vertex))) {
                 s.growthLandmark = s.renameTo = name;
                 s.newLandmark.clear();
             }
@@ -312,7 +316,7 @@ void StepPanels::growthMouse(StudioApp& app, const Vec2& pixel) {
         const double along = ray.direction.dot(forward);
         if (std::abs(along) < 1e-9) return;
         const Vec3 moved = ray.origin + ((tip - ray.origin).dot(forward) / along) * ray.direction;
-        app.execute(setLandmarkPosition(l->name, g.ages.to, moved, drag(app)));
+        app.execute(document::setLandmarkPosition(l->name, g.ages.to, moved, drag(app)));
         return;
     }
 
@@ -326,7 +330,8 @@ void StepPanels::growthMouse(StudioApp& app, const Vec2& pixel) {
     dab.strength = s.brushStrength;
     dab.mode = static_cast<growth::BrushMode>(s.brushMode);
     dab.falloff = static_cast<growth::BrushFalloff>(s.brushFalloff);
-    app.execute(paintWeights(s.growthLandmark, static_cast<WeightLayer>(s.growthLayer), dab, drag(app)));
+    app.execute(
+        document::paintWeights(s.growthLandmark, static_cast<document::WeightLayer>(s.growthLayer), dab, drag(app)));
 }
 
 }  // namespace likeness::studio

@@ -1,11 +1,11 @@
 #include "studio/growth_scene.h"
 
+#include "document/growth_colours.h"
 #include "growth/growth_landmark.h"
-#include "studio/growth_colours.h"
 
 namespace likeness::studio {
 
-render::Scene growthScene(const Document& document, const ViewMeshes& meshes, const ViewOptions& options) {
+render::Scene growthScene(const document::Document& document, const ViewMeshes& meshes, const ViewOptions& options) {
     render::Scene scene;
     const bool showGrown = meshes.grown && options.growthGrown;
     if (meshes.initial && (options.growthOverlay || !showGrown)) {
@@ -36,7 +36,7 @@ render::Scene growthScene(const Document& document, const ViewMeshes& meshes, co
         scene.meshes.push_back(std::move(grown));
     }
 
-    const GrowthPart& g = *document.project().growth;
+    const project::GrowthPart& g = *document.project().growth;
     const forensic::SkullModel& model = document.growthSkull();
     const mesh::TriangleMesh& initial = model.mesh();
     for (std::size_t i = 0; i < g.landmarks.landmarks.size(); ++i) {
@@ -53,7 +53,7 @@ render::Scene growthScene(const Document& document, const ViewMeshes& meshes, co
                             ? meshes.grown->positions[v]
                             : initial.positions[v];
         dot.points = {on + 1.5 * model.stableNormal(initial.positions[v], 3.0)};
-        const mesh::Rgb8 c = landmarkColour(i);
+        const mesh::Rgb8 c = document::landmarkColour(i);
         dot.colour = render::Colour(c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f);
         dot.pointSizePx = active ? 14.0f : 9.0f;
         scene.nets.push_back(std::move(dot));

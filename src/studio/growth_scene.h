@@ -5,8 +5,8 @@
 // colour and its growth vector as an arrow from its position at the from-age to its position at the age shown. No GL
 // here.
 
+#include "document/document.h"
 #include "render/scene.h"
-#include "studio/document.h"
 #include "studio/document_scene.h"
 
 namespace likeness::studio {
@@ -17,6 +17,6 @@ inline constexpr mesh::Rgb8 kGrownOverlayColour{235, 170, 80};
 inline constexpr mesh::Rgb8 kInterpenetrationColour{230, 20, 20};
 
 // Precondition: the document's Growth workspace is started and `meshes` hold its initial and grown skulls.
-render::Scene growthScene(const Document& document, const ViewMeshes& meshes, const ViewOptions& options);
+render::Scene growthScene(const document::Document& document, const ViewMeshes& meshes, const ViewOptions& options);
 
 }  // namespace likeness::studio

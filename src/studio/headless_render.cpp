@@ -13,8 +13,8 @@
 #include "render/offscreen_target.h"
 #include "render/scene_renderer.h"
 #include "spline/control_net.h"
-#include "studio/dowel_commands.h"
-#include "studio/sculpt_commands.h"
+#include "document/dowel_commands.h"
+#include "document/sculpt_commands.h"
 
 namespace likeness::studio {
 namespace {
@@ -41,7 +41,7 @@ double median(std::vector<double> values) {
 // One edit, timed to the end of the frame that shows it, then undone (and the view brought back).
 // `undo`: undo it afterwards (and bring the view back).
 BenchFigures::Edit timeEdit(StudioWindow& window, StudioApp& app, const render::OffscreenTarget& target,
-                           std::unique_ptr<Command> command, bool undo = true) {
+                           std::unique_ptr<document::Command> command, bool undo = true) {
     BenchFigures::Edit edit;
     Stopwatch clock;
     if (!app.execute(std::move(command))) throw Error("bench: " + app.message());
@@ -94,7 +94,7 @@ BenchFigures benchStudio(StudioWindow& window, StudioApp& app, int frames, const
     }
     figures.frameMedianMs = median(times);
 
-    Document& document = app.document();
+    document::Document& document = app.document();
     if (document.project().dowels.empty()) return figures;
     // The dowel nearest the middle of the list, moved 1 mm along the skull's surface.
     const std::size_t index = document.project().dowels.size() / 2;
@@ -104,9 +104,9 @@ BenchFigures benchStudio(StudioWindow& window, StudioApp& app, int frames, const
     // the release builds the set-up for the moved dowel.
     document.setDragPreview(true);
     const Vec3 from = dowel.position;
-    if (!app.execute(moveDowel(index, from + 0.5 * along, 1))) throw Error("bench: " + app.message());
+    if (!app.execute(document::moveDowel(index, from + 0.5 * along, 1))) throw Error("bench: " + app.message());
     app.refreshView();
-    figures.dowelDrag = timeEdit(window, app, target, moveDowel(index, from + along, 1), false);
+    figures.dowelDrag = timeEdit(window, app, target, document::moveDowel(index, from + along, 1), false);
     {
         Stopwatch clock;
         document.setDragPreview(false);
@@ -121,8 +121,8 @@ BenchFigures benchStudio(StudioWindow& window, StudioApp& app, int frames, const
     app.refreshView();
     drawFrame(window, app, target);
     const double depth = document.depths(document.project().variants.active)[index];
-    figures.depthChange = timeEdit(window, app, target, setDowelDepth(index, depth + 1.0));
-    const Face& face = document.activeFace();
+    figures.depthChange = timeEdit(window, app, target, document::setDowelDepth(index, depth + 1.0));
+    const document::Face& face = document.activeFace();
     {
         std::vector<double> uploads;
         render::GpuMesh gpu;
@@ -139,7 +139,7 @@ BenchFigures benchStudio(StudioWindow& window, StudioApp& app, int frames, const
     const spline::ControlNet net = spline::controlNet(face.surface, level);
     if (!net.points.empty())
         figures.sculptDrag = timeEdit(
-            window, app, target, moveControlPoints(level, net.logical[net.points.size() / 2], Vec3(0, 0, 1), 0, 1));
+            window, app, target, document::moveControlPoints(level, net.logical[net.points.size() / 2], Vec3(0, 0, 1), 0, 1));
     return figures;
 }
 

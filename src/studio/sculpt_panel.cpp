@@ -4,7 +4,8 @@
 #include <imgui.h>
 
 #include "spline/control_net.h"
-#include "studio/sculpt_commands.h"
+#include "document/sculpt_commands.h"
+#include "studio/pick_ray.h"
 #include "studio/step_panels.h"
 
 namespace likeness::studio {
@@ -12,7 +13,7 @@ namespace {
 
 // The point where the ray through `pixel` meets the plane through `anchor` facing the camera.
 Vec3 onViewPlane(const render::Camera& camera, const Vec2& pixel, const Vec3& anchor) {
-    const raycast::Ray ray = camera.rayThrough(pixel);
+    const raycast::Ray ray = pickRay(camera, pixel);
     const Vec3 normal = (camera.eye() - camera.target()).normalized();
     const double denom = ray.direction.dot(normal);
     if (std::abs(denom) < 1e-9) return anchor;
@@ -23,20 +24,20 @@ Vec3 onViewPlane(const render::Camera& camera, const Vec2& pixel, const Vec3& an
 
 void StepPanels::drawSculpt(StudioApp& app) {
     StudioApp::PanelState& s = state(app);
-    Document& document = app.document();
+    document::Document& document = app.document();
     if (!faceShown(app)) {
         ImGui::TextDisabled("Fitting...");
         return;
     }
-    if (document.project().plan.method != "hspline") {
+    if (document.project().plan.method != methods::Method::HSpline) {
         ImGui::TextWrapped("The %s method's face is a mesh without control points: sculpting edits the H-spline "
                            "face (choose it in step 3, Fit). Edits made there are kept.",
-                           document.project().plan.method.c_str());
+                           methods::methodName(document.project().plan.method));
         app.viewOptions().netLevel.reset();
         doneButton(app, 4, "");
         return;
     }
-    const Face& face = document.activeFace();
+    const document::Face& face = document.activeFace();
     const int levels = face.surface.levelCount();
     s.level = std::clamp(s.level, 0, levels - 1);
     ImGui::TextWrapped(
@@ -52,21 +53,21 @@ void StepPanels::drawSculpt(StudioApp& app) {
         ImGui::Text("Selected (%d, %d)", ij[0], ij[1]);
         const Vec3 up = document.project().orientation ? document.project().orientation->up : Vec3::UnitY();
         const Vec3 front = document.project().orientation ? document.project().orientation->front : Vec3::UnitZ();
-        if (ImGui::Button("Out 1 mm")) app.execute(moveControlPoints(s.level, ij, front, s.radius));
+        if (ImGui::Button("Out 1 mm")) app.execute(document::moveControlPoints(s.level, ij, front, s.radius));
         ImGui::SameLine();
-        if (ImGui::Button("In 1 mm")) app.execute(moveControlPoints(s.level, ij, -front, s.radius));
+        if (ImGui::Button("In 1 mm")) app.execute(document::moveControlPoints(s.level, ij, -front, s.radius));
         ImGui::SameLine();
-        if (ImGui::Button("Up 1 mm")) app.execute(moveControlPoints(s.level, ij, up, s.radius));
+        if (ImGui::Button("Up 1 mm")) app.execute(document::moveControlPoints(s.level, ij, up, s.radius));
         ImGui::SameLine();
-        if (ImGui::Button("Down 1 mm")) app.execute(moveControlPoints(s.level, ij, -up, s.radius));
+        if (ImGui::Button("Down 1 mm")) app.execute(document::moveControlPoints(s.level, ij, -up, s.radius));
         // Refine the knot cells around the point (the four it touches) into the next level.
         if (ImGui::Button("Refine the region around it")) {
-            std::vector<CellIndex> cells;
+            std::vector<project::CellIndex> cells;
             const spline::SurfaceDomain& d = face.surface.domain(s.level);
             for (int cu = ij[0] - 2; cu <= ij[0] + 1; ++cu)
                 for (int cv = ij[1] - 2; cv <= ij[1] + 1; ++cv)
                     if (cu >= 0 && cv >= 0 && cu < d.cellsU && cv < d.cellsV) cells.push_back({cu, cv});
-            app.execute(refineRegion(s.level, cells));
+            app.execute(document::refineRegion(s.level, cells));
         }
         app.viewOptions().selectedPoints = {*s.point};
     } else {
@@ -78,7 +79,7 @@ void StepPanels::drawSculpt(StudioApp& app) {
 void StepPanels::sculptMouse(StudioApp& app, const Vec2& pixel) {
     StudioApp::PanelState& s = state(app);
     if (!faceShown(app)) return;
-    const Face& face = app.document().activeFace();
+    const document::Face& face = app.document().activeFace();
     if (s.level >= face.surface.levelCount()) return;
     const spline::ControlNet net = spline::controlNet(face.surface, s.level);
     if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
@@ -96,7 +97,7 @@ void StepPanels::sculptMouse(StudioApp& app, const Vec2& pixel) {
         (pixel - s.lastPixel).norm() >= 1.0) {
         const Vec3 anchor = net.points[*s.point];
         const Vec3 delta = onViewPlane(app.camera(), pixel, anchor) - onViewPlane(app.camera(), s.lastPixel, anchor);
-        if (app.execute(moveControlPoints(s.level, net.logical[*s.point], delta, s.radius, drag(app))))
+        if (app.execute(document::moveControlPoints(s.level, net.logical[*s.point], delta, s.radius, drag(app))))
             s.lastPixel = pixel;
     }
 }

@@ -7,8 +7,8 @@
 #include <imgui_stdlib.h>
 
 #include "core/error.h"
+#include "document/case_commands.h"
 #include "mesh/mesh_writer.h"
-#include "studio/case_commands.h"
 #include "studio/step_panels.h"
 #include "volume/extract_isosurface.h"
 #include "volume/read_volume.h"
@@ -30,8 +30,8 @@ void vectorInput(const char* label, float (&v)[3]) {
 
 void StepPanels::drawSkull(StudioApp& app) {
     StudioApp::PanelState& s = state(app);
-    Document& document = app.document();
-    const Project& p = document.project();
+    document::Document& document = app.document();
+    const project::Project& p = document.project();
     if (p.skull) {
         ImGui::TextWrapped("Skull: %s (x%.3g to mm)", fs::path(p.skull->mesh.path).filename().c_str(),
                            p.skull->mesh.scale);
@@ -44,9 +44,9 @@ void StepPanels::drawSkull(StudioApp& app) {
         ImGui::InputTextWithHint("File##mesh", "skull.ply", &s.meshPath);
         ImGui::Combo("Units", &s.unitIndex, kUnits, IM_ARRAYSIZE(kUnits));
         if (ImGui::Button("Load mesh")) {
-            SkullSource source;
+            project::SkullSource source;
             source.mesh = {s.meshPath, kUnitScale[s.unitIndex]};
-            app.execute(loadSkull(source));
+            app.execute(document::loadSkull(source));
         }
     }
     if (ImGui::CollapsingHeader("CT volume")) {
@@ -90,12 +90,12 @@ void StepPanels::drawSkull(StudioApp& app) {
         if (!work.running() && s.ctPreview)
             ImGui::Text("Preview at %.0f: %zu triangles", s.previewThreshold, s.ctPreview->faceCount());
         if (!s.segmentedMesh.empty() && !work.running()) {
-            SkullSource source;
+            project::SkullSource source;
             source.mesh = {s.segmentedMesh, 1.0};
-            source.ct = CtSource{s.ctPath, s.boneThreshold, std::nullopt};
+            source.ct = project::CtSource{s.ctPath, s.boneThreshold, std::nullopt};
             s.segmentedMesh.clear();
             s.ctPreview.reset();
-            app.execute(loadSkull(source));
+            app.execute(document::loadSkull(source));
         }
     }
     if (p.skull && ImGui::CollapsingHeader("Orientation", ImGuiTreeNodeFlags_DefaultOpen)) {
@@ -106,15 +106,16 @@ void StepPanels::drawSkull(StudioApp& app) {
         else
             ImGui::TextDisabled("Not oriented yet");
         if (ImGui::Button("From the landmarks")) {
-            if (const std::optional<SkullOrientation> o = orientationFromLandmarks(document))
-                app.execute(orientSkull(o->front, o->up));
+            if (const std::optional<project::SkullOrientation> o = document::orientationFromLandmarks(document))
+                app.execute(document::orientSkull(o->front, o->up));
             else
                 message(app, "Place nasion, the orbits and the chin first (step 2) to orient from the landmarks", true);
         }
         vectorInput("Front", s.front);
         vectorInput("Up", s.up);
         if (ImGui::Button("Orient by hand"))
-            app.execute(orientSkull(Vec3(s.front[0], s.front[1], s.front[2]), Vec3(s.up[0], s.up[1], s.up[2])));
+            app.execute(
+                document::orientSkull(Vec3(s.front[0], s.front[1], s.front[2]), Vec3(s.up[0], s.up[1], s.up[2])));
     }
     doneButton(app, 1, p.skull ? "" : "Load a skull first");
 }

@@ -5,9 +5,9 @@
 #include <imgui.h>
 
 #include "core/error.h"
-#include "forensic/heatmap.h"
+#include "evaluation/heatmap.h"
 #include "raycast/ray_scene.h"
-#include "studio/case_commands.h"
+#include "document/case_commands.h"
 
 namespace likeness::studio {
 
@@ -80,8 +80,8 @@ void StepPanels::viewButtons(StudioApp& app) {
 void StepPanels::doneButton(StudioApp& app, int step, const std::string& why) {
     ImGui::Separator();
     ImGui::BeginDisabled(!why.empty());
-    const std::string label = step < kStepCount ? "Done: go to " + std::string(stepName(step + 1)) : "Done";
-    if (ImGui::Button(label.c_str(), ImVec2(-1, 0))) app.goToStep(std::min(step + 1, kStepCount), true);
+    const std::string label = step < project::kStepCount ? "Done: go to " + std::string(project::stepName(step + 1)) : "Done";
+    if (ImGui::Button(label.c_str(), ImVec2(-1, 0))) app.goToStep(std::min(step + 1, project::kStepCount), true);
     ImGui::EndDisabled();
     if (!why.empty()) ImGui::TextDisabled("%s", why.c_str());
 }
@@ -113,8 +113,8 @@ void StepPanels::viewMouse(StudioApp& app, const Vec2& pixel) {
 }
 
 std::shared_ptr<const mesh::TriangleMesh> StepPanels::faceMesh(StudioApp& app, bool& heatMap) {
-    Document& document = app.document();
-    const Face& face = document.activeFace();
+    document::Document& document = app.document();
+    const document::Face& face = document.activeFace();
     heatMap = false;
     const StudioApp::PanelState& s = state(app);
     if (document.project().steps.current == 6 && document.project().truth && s.comparison &&
@@ -129,13 +129,13 @@ std::shared_ptr<const mesh::TriangleMesh> StepPanels::faceMesh(StudioApp& app, b
 
 std::shared_ptr<const mesh::TriangleMesh> StepPanels::secondFace(StudioApp& app) {
     const StudioApp::PanelState& s = state(app);
-    Document& document = app.document();
+    document::Document& document = app.document();
     if (!s.sideBySide || s.other.empty() || s.other == document.project().variants.active) return nullptr;
     bool known = false;
-    for (const VariantChoice& v : document.project().variants.variants) known = known || v.name == s.other;
+    for (const project::VariantChoice& v : document.project().variants.variants) known = known || v.name == s.other;
     if (!known) return nullptr;
     // Beside the active face, towards the subject's right: one head width and a margin.
-    const Face& active = document.activeFace();
+    const document::Face& active = document.activeFace();
     mesh::TriangleMesh beside = document.face(s.other).mesh;
     const mesh::AxisBox box = active.mesh.bounds();
     Vec3 left = Vec3::UnitX();
@@ -146,8 +146,8 @@ std::shared_ptr<const mesh::TriangleMesh> StepPanels::secondFace(StudioApp& app)
 }
 
 void StepPanels::renderCurrentView(StudioApp& app) {
-    Document& document = app.document();
-    const ExportSettings& e = document.project().exports;
+    document::Document& document = app.document();
+    const project::ExportSettings& e = document.project().exports;
     const fs::path folder = document.path().empty() ? fs::current_path() : fs::path(document.path()).parent_path();
     const std::string path =
         (folder / ("render-step" + std::to_string(document.project().steps.current) + ".png")).string();

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "forensic/evaluation.h"
+#include "evaluation/evaluation.h"
 #include "forensic/rhine_placement.h"
 #include "studio/studio_app.h"
 
@@ -60,7 +60,7 @@ struct StudioApp::PanelState {
     // The comparison of the face with the true skin, computed on the background thread for the document
     // as saved in `compareKey` (its saved form): the `likeness eval` figures and the heat-mapped skin.
     struct Comparison {
-        std::optional<forensic::Evaluation> evaluation;
+        std::optional<evaluation::Evaluation> evaluation;
         bool faceRegion = false;  // over the face region of the dowels (as `likeness eval`), else everything
         std::shared_ptr<const mesh::TriangleMesh> heatMap;
     };
@@ -132,7 +132,7 @@ class StepPanels {
     static void sculptMouse(StudioApp& app, const Vec2& pixel);
     static void fitMouse(StudioApp& app, const Vec2& pixel);
     // The skull and its orientation, as text: what a shown automatic placement belongs to.
-    static std::string skullKey(const Project& p);
+    static std::string skullKey(const project::Project& p);
     // The cylinder outlines (the plan's and the one being drawn) over the view, in the foreground.
     static void drawOutlines(StudioApp& app);
 

@@ -12,9 +12,9 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/stopwatch.h"
+#include "document/case_commands.h"
 #include "mesh/mesh_topology.h"
 #include "render/offscreen_target.h"
-#include "studio/case_commands.h"
 #include "studio/growth_scene.h"
 #include "studio/step_panels.h"
 
@@ -34,25 +34,25 @@ std::string recentFile() {
     return {};
 }
 
-render::AnatomicalFrame frameOf(const Document& document) {
-    render::AnatomicalFrame frame;
+AnatomicalFrame frameOf(const document::Document& document) {
+    AnatomicalFrame frame;
     if (const auto& o = document.project().orientation) {
-        frame.anterior = o->front.normalized();
-        frame.up = (o->up - o->up.dot(frame.anterior) * frame.anterior).normalized();
+        const Vec3 anterior = o->front.normalized();
+        frame = AnatomicalFrame::fromAxes((o->up - o->up.dot(anterior) * anterior).normalized(), anterior);
     }
     return frame;
 }
 
-bool stepComplete(const Document& document, int step) {
+bool stepComplete(const document::Document& document, int step) {
     return document.project().steps.complete.count(step) > 0;
 }
 
 }  // namespace
 
-StudioApp::StudioApp(Document document, bool interactive)
+StudioApp::StudioApp(document::Document document, bool interactive)
     : interactive_(interactive),
-      document_(std::make_unique<Document>(std::move(document))),
-      stack_(std::make_unique<CommandStack>(*document_)),
+      document_(std::make_unique<document::Document>(std::move(document))),
+      stack_(std::make_unique<document::CommandStack>(*document_)),
       panel_(StepPanels::makeState()) {
     softwareRasteriser_ = render::softwareRasteriser();
     if (const std::string file = recentFile(); !file.empty() && fs::exists(file)) {
@@ -78,7 +78,7 @@ void StudioApp::documentChanged() {
     ++meshes_.revision;
 }
 
-bool StudioApp::execute(std::unique_ptr<Command> command) {
+bool StudioApp::execute(std::unique_ptr<document::Command> command) {
     if (job_.running()) {
         showMessage("Busy: " + job_.title() + " (wait for it to finish)", true);
         return false;
@@ -117,7 +117,7 @@ void StudioApp::setGrowthWorkspace(bool on) {
 }
 
 bool StudioApp::goToStep(int step, bool complete) {
-    return execute(setStep(step, complete));
+    return execute(document::setStep(step, complete));
 }
 
 void StudioApp::rememberRecent(const std::string& path) {
@@ -140,10 +140,10 @@ void StudioApp::rememberRecent(const std::string& path) {
 void StudioApp::open(const std::string& path) {
     if (job_.running()) return;
     try {
-        Document next = Document::open(path);
+        document::Document next = document::Document::open(path);
         stack_.reset();
         *document_ = std::move(next);
-        stack_ = std::make_unique<CommandStack>(*document_);
+        stack_ = std::make_unique<document::CommandStack>(*document_);
         const std::uint64_t revision = meshes_.revision;
         meshes_ = {};
         meshes_.revision = revision;
@@ -179,18 +179,18 @@ bool StudioApp::requestQuit() {
 }
 
 bool StudioApp::ensureFace(bool wait) {
-    const Project& p = document_->project();
+    const project::Project& p = document_->project();
     if (!p.skull || p.variants.active.empty() || p.dowels.empty()) return false;
     if (job_.running()) {
         if (!wait) return false;
         job_.wait();
     }
-    Document* document = document_.get();
+    document::Document* document = document_.get();
     const std::string beside = panel_->sideBySide ? panel_->other : std::string();
     job_.start("Fitting the face", [document, beside](const BackgroundJob::Progress& progress) {
         progress(0.1, "aligning the template and fitting " + document->project().variants.active);
         document->activeFace();
-        for (const VariantChoice& v : document->project().variants.variants)
+        for (const project::VariantChoice& v : document->project().variants.variants)
             if (v.name == beside && beside != document->project().variants.active) {
                 progress(0.6, "fitting " + beside);
                 document->face(beside);
@@ -219,7 +219,7 @@ void StudioApp::refreshView() {
     const bool jobEnded = job_.collect();
     bool faceFailed = jobEnded && reportJob();
     if (!viewStale_ && !jobEnded) return;
-    const Project& p = document_->project();
+    const project::Project& p = document_->project();
     const bool wantFace =
         !view_.growth && p.steps.current >= 3 && p.skull && !p.variants.active.empty() && !p.dowels.empty();
     if (wantFace && !faceAttempted_) {
@@ -295,7 +295,7 @@ render::Scene StudioApp::buildScene() {
     return lastScene_;
 }
 
-render::AnatomicalFrame StudioApp::anatomicalFrame() const {
+AnatomicalFrame StudioApp::anatomicalFrame() const {
     return frameOf(*document_);
 }
 
@@ -393,19 +393,19 @@ float StudioApp::drawToolBar(float width, float scale) {
     if (ImGui::Button("Render")) StepPanels::renderCurrentView(*this);
     ImGui::EndDisabled();
     ImGui::SameLine();
-    const Project& p = document_->project();
+    const project::Project& p = document_->project();
     if (view_.growth)
         ImGui::Text("  Growth workspace%s", stack_->dirty() ? "   (unsaved changes)" : "");
     else
-        ImGui::Text("  Step %d of %d: %s%s", p.steps.current, kStepCount, stepName(p.steps.current),
+        ImGui::Text("  Step %d of %d: %s%s", p.steps.current, project::kStepCount, project::stepName(p.steps.current),
                     stack_->dirty() ? "   (unsaved changes)" : "");
 
     // The steps as tabs: a step opens once every step before it is complete.
     if (ImGui::BeginTabBar("steps", ImGuiTabBarFlags_NoTooltip)) {
-        for (int step = 1; step <= kStepCount; ++step) {
+        for (int step = 1; step <= project::kStepCount; ++step) {
             bool unlocked = true;
             for (int k = 1; k < step; ++k) unlocked = unlocked && stepComplete(*document_, k);
-            const std::string label = std::to_string(step) + " " + stepName(step) +
+            const std::string label = std::to_string(step) + " " + project::stepName(step) +
                                       (stepComplete(*document_, step) ? " (done)" : "") + "###step" +
                                       std::to_string(step);
             ImGui::BeginDisabled(!unlocked || busy);
@@ -438,8 +438,8 @@ void StudioApp::drawStepPanel(float top, float height, float scale) {
     (void)scale;
     ImGui::SetNextWindowPos(ImVec2(0, top));
     ImGui::SetNextWindowSize(ImVec2(panelWidth_, height));
-    const Project& p = document_->project();
-    const std::string title = std::string(view_.growth ? "Growth" : stepName(p.steps.current)) + "###panel";
+    const project::Project& p = document_->project();
+    const std::string title = std::string(view_.growth ? "Growth" : project::stepName(p.steps.current)) + "###panel";
     ImGui::Begin(title.c_str(), nullptr,
                  ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
                      ImGuiWindowFlags_NoSavedSettings);

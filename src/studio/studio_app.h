@@ -13,11 +13,11 @@
 #include <vector>
 
 #include "core/png_file.h"
+#include "document/command_stack.h"
+#include "document/document.h"
 #include "render/camera.h"
 #include "render/scene_renderer.h"
 #include "studio/background_job.h"
-#include "studio/command_stack.h"
-#include "studio/document.h"
 #include "studio/document_scene.h"
 
 namespace likeness::studio {
@@ -27,7 +27,7 @@ class StudioApp {
     // Starts on `document` (e.g. Document::open or the sample document).
     // `interactive`: long work runs on a background thread; otherwise (headless renders, scripts, benches)
     // it runs to the end before the frame is drawn.
-    explicit StudioApp(Document document, bool interactive = true);
+    explicit StudioApp(document::Document document, bool interactive = true);
     ~StudioApp();
 
     // ==== the frame ====
@@ -47,7 +47,7 @@ class StudioApp {
     // ==== the document ====
 
     // Runs a command; on Error shows its message and returns false (the document is unchanged).
-    bool execute(std::unique_ptr<Command> command);
+    bool execute(std::unique_ptr<document::Command> command);
     void undo();
     void redo();
     // Shows the Growth workspace (a tab beside the seven steps) or the steps again; the view only, not saved.
@@ -57,8 +57,8 @@ class StudioApp {
     bool goToStep(int step, bool complete);
     void open(const std::string& path);
     void save(const std::string& path);
-    Document& document() { return *document_; }
-    CommandStack& history() { return *stack_; }
+    document::Document& document() { return *document_; }
+    document::CommandStack& history() { return *stack_; }
     // Makes sure the active face is fitted, on a background thread unless `wait`; true when it is ready.
     bool ensureFace(bool wait);
     // Waits for background work to end (headless renders, tests).
@@ -77,7 +77,7 @@ class StudioApp {
     // The milliseconds of the last document change → new meshes in the view (fit, tessellate, copy).
     double lastRefreshMs() const { return lastRefreshMs_; }
     // The skull's anatomical frame (its orientation; the default frame until it is oriented).
-    render::AnatomicalFrame anatomicalFrame() const;
+    AnatomicalFrame anatomicalFrame() const;
     // Marks the view's meshes stale (a view choice that needs other meshes, e.g. side by side).
     void invalidateView() { documentChanged(); }
     // Draws `scene` through `camera` (its viewport set to the size) into an image.
@@ -101,8 +101,8 @@ class StudioApp {
     void rememberRecent(const std::string& path);
 
     bool interactive_ = true;
-    std::unique_ptr<Document> document_;
-    std::unique_ptr<CommandStack> stack_;
+    std::unique_ptr<document::Document> document_;
+    std::unique_ptr<document::CommandStack> stack_;
     render::SceneRenderer renderer_;
     render::Camera camera_;
     ViewOptions view_;
@@ -113,7 +113,7 @@ class StudioApp {
     render::Scene lastScene_;     // built for sceneRevision_ and sceneView_; shown while a job works
     std::uint64_t sceneRevision_ = ~std::uint64_t(0);
     ViewOptions sceneView_;
-    std::optional<SkullSource> skullSource_;  // what meshes_.skull was read from
+    std::optional<project::SkullSource> skullSource_;  // what meshes_.skull was read from
     bool aimed_ = false;
     BackgroundJob job_;
     std::string message_;

@@ -6,7 +6,8 @@
 #include "core/json_file.h"
 #include "mesh/gltf_writer.h"
 #include "mesh/mesh_writer.h"
-#include "studio/project_file.h"
+#include "project/project_file.h"
+#include "reconstruction/reconstruction_report.h"
 
 namespace likeness::studio {
 namespace {
@@ -19,7 +20,7 @@ std::string lower(std::string s) {
 }
 
 // The skull and one face, as the sheet shows them: no dowels, the face opaque.
-render::Scene faceScene(Document& document, const std::string& variant) {
+render::Scene faceScene(document::Document& document, const std::string& variant) {
     render::Scene scene;
     render::SceneMesh face;
     face.name = "face-" + variant;
@@ -31,12 +32,12 @@ render::Scene faceScene(Document& document, const std::string& variant) {
 
 }  // namespace
 
-void exportMesh(Document& document, const std::string& path) {
+void exportMesh(document::Document& document, const std::string& path) {
     const std::string ext = lower(fs::path(path).extension().string());
     if (ext == ".glb" || ext == ".gltf") {
         std::vector<mesh::NamedMesh> scene;
         scene.push_back({"skull", document.skull().mesh()});
-        for (const VariantChoice& v : document.project().variants.variants)
+        for (const project::VariantChoice& v : document.project().variants.variants)
             scene.push_back({"face-" + v.name, document.face(v.name).mesh});
         mesh::writeGltfScene(path, scene);
         return;
@@ -44,28 +45,15 @@ void exportMesh(Document& document, const std::string& path) {
     mesh::writeMesh(path, document.activeFace().mesh);
 }
 
-Json studioReport(Document& document) {
-    const Project& p = document.project();
-    Json report;
-    report["format"] = "likeness-studio-report/1";
+Json studioReport(document::Document& document) {
+    const project::Project& p = document.project();
+    const reconstruction::Case c = document.reconstructionCase();
+    methods::ReconstructionMethod& method = document.method();
+    std::vector<methods::MethodFace> faces;
+    for (const project::VariantChoice& v : p.variants.variants) faces.push_back(document.methodFace(v.name));
+    Json report = reconstruction::reconstructionReport(c, method, faces);
     report["project"] =
-        projectToJson(p, document.path().empty() ? fs::current_path().string() : projectFolder(document.path()));
-    Json variants = Json::array();
-    for (const VariantChoice& v : p.variants.variants) {
-        const Face& face = document.face(v.name);
-        Json entry;
-        entry["name"] = v.name;
-        entry["table"] = v.table;
-        entry["depths_mm"] = face.fitted.depths;
-        entry["fit"] = {{"max_residual_mm", face.fitted.fit.maxResidual},
-                        {"mean_residual_mm", face.fitted.fit.meanResidual},
-                        {"max_normal_angle_deg", face.fitted.fit.maxNormalAngleDeg},
-                        {"iterations", face.fitted.fit.iterations},
-                        {"converged", face.fitted.fit.converged}};
-        entry["face"] = {{"vertices", face.mesh.vertexCount()}, {"triangles", face.mesh.faceCount()}};
-        variants.push_back(entry);
-    }
-    report["variants"] = variants;
+        project::projectToJson(p, document.path().empty() ? fs::current_path().string() : project::projectFolder(document.path()));
     return report;
 }
 
@@ -75,7 +63,7 @@ TurntableWriter::TurntableWriter(StudioApp& app, const std::string& folder, int 
     std::error_code ec;
     fs::create_directories(folder, ec);
     if (ec) throw Error("turntable: " + folder + ": " + ec.message());
-    Document& document = app.document();
+    document::Document& document = app.document();
     scene_ = faceScene(document, document.project().variants.active);
     camera_.setViewport(width, height);
     camera_.lookFrom(render::StandardView::Front, app.anatomicalFrame());
@@ -97,8 +85,8 @@ std::vector<std::string> writeTurntable(StudioApp& app, const std::string& folde
 }
 
 SheetWriter::SheetWriter(StudioApp& app, int cellWidth, int cellHeight) : cellWidth_(cellWidth), cellHeight_(cellHeight) {
-    Document& document = app.document();
-    for (const VariantChoice& v : document.project().variants.variants) scenes_.push_back(faceScene(document, v.name));
+    document::Document& document = app.document();
+    for (const project::VariantChoice& v : document.project().variants.variants) scenes_.push_back(faceScene(document, v.name));
     if (scenes_.empty()) throw Error("sheet: the project has no variants (step 5)");
     sheet_.width = 2 * cellWidth;
     sheet_.height = static_cast<int>(scenes_.size()) * cellHeight;

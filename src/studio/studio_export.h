@@ -16,11 +16,12 @@ namespace likeness::studio {
 
 // Writes by extension: .glb/.gltf a scene with the skull and every variant's face (named "face-<variant>"),
 // .obj/.ply/.stl/.off the active face alone. Fits the faces that are not fitted yet. Throws Error.
-void exportMesh(Document& document, const std::string& path);
+void exportMesh(document::Document& document, const std::string& path);
 
-// The case and its result: skull, dowels (depth per variant), plan, sculpt edit counts and, per variant,
-// the fit figures and the face's size. {"format": "likeness-studio-report/1", ...}
-Json studioReport(Document& document);
+// The case and its result in the CLI's report schema (likeness-reconstruction-report/2,
+// reconstruction/reconstruction_report.h): the inputs with their digests, the method's set-up, every dowel with
+// its depth (and residual) per variant, the variants' figures; plus "project", the saved form of the project.
+Json studioReport(document::Document& document);
 
 // `angles` images of the active face turning about the skull's up axis, <folder>/turntable-<k>.png,
 // written one at a time so that the studio draws frames (and a progress bar) between them. The face is

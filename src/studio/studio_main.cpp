@@ -7,8 +7,8 @@
 #include <CLI/CLI.hpp>
 
 #include "core/error.h"
+#include "document/case_document.h"
 #include "render/standard_view.h"
-#include "studio/case_document.h"
 #include "studio/headless_render.h"
 #include "studio/studio_app.h"
 #include "studio/studio_script.h"
@@ -31,13 +31,13 @@ void parseSize(const std::string& text, int& width, int& height) {
         throw Error("--size '" + text + "': expected WxH, e.g. 1280x800 (16..8192 each)");
 }
 
-studio::Document startingDocument(const std::string& project) {
-    if (!project.empty()) return studio::Document::open(project);
+document::Document startingDocument(const std::string& project) {
+    if (!project.empty()) return document::Document::open(project);
     const char* env = std::getenv("LIKENESS_SAMPLE_DIR");
     const std::string sample = env && *env ? env : LIKENESS_DEFAULT_SAMPLE_DIR;
     if (fs::exists(sample + "/skull.ply") && fs::exists(sample + "/template.json"))
-        return studio::documentFromCase(studio::sampleCase(sample));
-    return studio::Document();
+        return document::documentFromCase(project::sampleCase(sample));
+    return document::Document();
 }
 
 int run(const Args& a) {

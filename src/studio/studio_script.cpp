@@ -7,10 +7,10 @@
 #include "core/error.h"
 #include "forensic/dowel_file.h"
 #include "spline/control_net.h"
-#include "studio/case_commands.h"
-#include "studio/dowel_commands.h"
-#include "studio/growth_commands.h"
-#include "studio/sculpt_commands.h"
+#include "document/case_commands.h"
+#include "document/dowel_commands.h"
+#include "document/growth_commands.h"
+#include "document/sculpt_commands.h"
 #include "studio/step_panels.h"
 #include "studio/studio_export.h"
 
@@ -24,14 +24,14 @@ Vec3 vec3Of(const Json& v, const std::string& context) {
     return Vec3(v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
 }
 
-SkullOrientation orientationOf(const Document& document) {
-    return document.project().orientation.value_or(SkullOrientation{});
+project::SkullOrientation orientationOf(const document::Document& document) {
+    return document.project().orientation.value_or(project::SkullOrientation{});
 }
 
 }  // namespace
 
-Vec3 noseTip(const Document& document) {
-    const SkullOrientation o = orientationOf(document);
+Vec3 noseTip(const document::Document& document) {
+    const project::SkullOrientation o = orientationOf(document);
     const Vec3 up = o.up.normalized(), front = o.front.normalized(), left = up.cross(front);
     const std::string& active = document.project().variants.active;
     const std::vector<double> depths = document.depths(active);
@@ -60,57 +60,57 @@ void runScript(StudioWindow& window, StudioApp& app, const std::string& path, co
     const Json& commands = requireField(script, "commands", path);
     const fs::path folder = fs::absolute(path).parent_path();
     const auto resolve = [&](const std::string& p) { return fs::path(p).is_absolute() ? p : (folder / p).string(); };
-    Document& document = app.document();
+    document::Document& document = app.document();
     for (std::size_t k = 0; k < commands.size(); ++k) {
         const Json& c = commands[k];
         const std::string op = c.value("op", "");
         const std::string context = path + ": commands[" + std::to_string(k) + "] (" + op + ")";
-        const auto run = [&](std::unique_ptr<Command> command) {
+        const auto run = [&](std::unique_ptr<document::Command> command) {
             if (!app.execute(std::move(command))) throw Error(context + ": " + app.message());
         };
         try {
             if (op == "clear_dowels") {
-                while (!document.project().dowels.empty()) run(removeDowel(document.project().dowels.size() - 1));
+                while (!document.project().dowels.empty()) run(document::removeDowel(document.project().dowels.size() - 1));
             } else if (op == "place_from_case") {
                 const forensic::DowelSet set = forensic::readDowelFile(resolve(c.at("file").get<std::string>()));
                 for (const forensic::Dowel& d : set.dowels) {
                     if (d.name.empty())
-                        run(addExtraDowel(d.position, d.depthMm.value_or(0.0)));
+                        run(document::addExtraDowel(d.position, d.depthMm.value_or(0.0)));
                     else
-                        run(placeDowel(d.name, d.position));
+                        run(document::placeDowel(d.name, d.position));
                 }
             } else if (op == "method") {
-                PlanSpec plan = document.project().plan;
-                plan.method = c.at("name").get<std::string>();
-                run(setPlan(plan));
+                project::PlanSpec plan = document.project().plan;
+                plan.method = methods::parseMethod(c.at("name").get<std::string>(), context + ": method");
+                run(document::setPlan(plan));
             } else if (op == "cylinder_outline") {
                 std::vector<Vec3> points;
                 for (const Json& q : c.at("points")) points.push_back(vec3Of(q, context));
-                run(addCylinderOutline(points));
+                run(document::addCylinderOutline(points));
             } else if (op == "place_automatically") {
                 auto& s = StepPanels::state(app);  // the Dowels panel shows the result as after its button
                 auto result = std::make_shared<std::remove_reference_t<decltype(*s.autoPlacement)>>();
                 s.frankfurtTilt = static_cast<float>(c.value("frankfurt_tilt", 0.0));
                 result->tilt = s.frankfurtTilt;
                 result->skullKey = StepPanels::skullKey(document.project());
-                result->dowels = automaticDowels(document, s.frankfurtTilt, &result->report);
+                result->dowels = document::automaticDowels(document, s.frankfurtTilt, &result->report);
                 result->ready = result->applied = true;
-                run(placeAutomatically(result->dowels));
+                run(document::placeAutomatically(result->dowels));
                 s.autoPlacement = result;
             } else if (op == "place") {
-                run(placeDowel(c.at("name").get<std::string>(), vec3Of(c.at("point"), context)));
+                run(document::placeDowel(c.at("name").get<std::string>(), vec3Of(c.at("point"), context)));
             } else if (op == "step") {
-                run(setStep(c.at("to").get<int>(), c.value("complete", true)));
+                run(document::setStep(c.at("to").get<int>(), c.value("complete", true)));
             } else if (op == "fit") {
                 app.ensureFace(true);
                 app.refreshView();
-                const Face& face = document.activeFace();
+                const document::Face& face = document.activeFace();
                 if (options.verbose)
                     std::printf("  fit %s: tips max %.3f mm, mean %.3f mm\n", face.variant.c_str(),
                                 face.fitted.fit.maxResidual, face.fitted.fit.meanResidual);
             } else if (op == "sculpt") {
                 app.ensureFace(true);
-                const Face& face = document.activeFace();
+                const document::Face& face = document.activeFace();
                 int level = c.value("level", -1);
                 if (level < 0) level += face.surface.levelCount();
                 const Json& at = c.at("at");
@@ -126,15 +126,15 @@ void runScript(StudioWindow& window, StudioApp& app, const std::string& path, co
                 const Vec3 delta = c.contains("delta")
                                        ? vec3Of(c["delta"], context + ": delta")
                                        : c.value("offset_mm", 2.0) * orientationOf(document).front.normalized();
-                run(moveControlPoints(level, net.logical[nearest], delta, c.value("radius", 0.0)));
+                run(document::moveControlPoints(level, net.logical[nearest], delta, c.value("radius", 0.0)));
             } else if (op == "variant") {
-                run(setActiveVariant(c.at("name").get<std::string>()));
+                run(document::setActiveVariant(c.at("name").get<std::string>()));
             } else if (op == "undo") {
                 app.undo();
             } else if (op == "redo") {
                 app.redo();
             } else if (op == "export") {
-                const ExportSettings& e = document.project().exports;
+                const project::ExportSettings& e = document.project().exports;
                 if (c.contains("mesh")) exportMesh(document, resolve(c["mesh"]));
                 if (c.contains("report")) writeJsonFile(resolve(c["report"]), studioReport(document));
                 if (c.contains("turntable"))
@@ -143,11 +143,11 @@ void runScript(StudioWindow& window, StudioApp& app, const std::string& path, co
                 if (c.contains("sheet"))
                     writePng(resolve(c["sheet"]), variantSheet(app, e.imageWidth / 2, e.imageHeight / 2));
             } else if (op == "growth") {
-                std::optional<MeshSource> mesh;
-                if (c.contains("mesh")) mesh = MeshSource{resolve(c["mesh"]), c.value("scale", 1.0)};
-                std::optional<GrowthAges> ages;
-                if (c.contains("from")) ages = GrowthAges{c["from"].get<double>(), c.value("to", 12.0)};
-                run(startGrowth(mesh, c.contains("landmarks") ? resolve(c["landmarks"]) : std::string(),
+                std::optional<project::MeshSource> mesh;
+                if (c.contains("mesh")) mesh = project::MeshSource{resolve(c["mesh"]), c.value("scale", 1.0)};
+                std::optional<project::GrowthAges> ages;
+                if (c.contains("from")) ages = project::GrowthAges{c["from"].get<double>(), c.value("to", 12.0)};
+                run(document::startGrowth(mesh, c.contains("landmarks") ? resolve(c["landmarks"]) : std::string(),
                                 c.contains("weights") ? resolve(c["weights"]) : std::string(), ages));
             } else if (op == "auto_weights") {
                 growth::AutoWeightOptions o;
@@ -155,12 +155,12 @@ void runScript(StudioWindow& window, StudioApp& app, const std::string& path, co
                 o.falloff = growth::parseFalloff(c.value("falloff", "wendland"), context + ": falloff");
                 o.linearPrecision = c.value("linear_precision", false);
                 o.expansionShare = c.value("expansion_share", 0.0);
-                run(automaticGrowthWeights(o));
+                run(document::automaticGrowthWeights(o));
             } else if (op == "age") {
-                const GrowthAges now = document.project().growth.value_or(GrowthPart{}).ages;
-                run(setGrowthAges({c.value("from", now.from), c.at("to").get<double>()}));
+                const project::GrowthAges now = document.project().growth.value_or(project::GrowthPart{}).ages;
+                run(document::setGrowthAges({c.value("from", now.from), c.at("to").get<double>()}));
             } else if (op == "paint") {
-                const GrowthPart& g = document.project().growth.value();
+                const project::GrowthPart& g = document.project().growth.value();
                 const std::string landmark = c.at("landmark").get<std::string>();
                 const growth::GrowthLandmark* l = g.landmarks.find(landmark);
                 if (!l) throw Error("no growth landmark '" + landmark + "'");
@@ -175,8 +175,8 @@ void runScript(StudioWindow& window, StudioApp& app, const std::string& path, co
                            : mode == "smooth" ? growth::BrushMode::Smooth
                            : mode == "erase"  ? growth::BrushMode::Erase
                                               : growth::BrushMode::Add;
-                run(paintWeights(landmark,
-                                 c.value("layer", "shift") == "expansion" ? WeightLayer::Expansion : WeightLayer::Shift,
+                run(document::paintWeights(landmark,
+                                 c.value("layer", "shift") == "expansion" ? document::WeightLayer::Expansion : document::WeightLayer::Shift,
                                  dab));
             } else if (op == "growth_view") {
                 auto& s = StepPanels::state(app);  // StudioApp::PanelState
@@ -198,16 +198,16 @@ void runScript(StudioWindow& window, StudioApp& app, const std::string& path, co
                     std::printf("  interpenetration: %zu crossing face pairs, %zu crossed vertices\n",
                                 r.facePairs.size(), r.crossedVertices.size());
             } else if (op == "move_landmark") {
-                const GrowthPart& g = document.project().growth.value();
+                const project::GrowthPart& g = document.project().growth.value();
                 const std::string name = c.at("name").get<std::string>();
                 const growth::GrowthLandmark* l = g.landmarks.find(name);
                 if (!l) throw Error("no growth landmark '" + name + "'");
                 const double age = c.value("age", g.ages.to);
-                run(setLandmarkPosition(name, age,
+                run(document::setLandmarkPosition(name, age,
                                         growth::positionAt(*l, age, g.landmarks.interpolation) +
                                             vec3Of(c.at("offset"), context + ": offset")));
             } else if (op == "use_grown_skull") {
-                run(useGrownSkull());
+                run(document::useGrownSkull());
             } else if (op == "render") {
                 const bool growthView = c.contains("step") && c["step"].is_string() && c["step"] == "growth";
                 const int step = growthView ? 0 : c.value("step", 0);

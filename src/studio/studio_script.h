@@ -39,6 +39,6 @@ void runScript(StudioWindow& window, StudioApp& app, const std::string& path, co
 
 // The nose tip on the active face: its most anterior vertex between the tips of the end-of-nasals and
 // mid-philtrum dowels, near the midline. Throws Error when those dowels are missing.
-Vec3 noseTip(const Document& document);
+Vec3 noseTip(const document::Document& document);
 
 }  // namespace likeness::studio

@@ -18,6 +18,7 @@ add_library(likeness_volume
   tissue_surface.cpp
 )
 add_library(likeness::volume ALIAS likeness_volume)
+likeness_module(likeness_volume volume)
 target_link_libraries(likeness_volume PUBLIC likeness::mesh PRIVATE TBB::tbb)
 
 # gzip-encoded NRRD, compressed MetaImage and .inr.gz go through zlib.

@@ -19,13 +19,13 @@ target_link_libraries(likeness_bench_segment PRIVATE likeness::volume likeness::
 # A reconstruction's speed with the sample template (build/sample/template.json from tools/setup.sh):
 #   cmake --build build --target likeness_bench_reconstruct && build/bin/likeness_bench_reconstruct
 add_executable(likeness_bench_reconstruct reconstruct_bench.cpp)
-target_link_libraries(likeness_bench_reconstruct PRIVATE likeness::forensic likeness::options TBB::tbb)
+target_link_libraries(likeness_bench_reconstruct PRIVATE likeness::reconstruction likeness::options TBB::tbb)
 target_compile_definitions(likeness_bench_reconstruct PRIVATE LIKENESS_BENCH_SAMPLE_DIR="${CMAKE_BINARY_DIR}/sample")
 
 # Reconstruction accuracy against the true skin on mean-skull-skin and cthead (../shared/data):
 #   cmake --build build --target likeness_bench_accuracy && build/bin/likeness_bench_accuracy
 add_executable(likeness_bench_accuracy accuracy_bench.cpp)
-target_link_libraries(likeness_bench_accuracy PRIVATE likeness::forensic likeness::volume likeness::options TBB::tbb)
+target_link_libraries(likeness_bench_accuracy PRIVATE likeness::reconstruction likeness::evaluation likeness::volume likeness::options TBB::tbb)
 target_compile_definitions(likeness_bench_accuracy PRIVATE LIKENESS_BENCH_SAMPLE_DIR="${CMAKE_BINARY_DIR}/sample"
                                                            LIKENESS_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
@@ -39,5 +39,5 @@ target_compile_definitions(likeness_bench_growth PRIVATE LIKENESS_BENCH_SOURCE_D
 # and cthead from ../shared/data):
 #   cmake --build build --target likeness_bench_landmarks && build/bin/likeness_bench_landmarks
 add_executable(likeness_bench_landmarks landmark_bench.cpp)
-target_link_libraries(likeness_bench_landmarks PRIVATE likeness::forensic likeness::volume likeness::options TBB::tbb)
+target_link_libraries(likeness_bench_landmarks PRIVATE likeness::forensic likeness::evaluation likeness::volume likeness::options TBB::tbb)
 target_compile_definitions(likeness_bench_landmarks PRIVATE LIKENESS_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

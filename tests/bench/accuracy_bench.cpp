@@ -25,25 +25,28 @@
 #include "core/error.h"
 #include "core/stopwatch.h"
 #include "forensic/assets_directory.h"
-#include "forensic/cylinder_frame.h"
-#include "forensic/cylinder_method.h"
+#include "methods/cylinder_frame.h"
+#include "methods/cylinder_method.h"
 #include "forensic/depth_lookup.h"
 #include "forensic/dowel_placement.h"
-#include "forensic/evaluation.h"
-#include "forensic/naive_offset.h"
-#include "forensic/reconstructor.h"
+#include "evaluation/evaluation.h"
+#include "evaluation/naive_offset.h"
+#include "methods/reconstructor.h"
 #include "forensic/reference_network.h"
 #include "forensic/rhine_placement.h"
-#include "forensic/template_free.h"
-#include "forensic/template_head.h"
+#include "methods/template_free.h"
+#include "methods/template_head.h"
 #include "forensic/tissue_depth_library.h"
 #include "mesh/mesh_reader.h"
 #include "mesh/mesh_writer.h"
 #include "volume/read_volume.h"
 #include "volume/tissue_surface.h"
+#include "reconstruction/make_method.h"
 
 using namespace likeness;
 using namespace likeness::forensic;
+using namespace likeness::methods;
+using namespace likeness::evaluation;
 
 namespace {
 
@@ -95,8 +98,6 @@ int main(int argc, char** argv) {
     }
     try {
         const TemplateHead head = readTemplate(templatePath);
-        std::map<std::string, Vec2> landmarkUv;
-        for (const auto& l : head.landmarks) landmarkUv[l.name] = l.uv;
         const std::string assets = assetsDirectory();
         const TissueDepthLibrary library = TissueDepthLibrary::loadDirectory(assets + "/tissue-depth");
         const LandmarkCatalogue catalogue = loadLandmarkCatalogue(assets, "rhine");
@@ -145,20 +146,28 @@ int main(int argc, char** argv) {
             for (const LandmarkDepth& ld : rhine.depths) rhineDepths.push_back(ld.depthMm);
             const std::vector<std::pair<std::string, std::vector<double>>> sources{
                 {"oracle", oracleDepths(skinScene, dowels)}, {"rhine male normal", rhineDepths}};
+            // Every method through the case layer (reconstruction::makeMethod), as the CLI and the studio run it.
+            reconstruction::Case methodCase;
+            methodCase.skull = std::shared_ptr<const SkullModel>(std::shared_ptr<void>(), &skull);  // not owned
+            methodCase.dowels = dowels;
+            methodCase.templateHead = std::shared_ptr<const TemplateHead>(std::shared_ptr<void>(), &head);
+            methodCase.networkPath = network.file;
+            const auto reconstructWith = [&](Method method, bool extras, const std::vector<double>& depths) {
+                methodCase.method = method;
+                methodCase.hspline.extraDowels = extras;
+                methodCase.variants = {reconstruction::DepthVariant{}};
+                methodCase.variants[0].depths = depths;
+                return reconstruction::makeMethod(methodCase)->face(depths);
+            };
             for (const auto& [sourceName, depths] : sources) {
+                const std::string stem = meshDir + "/" + c.name + "-" + (sourceName == "oracle" ? "oracle" : "rhine");
                 for (bool extras : {false, true}) {
-                    ReconstructionOptions options;
-                    options.extraDowels = extras;
                     Stopwatch clock;
-                    Reconstructor recon(head.surface, landmarkUv, skull, dowels.dowels, depths, options);
-                    const Variant v = recon.reconstruct(depths);
+                    const MethodFace v = reconstructWith(Method::HSpline, extras, depths);
                     Row row{c.name, sourceName, extras ? "H-spline + extras" : "H-spline", {}, clock.elapsedMs()};
                     row.eval = evaluateReconstruction(v.mesh, c.skin, &region);
                     printRow(row);
-                    if (!meshDir.empty())
-                        mesh::writeMesh(meshDir + "/" + c.name + "-" + (sourceName == "oracle" ? "oracle" : "rhine") +
-                                            (extras ? "-extras" : "") + ".ply",
-                                        v.mesh);
+                    if (!meshDir.empty()) mesh::writeMesh(stem + (extras ? "-extras" : "") + ".ply", v.mesh);
                 }
                 std::vector<OffsetDowel> offset;
                 for (std::size_t i = 0; i < dowels.dowels.size(); ++i)
@@ -168,26 +177,15 @@ int main(int argc, char** argv) {
                 Row row{c.name, sourceName, "naive offset", {}, clock.elapsedMs()};
                 row.eval = evaluateReconstruction(naive.mesh, c.skin, &region);
                 printRow(row);
-                clock.restart();
-                const TemplateFreeReconstructor templateFree(skull, dowels.dowels, network);
-                const TemplateFreeVariant tf = templateFree.reconstruct(depths);
-                Row tfRow{c.name, sourceName, "template-free", {}, clock.elapsedMs()};
-                tfRow.eval = evaluateReconstruction(tf.mesh, c.skin, &region);
-                printRow(tfRow);
-                if (!meshDir.empty())
-                    mesh::writeMesh(meshDir + "/" + c.name + "-" + (sourceName == "oracle" ? "oracle" : "rhine") +
-                                        "-template-free.ply",
-                                    tf.mesh);
-                clock.restart();
-                const CylinderMethod cylinder(skull, cylinderFrameFromDowels(c.skull, dowels), dowels.dowels);
-                const CylinderVariant cy = cylinder.reconstruct(depths);
-                Row cyRow{c.name, sourceName, "cylinder", {}, clock.elapsedMs()};
-                cyRow.eval = evaluateReconstruction(cy.mesh, c.skin, &region);
-                printRow(cyRow);
-                if (!meshDir.empty())
-                    mesh::writeMesh(meshDir + "/" + c.name + "-" + (sourceName == "oracle" ? "oracle" : "rhine") +
-                                        "-cylinder.ply",
-                                    cy.mesh);
+                for (const auto& [method, label] : {std::pair{Method::TemplateFree, "template-free"},
+                                                    std::pair{Method::Cylinder, "cylinder"}}) {
+                    clock.restart();
+                    const MethodFace face = reconstructWith(method, false, depths);
+                    Row methodRow{c.name, sourceName, label, {}, clock.elapsedMs()};
+                    methodRow.eval = evaluateReconstruction(face.mesh, c.skin, &region);
+                    printRow(methodRow);
+                    if (!meshDir.empty()) mesh::writeMesh(stem + "-" + label + ".ply", face.mesh);
+                }
             }
             std::fflush(stdout);
             if (c.name != "mean-skull-skin") continue;
@@ -222,16 +220,16 @@ int main(int argc, char** argv) {
                     keptDepths.push_back(rhineDepths[i]);
                 }
                 Stopwatch clock;
-                Reconstructor recon(head.surface, landmarkUv, damaged, kept, keptDepths, {});
-                const Variant v = recon.reconstruct(keptDepths);
-                int overMissing = 0;
-                for (const ExtraDowel& x : recon.extraDowels()) overMissing += removed(x.dowel.position) ? 1 : 0;
-                // The default options (no extra dowels; with --extra, those over missing bone would be counted).
-                Row row{c.name + " (" + damageName + ", " + std::to_string(kept.size()) + " dowels" +
-                            (recon.extraDowels().empty() ? std::string()
-                                                         : ", " + std::to_string(overMissing) + " extras over missing bone") +
-                            ")",
-                        "rhine male normal", "H-spline", {}, clock.elapsedMs()};
+                reconstruction::Case damagedCase = methodCase;
+                damagedCase.skull = std::shared_ptr<const SkullModel>(std::shared_ptr<void>(), &damaged);
+                damagedCase.dowels.dowels = kept;
+                damagedCase.method = Method::HSpline;
+                damagedCase.hspline = {};  // the default options: no extra dowels
+                damagedCase.variants = {reconstruction::DepthVariant{}};
+                damagedCase.variants[0].depths = keptDepths;
+                const MethodFace v = reconstruction::makeMethod(damagedCase)->face(keptDepths);
+                Row row{c.name + " (" + damageName + ", " + std::to_string(kept.size()) + " dowels)", "rhine male normal",
+                        "H-spline", {}, clock.elapsedMs()};
                 row.eval = evaluateReconstruction(v.mesh, c.skin, &region);
                 printRow(row);
                 if (!meshDir.empty())

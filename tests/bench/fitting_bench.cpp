@@ -10,9 +10,11 @@
 //
 // Usage: likeness_bench_fitting [--quick]   (--quick: counts up to 1000, levels up to 3)
 //
-// Everything measured here is single-threaded library code (no TBB / OpenMP in the fitting,
-// spline or mesh libraries); the refit table additionally pins TBB to one thread.
+// The fitter runs its per-constraint loops (association, distribution, residuals) with TBB in chunks of
+// 2048 constraints, so the one-shot fits of 10 000 and more constraints use every core; the refit table
+// pins TBB to one thread. Evaluation and tessellation are single-threaded.
 #include <tbb/global_control.h>
+#include <tbb/info.h>
 
 #include <algorithm>
 #include <cmath>
@@ -204,7 +206,9 @@ int main(int argc, char** argv) {
     std::printf("- targets: head point at (u,v) + (6 sin(6 pi u) sin(4 pi v) + 3 mm) along the head normal; "
                 "(u,v) from std::mt19937(seed %u), u in [0,1), v in [0.15,0.9]\n",
                 kSeed);
-    std::printf("- all timed code is single-threaded (the libraries use no threads)\n\n");
+    std::printf("- threads: the fitter's per-constraint loops run on TBB in chunks of 2048 constraints (so 10 000 "
+                "and more use every core, %d here); evaluation and tessellation are single-threaded\n\n",
+                static_cast<int>(tbb::info::default_concurrency()));
 
     // ---------------------------------------------------------------- 1. fit table
     const std::vector<int> counts = quick ? std::vector<int>{32, 121, 1000} : std::vector<int>{32, 121, 1000, 10000, 100000};
@@ -290,7 +294,7 @@ int main(int argc, char** argv) {
                     "+ 2 mm along their normals) + fit() on the same fitter (median of %d); tessellation 128x128 with "
                     "normals (median of %d); refit+tess measured as one sequence (median of %d).\n",
                     firstRuns, refitRuns, refitRuns, refitRuns);
-        std::printf("TBB limited to 1 thread (tbb::global_control); the code timed here is single-threaded anyway.\n\n");
+        std::printf("TBB limited to 1 thread (tbb::global_control): every figure of this table is single-threaded.\n\n");
         std::printf("| route | first fit ms | refit ms | tessellate 128 ms | refit+tess ms | refit/first | iterations "
                     "first/refit | max residual mm first/refit | max angle deg first/refit | converged first/refit | "
                     "target refit+tess <= 2 ms |\n");

@@ -19,8 +19,9 @@
 #include <vector>
 
 #include "core/stopwatch.h"
-#include "forensic/reconstructor.h"
-#include "forensic/template_head.h"
+#include "methods/reconstructor.h"
+#include "methods/template_head.h"
+#include "reconstruction/make_method.h"
 #include "spline/tessellate.h"
 
 using namespace likeness;
@@ -50,9 +51,8 @@ int main(int argc, char** argv) {
         else
             templatePath = argv[i];
     }
-    const forensic::TemplateHead head = forensic::readTemplate(templatePath);
-    std::map<std::string, Vec2> landmarkUv;
-    for (const auto& l : head.landmarks) landmarkUv[l.name] = l.uv;
+    const methods::TemplateHead head = methods::readTemplate(templatePath);
+    const std::map<std::string, Vec2> landmarkUv = reconstruction::landmarkParameters(head);
 
     // The skull: the template pulled inwards by the depth field, then moved by a similarity.
     Similarity motion;
@@ -94,16 +94,16 @@ int main(int argc, char** argv) {
         Timing best;
         best.setup = best.first = best.variant = 1e300;
         for (int r = 0; r < repeat; ++r) {
-            forensic::ReconstructionOptions options;
+            methods::ReconstructionOptions options;
             options.extraDowels = extras;
             Stopwatch clock;
-            forensic::Reconstructor recon(head.surface, landmarkUv, skull, dowels, depths, options);
+            methods::Reconstructor recon(head.surface, landmarkUv, skull, dowels, depths, options);
             const double setup = clock.elapsedMs();
             clock.restart();
-            const forensic::Variant first = recon.reconstruct(depths);
+            const methods::Variant first = recon.reconstruct(depths);
             const double firstMs = clock.elapsedMs();
             clock.restart();
-            const forensic::Variant second = recon.reconstruct(fuller);
+            const methods::Variant second = recon.reconstruct(fuller);
             const double variantMs = clock.elapsedMs();
             if (setup + firstMs < best.setup + best.first) {
                 best.setup = setup;

@@ -5,6 +5,7 @@ if(LIKENESS_CLI)
     SOURCES snapshot_render_test.cpp ${PROJECT_SOURCE_DIR}/src/cli/snapshot_render.cpp
     LIBS likeness::raycast TBB::tbb
     LABELS cli)
+  target_include_directories(likeness_cli_tests PRIVATE ${CMAKE_BINARY_DIR}/include/cli)
   add_test(NAME likeness_cli_snapshot_bad_clip
            COMMAND likeness snapshot --mesh ${PROJECT_SOURCE_DIR}/tests/data/mesh/broken/empty.stl --clip q<3 --out x.png)
   set_tests_properties(likeness_cli_snapshot_bad_clip PROPERTIES PASS_REGULAR_EXPRESSION "error: --clip: expected AXIS" LABELS cli)
@@ -16,10 +17,14 @@ if(LIKENESS_CLI)
   add_test(NAME likeness_cli_bad_argument COMMAND likeness demo --samples 2)
   set_tests_properties(likeness_cli_bad_argument PROPERTIES WILL_FAIL TRUE LABELS cli)
   # CT import on the small headsq volume, read in place from ../shared/data.
-  add_test(NAME likeness_cli_segment COMMAND ${CMAKE_COMMAND} -DLIKENESS=$<TARGET_FILE:likeness>
-           -DCT=${PROJECT_SOURCE_DIR}/../shared/data/headsq/quarter.nhdr -DOUT=${CMAKE_CURRENT_BINARY_DIR}/segment
-           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_segment.cmake)
-  set_tests_properties(likeness_cli_segment PROPERTIES LABELS cli SKIP_REGULAR_EXPRESSION "shared data not found")
+  if(LIKENESS_HAVE_SHARED_DATA)
+    add_test(NAME likeness_cli_segment COMMAND ${CMAKE_COMMAND} -DLIKENESS=$<TARGET_FILE:likeness>
+             -DCT=${LIKENESS_SHARED_DATA}/headsq/quarter.nhdr -DOUT=${CMAKE_CURRENT_BINARY_DIR}/segment
+             -P ${CMAKE_CURRENT_SOURCE_DIR}/run_segment.cmake)
+    set_tests_properties(likeness_cli_segment PROPERTIES LABELS "cli;shared")
+  else()
+    likeness_left_out(likeness_cli_segment "likeness segment on headsq/quarter.nhdr")
+  endif()
   # The default template from the CGAL sample head (Debian libcgal-demo), when LIKENESS_CGAL_HEAD names it.
   set(LIKENESS_CGAL_HEAD "" CACHE FILEPATH "CGAL's data/meshes/head.off, for the default template test")
   add_test(NAME likeness_cli_template_build COMMAND ${CMAKE_COMMAND} -DLIKENESS=$<TARGET_FILE:likeness>
@@ -54,7 +59,7 @@ endif()
 if(LIKENESS_CLI)
   # likeness reconstruct's one-line errors. The ones that need the sample skull and template (prepared by
   # tools/setup.sh in build/sample) are skipped when it is missing.
-  set(sample ${CMAKE_BINARY_DIR}/sample)
+  set(sample ${LIKENESS_SAMPLE_DIR})
   set(cases ${PROJECT_SOURCE_DIR}/tests/data/forensic)
   add_test(NAME likeness_cli_reconstruct_unknown_table
            COMMAND likeness reconstruct --tables rhine:american-caucasian:male:robust --dowels ${cases}/off-skull.json)
@@ -113,7 +118,7 @@ endif()
 if(LIKENESS_CLI AND LIKENESS_STUDIO)
   # likeness render, off screen through EGL (no display needed): the sample case, and one-line errors.
   add_test(NAME likeness_cli_render COMMAND ${CMAKE_COMMAND} -DLIKENESS=$<TARGET_FILE:likeness>
-           -DSAMPLE=${CMAKE_BINARY_DIR}/sample -DDOWELS=${PROJECT_SOURCE_DIR}/assets/cases/cgal-skull/dowels.json
+           -DSAMPLE=${LIKENESS_SAMPLE_DIR} -DDOWELS=${PROJECT_SOURCE_DIR}/assets/cases/cgal-skull/dowels.json
            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/render -P ${CMAKE_CURRENT_SOURCE_DIR}/run_render.cmake)
   set_tests_properties(likeness_cli_render PROPERTIES LABELS "cli;render" SKIP_REGULAR_EXPRESSION "sample case not found")
   add_test(NAME likeness_cli_render_missing_scene

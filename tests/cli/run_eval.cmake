@@ -51,7 +51,7 @@ expect_error("landmarks missing" "few\\.json.*missing landmarks.*supraglabella" 
              --recon ${OUT}/recon.obj --dowels ${OUT}/few.json)
 expect_error("face without landmarks" "--dowels" eval --truth ${OUT}/truth.obj --recon ${OUT}/recon.obj --region face)
 file(WRITE ${OUT}/broken.json "{\"format\": \"likeness-dowels/1\", \"dowels\": [{\"name\": \"nasion\"}]}")
-expect_error("dowel without position" "broken\\.json: dowels\\[0\\].*position" eval --truth ${OUT}/truth.obj
+expect_error("dowel without position" "broken\\.json: dowel 0 .*position" eval --truth ${OUT}/truth.obj
              --recon ${OUT}/recon.obj --dowels ${OUT}/broken.json --region all)
 
 # Seed 000's Table I measures: arch dowels 0.5 mm inside the inner cube's sides, pointing out: the skull

@@ -1,8 +1,7 @@
 # Runs `likeness segment` on headsq and checks the skull and skin it reports (figures measured on
 # this data: skull 149.1 x 168.6 x 138.0 mm; skin wider than the skull on every axis but the scan height).
 if(NOT EXISTS ${CT})
-  message("shared data not found (${CT}): skipped")
-  return()
+  message(FATAL_ERROR "${CT}: missing from the development data")
 endif()
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT})

@@ -9,6 +9,7 @@
 #include "forensic/dowel_placement.h"
 #include "mesh/mesh_reader.h"
 #include "mesh/test_meshes.h"
+#include "shared_data.h"
 
 using namespace likeness;
 using namespace likeness::forensic;
@@ -70,12 +71,7 @@ TEST_CASE("Validation reports dowels into the skull, through bone and tips insid
 }
 
 TEST_CASE("Stable normals on the real mean skull: smooth where face normals are not, and outward", "[dowels][shared]") {
-    const char* root = std::getenv("LIKENESS_SHARED_DATA");
-    const std::string path = root ? std::string(root) + "/mean-skull-skin/skull.obj" : "";
-    if (path.empty() || !std::filesystem::exists(path)) {
-        WARN("shared data not found; skipped");
-        return;
-    }
+    const std::string path = likeness::testing::sharedDataFile("mean-skull-skin/skull.obj");
     const SkullModel skull(mesh::readMesh(path));
     // Points on the vault and the face: vertices in front of or above the centre, sampled at random.
     std::mt19937 rng(5);

@@ -44,24 +44,24 @@ inline std::string cgalHead() {
 
 #include <vector>
 
-#include "forensic/face_region.h"
+#include "evaluation/face_region.h"
 
 namespace likeness::forensic::test {
 
-inline std::vector<FaceLandmark> syntheticLandmarks() {
-    std::vector<FaceLandmark> l = {
+inline std::vector<evaluation::FaceLandmark> syntheticLandmarks() {
+    std::vector<evaluation::FaceLandmark> l = {
         {"supraglabella", {0, 60, 90}},     {"glabella", {0, 50, 95}},       {"nasion", {0, 40, 92}},
         {"end-of-nasals", {0, 20, 100}},    {"mid-philtrum", {0, -10, 95}},  {"upper-lip-margin", {0, -15, 96}},
         {"lower-lip-margin", {0, -25, 95}}, {"chin-lip-fold", {0, -35, 92}}, {"mental-eminence", {0, -45, 93}},
         {"beneath-chin", {0, -60, 80}},
     };
-    const std::vector<FaceLandmark> left = {
+    const std::vector<evaluation::FaceLandmark> left = {
         {"frontal-eminence", {25, 70, 80}}, {"supraorbital", {20, 45, 88}},   {"suborbital", {22, 25, 85}},
         {"lateral-orbit", {45, 35, 70}},    {"inferior-malar", {35, 10, 75}}, {"zygomatic-arch", {65, 15, 20}},
         {"supraglenoid", {65, 25, -10}},    {"gonion", {50, -40, 0}},         {"supra-m2", {30, -15, 70}},
         {"occlusal-line", {35, -20, 70}},   {"sub-m2", {30, -35, 65}},
     };
-    for (const FaceLandmark& p : left) {
+    for (const evaluation::FaceLandmark& p : left) {
         l.push_back({p.name + "-l", p.position});
         l.push_back({p.name + "-r", Vec3(-p.position.x(), p.position.y(), p.position.z())});
     }
@@ -69,8 +69,8 @@ inline std::vector<FaceLandmark> syntheticLandmarks() {
 }
 
 // Helmer's 53 landmarks (assets/landmarks/helmer.json) at plausible adult positions in the same frame.
-inline std::vector<FaceLandmark> syntheticHelmerLandmarks() {
-    std::vector<FaceLandmark> l = {
+inline std::vector<evaluation::FaceLandmark> syntheticHelmerLandmarks() {
+    std::vector<evaluation::FaceLandmark> l = {
         {"vertex", {0, 120, -5}},
         {"trichion", {0, 95, 80}},
         {"metopion", {0, 78, 88}},
@@ -87,7 +87,7 @@ inline std::vector<FaceLandmark> syntheticHelmerLandmarks() {
         {"gnathion", {0, -55, 88}},
         {"opisthocranion", {0, 50, -95}},
     };
-    const std::vector<FaceLandmark> left = {
+    const std::vector<evaluation::FaceLandmark> left = {
         {"lateral-nasal", {8, 25, 92}},
         {"alare", {12, 5, 88}},
         {"lateral-forehead", {30, 60, 80}},
@@ -108,7 +108,7 @@ inline std::vector<FaceLandmark> syntheticHelmerLandmarks() {
         {"midmasseter", {55, -15, 15}},
         {"gonion", {50, -40, 0}},
     };
-    for (const FaceLandmark& p : left) {
+    for (const evaluation::FaceLandmark& p : left) {
         l.push_back({p.name + "-l", p.position});
         l.push_back({p.name + "-r", Vec3(-p.position.x(), p.position.y(), p.position.z())});
     }

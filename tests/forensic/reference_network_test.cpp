@@ -10,6 +10,7 @@
 
 using namespace likeness;
 using namespace likeness::forensic;
+using likeness::evaluation::FaceLandmark;
 
 namespace {
 

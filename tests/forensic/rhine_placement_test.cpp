@@ -21,6 +21,7 @@
 #include "mesh/test_meshes.h"
 #include "volume/read_volume.h"
 #include "volume/tissue_surface.h"
+#include "shared_data.h"
 
 using namespace likeness;
 using namespace likeness::forensic;
@@ -33,14 +34,6 @@ const std::vector<std::string> kMidline = {"supraglabella",   "glabella",       
 const std::vector<std::string> kBilateral = {"frontal-eminence", "supraorbital",   "suborbital",   "inferior-malar",
                                              "lateral-orbit",    "zygomatic-arch", "supraglenoid", "gonion",
                                              "supra-m2",         "occlusal-line",  "sub-m2"};
-
-// The shared-data file `relative` (LIKENESS_SHARED_DATA), or nothing when it is absent.
-std::optional<std::filesystem::path> sharedData(const std::string& relative) {
-    const char* root = std::getenv("LIKENESS_SHARED_DATA");
-    if (!root) return std::nullopt;
-    const std::filesystem::path path = std::filesystem::path(root) / relative;
-    return std::filesystem::exists(path) ? std::optional(path) : std::nullopt;
-}
 
 struct Measured {
     double maxMirrorMm = 0.0;  // largest |reflect(left) − right| over the 11 pairs
@@ -139,14 +132,8 @@ ManualDistance fromManual(const SkullModel& skull, const DowelSet& automatic, co
 }
 }  // namespace
 
-TEST_CASE("Rhine placement on the mean skull: complete, symmetric, ordered, plausible", "[rhine][data]") {
-    const auto data = sharedData("mean-skull-skin/skull.obj");
-    if (!data) {
-        WARN("shared data not found; skipped");
-        SUCCEED("skipped");  // a skip, not a test without assertions
-        return;
-    }
-    const std::filesystem::path path = *data;
+TEST_CASE("Rhine placement on the mean skull: complete, symmetric, ordered, plausible", "[rhine][shared]") {
+    const std::filesystem::path path = likeness::testing::sharedDataFile("mean-skull-skin/skull.obj");
     const SkullModel skull(mesh::readMesh(path.string()));
     const Measured m = placeAndMeasure(skull, {});
     checkMidlineOrder(m);
@@ -165,14 +152,8 @@ TEST_CASE("Rhine placement on the mean skull: complete, symmetric, ordered, plau
     CHECK(m.orbitHeightR < 50.0);
 }
 
-TEST_CASE("Rhine placement follows a rigid pre-transform: the same points on a rotated mean skull", "[rhine][data]") {
-    const auto data = sharedData("mean-skull-skin/skull.obj");
-    if (!data) {
-        WARN("shared data not found; skipped");
-        SUCCEED("skipped");  // a skip, not a test without assertions
-        return;
-    }
-    const std::filesystem::path path = *data;
+TEST_CASE("Rhine placement follows a rigid pre-transform: the same points on a rotated mean skull", "[rhine][shared]") {
+    const std::filesystem::path path = likeness::testing::sharedDataFile("mean-skull-skin/skull.obj");
     mesh::TriangleMesh anatomical = mesh::readMesh(path.string());
     mesh::TriangleMesh turned = anatomical;
     Mat3 R;  // skull = R × anatomical + t: the skull lies face down along −Y, crown along +Z (as CGAL's)
@@ -241,14 +222,8 @@ TEST_CASE("Rhine placement names the landmark when a rule finds no bone", "[rhin
 }
 
 TEST_CASE("The Frankfurt horizontal on cthead: ear openings found, the skull levelled, the tilt turns it",
-          "[rhine][frankfurt][data]") {
-    const auto data = sharedData("cthead/CThead.nhdr");
-    if (!data) {
-        WARN("shared data not found; skipped");
-        SUCCEED("skipped");  // a skip, not a test without assertions
-        return;
-    }
-    const std::filesystem::path path = *data;
+          "[rhine][frankfurt][shared]") {
+    const std::filesystem::path path = likeness::testing::sharedDataFile("cthead/CThead.nhdr");
     const SkullModel skull(volume::extractBoneSurface(volume::readVolume(path.string()), {1300.0}).mesh);
     RhinePlacementOptions options;  // cthead: superior −z, anterior −y, the subject's left −x
     options.rotation << -1, 0, 0, 0, 0, -1, 0, -1, 0;
@@ -266,7 +241,7 @@ TEST_CASE("The Frankfurt horizontal on cthead: ear openings found, the skull lev
     // Measured: the scan's frame pitched 10.8 deg; porions 5.1 mm from mirror images, Frankfurt lines 84.5 and
     // 81.1 mm long (left, right).
     std::printf("cthead Frankfurt: input pitch %.2f deg\n", fh.inputPitchDeg);
-    const SkullFrame& f = level.frame;
+    const AnatomicalFrame& f = level.frame;
     auto local = [&](const std::optional<Vec3>& p) { return f.toLocal(*p); };
     const Vec3 meanLine = 0.5 * (local(fh.orbitale[0]) + local(fh.orbitale[1]) - local(fh.porion[0]) - local(fh.porion[1]));
     CHECK(std::abs(std::atan2(meanLine.y(), meanLine.z())) < 1e-6);  // levelled: orbitale and porion at one height
@@ -296,14 +271,8 @@ TEST_CASE("The Frankfurt horizontal on cthead: ear openings found, the skull lev
     CHECK(m.midlineMax < 4.0);
 }
 
-TEST_CASE("Without an ear opening (the smoothed mean skull) the frame's own pitch is kept", "[rhine][frankfurt][data]") {
-    const auto data = sharedData("mean-skull-skin/skull.obj");
-    if (!data) {
-        WARN("shared data not found; skipped");
-        SUCCEED("skipped");  // a skip, not a test without assertions
-        return;
-    }
-    const std::filesystem::path path = *data;
+TEST_CASE("Without an ear opening (the smoothed mean skull) the frame's own pitch is kept", "[rhine][frankfurt][shared]") {
+    const std::filesystem::path path = likeness::testing::sharedDataFile("mean-skull-skin/skull.obj");
     const SkullModel skull(mesh::readMesh(path.string()));
     RhinePlacementReport with, without;
     RhinePlacementOptions options;

@@ -32,7 +32,7 @@ TEST_CASE("Each projection looks along its axis; back-projection lands on the bo
     const Vec3 centre(10, -20, 30);
     const SkullModel skull = sphereSkull(centre);
     // The frame: a quarter turn about the vertical, so the skull's +X is anterior.
-    SkullFrame frame;
+    AnatomicalFrame frame;
     frame.rotation << 0, 0, -1, 0, 1, 0, 1, 0, 0;
     frame.translation = Vec3(1, 2, 3);
     const Vec3 c = frame.toLocal(centre);

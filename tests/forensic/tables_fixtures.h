@@ -13,14 +13,6 @@ inline std::string assets() {
     return std::string(LIKENESS_SOURCE_DIR) + "/assets";
 }
 
-// ../shared/reference/tissue-depths, next to $LIKENESS_SHARED_DATA (set by CTest); empty when absent.
-inline std::string referenceTables() {
-    const char* data = std::getenv("LIKENESS_SHARED_DATA");
-    if (!data) return {};
-    const std::filesystem::path p = std::filesystem::path(data) / ".." / "reference" / "tissue-depths";
-    return std::filesystem::is_directory(p) ? p.string() : std::string();
-}
-
 // Writes `text` to a fresh file in the temp directory and returns its path.
 inline std::string writeTemp(const std::string& name, const std::string& text) {
     const std::filesystem::path p = std::filesystem::temp_directory_path() / ("likeness_tables_" + name);

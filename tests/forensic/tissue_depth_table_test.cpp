@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "forensic/assets_directory.h"
 #include "forensic/tissue_depth_library.h"
+#include "shared_data.h"
 #include "tables_fixtures.h"
 
 using namespace likeness;
@@ -158,12 +159,9 @@ TEST_CASE("damaged cells stay missing, with the reason", "[forensic][tables]") {
     CHECK(missing == 19 + 5 + 5 + 12 + 5 + 14 + 4);  // C1 absent column + C1, C2 means, D1 (+ row 34), D2 (+ row 34)
 }
 
-TEST_CASE("the asset tables hold exactly the values of the reference transcription", "[forensic][tables][data]") {
-    const std::string ref = test::referenceTables();
-    if (ref.empty()) {
-        WARN("reference tissue-depth tables not found next to LIKENESS_SHARED_DATA: skipped");
-        return;
-    }
+TEST_CASE("the asset tables hold exactly the values of the reference transcription", "[forensic][tables][shared]") {
+    const std::string ref = (likeness::testing::sharedDataRoot() / ".." / "reference" / "tissue-depths").string();
+    REQUIRE(std::filesystem::is_directory(ref));
     const TissueDepthLibrary library = builtIn();
     const std::map<std::string, std::string> files = {
         {"B1_rhine_american_caucasian.csv", "rhine:american-caucasian"},

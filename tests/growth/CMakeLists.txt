@@ -1,4 +1,4 @@
-likeness_add_test_suite(likeness_growth_tests
+likeness_add_test_suite(likeness_growth_tests SHARED
   SOURCES
     growth_landmark_test.cpp
     growth_model_test.cpp

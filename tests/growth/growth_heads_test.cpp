@@ -10,19 +10,18 @@
 #include "growth/growth_model.h"
 #include "growth/weight_transfer.h"
 #include "mesh/mesh_reader.h"
+#include "shared_data.h"
 
 using namespace likeness;
 using namespace likeness::growth;
 
 namespace {
 
-// The heads in mm (scales from the data's README) with faces flipped outwards; empty when the data is absent.
+// The heads in mm (scales from the data's README) with faces flipped outwards.
 mesh::TriangleMesh head(const std::string& file, double scale) {
-    const std::string dir = mesh::test::sharedData() + "/growth-heads";
-    if (mesh::test::sharedData().empty() || !std::filesystem::exists(dir + "/" + file)) return {};
     mesh::ReadOptions o;
     o.scale = scale;
-    mesh::TriangleMesh m = mesh::readMesh(dir + "/" + file, o);
+    mesh::TriangleMesh m = mesh::readMesh(likeness::testing::sharedDataFile("growth-heads/" + file), o);
     for (Vec3i& f : m.faces) std::swap(f[1], f[2]);
     return m;
 }
@@ -50,14 +49,10 @@ double meanError(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
 TEST_CASE(
     "growth heads: 20 landmarks and interpolating moving-least-squares weights grow 6 to 12 within 1 mm "
     "on average, every landmark onto its target",
-    "[growth][data]") {
+    "[growth][shared]") {
     for (const auto& [who, k6, k12] : {std::tuple{"Boy", 15259.0, 16293.2}, std::tuple{"Girl", 14988.1, 15963.3}}) {
         const mesh::TriangleMesh at6 = head(std::string("Expected") + who + "_6_00.obj", k6);
         const mesh::TriangleMesh at12 = head(std::string("Expected") + who + "_12_00.obj", k12);
-        if (at6.positions.empty() || at12.positions.empty()) {
-            WARN("growth-heads data not found: skipped");
-            return;
-        }
         std::vector<GrowthLandmark> ls;
         for (int v : spread(at6, 20))
             ls.push_back({"v" + std::to_string(v),
@@ -80,13 +75,9 @@ TEST_CASE(
     }
 }
 
-TEST_CASE("growth heads: weights painted on the boy transfer onto the girl", "[growth][data][transfer]") {
+TEST_CASE("growth heads: weights painted on the boy transfer onto the girl", "[growth][shared][transfer]") {
     const mesh::TriangleMesh boy = head("ExpectedBoy_6_00.obj", 15259.0);
     const mesh::TriangleMesh girl = head("ExpectedGirl_6_00.obj", 14988.1);
-    if (boy.positions.empty() || girl.positions.empty()) {
-        WARN("growth-heads data not found: skipped");
-        return;
-    }
     std::vector<GrowthLandmark> ls;
     for (int v : spread(boy, 10))
         ls.push_back({"v" + std::to_string(v), v, {{6.0, boy.positions[static_cast<std::size_t>(v)]}}, std::nullopt});

@@ -1,4 +1,4 @@
-likeness_add_test_suite(likeness_mesh_tests
+likeness_add_test_suite(likeness_mesh_tests SHARED
   SOURCES
     mesh_writer_test.cpp
     obj_reader_test.cpp

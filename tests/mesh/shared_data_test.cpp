@@ -3,18 +3,15 @@
 #include "mesh/connected_components.h"
 #include "mesh/mesh_reader.h"
 #include "mesh/skull_scale.h"
+#include "shared_data.h"
 #include "test_meshes.h"
 
 using namespace likeness;
 using namespace likeness::mesh;
 
 // Real meshes read in place from ../shared/data (see each folder's README.txt for the figures).
-TEST_CASE("mean skull and skin (Bielefeld, mm): counts and bounding boxes", "[mesh][data]") {
-    const std::string data = test::sharedData();
-    if (data.empty()) {
-        WARN("LIKENESS_SHARED_DATA not set or missing: skipped");
-        return;
-    }
+TEST_CASE("mean skull and skin (Bielefeld, mm): counts and bounding boxes", "[mesh][shared]") {
+    const std::string data = likeness::testing::sharedDataRoot().string();
     const TriangleMesh skull = readMesh(data + "/mean-skull-skin/skull.obj", {1.0, true});
     CHECK(skull.vertexCount() == Approx(69122).epsilon(0.01));
     CHECK(skull.faceCount() == Approx(138496).epsilon(0.01));

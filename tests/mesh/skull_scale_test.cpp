@@ -4,6 +4,7 @@
 
 #include "mesh/mesh_reader.h"
 #include "mesh/skull_scale.h"
+#include "shared_data.h"
 #include "test_meshes.h"
 
 using namespace likeness;
@@ -30,13 +31,8 @@ TEST_CASE("suggestSkullScale prefers standard units, else maps the largest axis 
     CHECK_FALSE(plausibleSkullSize(boxOf(skullMm / 10.0).bounds()));
 }
 
-TEST_CASE("skull-yahoo (arbitrary units) is plausible in mm after the suggested scale", "[mesh][scale][data]") {
-    const std::string data = test::sharedData();
-    if (data.empty()) {
-        WARN("LIKENESS_SHARED_DATA not set or missing: skipped");
-        return;
-    }
-    const std::string path = data + "/skull-yahoo/skull.obj";
+TEST_CASE("skull-yahoo (arbitrary units) is plausible in mm after the suggested scale", "[mesh][scale][shared]") {
+    const std::string path = likeness::testing::sharedDataFile("skull-yahoo/skull.obj");
     const TriangleMesh raw = readMesh(path, {1.0, true, false});
     const double scale = suggestSkullScale(raw);
     CHECK(scale == Approx(14.4).margin(1.0));  // README: ~1 unit = 15 mm

@@ -68,12 +68,4 @@ inline std::string tempPath(const std::string& file) {
         .string();
 }
 
-// The shared data folder from LIKENESS_SHARED_DATA (set by CTest), or "" when absent.
-inline std::string sharedData() {
-    const char* env = std::getenv("LIKENESS_SHARED_DATA");
-    if (env && std::filesystem::is_directory(env)) return env;
-    const std::string fallback = std::string(LIKENESS_SOURCE_DIR) + "/../shared/data";
-    return std::filesystem::is_directory(fallback) ? fallback : std::string();
-}
-
 }  // namespace likeness::mesh::test

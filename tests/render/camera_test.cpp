@@ -8,9 +8,11 @@
 #include "mesh/test_meshes.h"
 #include "raycast/ray_scene.h"
 #include "render/camera.h"
+#include "render/render_fixtures.h"
 
 using namespace likeness;
 using namespace likeness::render;
+using likeness::render::test::castable;
 
 namespace {
 
@@ -59,8 +61,8 @@ TEST_CASE("A skull lying face towards -Y with the crown at +Z is seen face on fr
     Mat3 R;
     R << 1, 0, 0, 0, 0, 1, 0, -1, 0;
     const AnatomicalFrame frame = AnatomicalFrame::fromRotation(R);
-    CHECK(frame.up.isApprox(Vec3::UnitZ()));
-    CHECK(frame.anterior.isApprox(-Vec3::UnitY()));
+    CHECK(frame.up().isApprox(Vec3::UnitZ()));
+    CHECK(frame.anterior().isApprox(-Vec3::UnitY()));
     CHECK(frame.left().isApprox(Vec3::UnitX()));
     Camera camera;
     camera.lookFrom(StandardView::Front, frame);
@@ -110,7 +112,7 @@ TEST_CASE("project then rayThrough returns a ray through the point, perspective 
         camera.zoom(1.3);
         for (int k = 0; k < 50; ++k) {
             const Vec3 p(U(rng), U(rng), U(rng));
-            const raycast::Ray ray = camera.rayThrough(camera.project(p));
+            const raycast::Ray ray = castable(camera.rayThrough(camera.project(p)));
             INFO("orthographic " << orthographic << ", point " << p.transpose());
             CHECK(distanceToRay(ray, p) < 1e-7);
             CHECK(ray.direction.norm() == Approx(1.0));
@@ -133,7 +135,7 @@ TEST_CASE("A ray through the pixel where a sphere vertex projects hits that vert
     for (const Vec3& v : sphere.positions) {
         // Vertices well on the visible side (the hit is then the vertex, not the far side).
         if ((camera.eye() - v).normalized().dot(v.normalized()) < 0.3) continue;
-        const raycast::Hit hit = scene.intersect(camera.rayThrough(camera.project(v)));
+        const raycast::Hit hit = scene.intersect(castable(camera.rayThrough(camera.project(v))));
         REQUIRE(hit.hit);
         CHECK((hit.point - v).norm() < 1e-6);
         ++tested;

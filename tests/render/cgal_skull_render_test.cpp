@@ -56,7 +56,7 @@ TEST_CASE("The CGAL sample skull renders upright, face on, and differently in pr
     const Vec2 p = front.project(supraglabella);
     CHECK(p.y() < 180);
     CHECK(std::abs(p.x() - 240) < 10);
-    CHECK((rays.intersect(front.rayThrough(p)).point - supraglabella).norm() < 2.0);
+    CHECK((rays.intersect(castable(front.rayThrough(p))).point - supraglabella).norm() < 2.0);
     const Camera back = aim(StandardView::Back);
-    CHECK((rays.intersect(back.rayThrough(back.project(supraglabella))).point - supraglabella).norm() > 50.0);
+    CHECK((rays.intersect(castable(back.rayThrough(back.project(supraglabella)))).point - supraglabella).norm() > 50.0);
 }

@@ -6,11 +6,23 @@
 #include <string>
 
 #include "core/png_file.h"
+#include "raycast/ray.h"
+#include "render/camera.h"
 #include "render/capture_scene.h"
 #include "render/offscreen_context.h"
 #include "render/scene_renderer.h"
 
 namespace likeness::render::test {
+
+// The camera's plain ray as a raycast query (the studio's picking does the same).
+inline raycast::Ray castable(const ViewRay& view) {
+    raycast::Ray ray;
+    ray.origin = view.origin;
+    ray.direction = view.direction;
+    ray.tNear = view.tNear;
+    ray.tFar = view.tFar;
+    return ray;
+}
 
 // The process's GL context, current on the calling thread.
 inline OffscreenContext& glContext() {

@@ -3,13 +3,15 @@
 // initial one differs from the initial skull alone.
 #include <catch2/catch.hpp>
 
+#include "document/growth_commands.h"
 #include "forensic/assets_directory.h"
-#include "studio/growth_commands.h"
 #include "studio/studio_app.h"
 #include "studio_app_fixtures.h"
 
 using namespace likeness;
 using namespace likeness::studio;
+using namespace likeness::document;
+using namespace likeness::project;
 using namespace likeness::studio::test;
 
 TEST_CASE("the Growth workspace renders the grown skull over the initial one", "[studio][render][growth]") {

@@ -9,14 +9,17 @@
 #include "forensic/rhine_placement.h"
 #include "forensic/skull_model.h"
 #include "mesh/mesh_reader.h"
-#include "studio/case_commands.h"
-#include "studio/dowel_commands.h"
+#include "document/case_commands.h"
+#include "document/dowel_commands.h"
 #include "studio/studio_app.h"
 #include "studio/studio_export.h"
 #include "studio_app_fixtures.h"
+#include "shared_data.h"
 
 using namespace likeness;
 using namespace likeness::studio;
+using namespace likeness::document;
+using namespace likeness::project;
 using namespace likeness::studio::test;
 
 namespace {
@@ -143,16 +146,10 @@ TEST_CASE("turntable and sheet written a frame at a time equal those written at 
 
 // Compare with a real true skin (the registered mean skull and skin): the distances and the heat map are
 // computed on the background thread, then the view shows the skin painted red and blue.
-TEST_CASE("Compare paints a real true skin with its distance to the face", "[studio][render]") {
+TEST_CASE("Compare paints a real true skin with its distance to the face", "[studio][render][shared]") {
     const std::string sample = sampleFolderOrSkip();
     if (sample.empty()) return;
-    const char* shared = std::getenv("LIKENESS_SHARED_DATA");
-    const fs::path data = shared ? fs::path(shared) / "mean-skull-skin" : fs::path();
-    if (data.empty() || !fs::exists(data / "skin.obj")) {
-        WARN("../shared/data/mean-skull-skin is missing (LIKENESS_SHARED_DATA): skipped");
-        SUCCEED("skipped");
-        return;
-    }
+    const fs::path data = likeness::testing::sharedDataFile("mean-skull-skin");
     window();
     const fs::path folder = scratchFolder("compare");
     CaseFiles files;

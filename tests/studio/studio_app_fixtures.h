@@ -10,7 +10,7 @@
 #include <catch2/catch.hpp>
 
 #include "core/png_file.h"
-#include "studio/case_document.h"
+#include "document/case_document.h"
 #include "studio/headless_render.h"
 #include "studio/studio_window.h"
 

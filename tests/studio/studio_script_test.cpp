@@ -14,6 +14,8 @@
 using namespace likeness;
 using namespace likeness::studio;
 using namespace likeness::studio::test;
+using namespace likeness::document;
+using namespace likeness::project;
 
 TEST_CASE("the whole sample reconstruction runs as a studio script", "[studio][script]") {
     const std::string sample = sampleFolderOrSkip();

@@ -5,7 +5,7 @@ target_link_libraries(likeness_test_dicom PUBLIC likeness::core PRIVATE gdcmMSFF
 add_executable(likeness_test_write_dicom write_dicom_test_series.cpp)
 target_link_libraries(likeness_test_write_dicom PRIVATE likeness_test_dicom)
 
-likeness_add_test_suite(likeness_volume_tests
+likeness_add_test_suite(likeness_volume_tests SHARED
   SOURCES
     volume_test.cpp
     slice_file_pattern_test.cpp
@@ -23,7 +23,7 @@ likeness_add_test_suite(likeness_volume_tests
 
 # Segmentation of the real CT heads (shared data, and the CGAL skull when LIKENESS_CGAL_SKULL is set):
 # a few seconds, labelled slow.
-likeness_add_test_suite(likeness_volume_data_tests
+likeness_add_test_suite(likeness_volume_data_tests SHARED
   SOURCES tissue_surface_data_test.cpp
   LIBS likeness::volume likeness::raycast
   LABELS "volume;slow")

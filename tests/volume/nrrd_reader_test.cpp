@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/error.h"
+#include "shared_data.h"
 #include "test_volumes.h"
 #include "volume/gzip_decompress.h"
 #include "volume/nrrd_reader.h"
@@ -128,12 +129,8 @@ TEST_CASE("NRRD header errors name the file and the problem", "[volume][nrrd]") 
     fails("pattern.nhdr", "NRRD0004\n" + ok + "data file: s%s.raw 1 2 1\n", "%d");
 }
 
-TEST_CASE("the shared CThead and headsq NRRD headers read in place", "[volume][nrrd][data]") {
-    const std::string data = likeness::testing::sharedDataDir();
-    if (data.empty()) {
-        WARN("LIKENESS_SHARED_DATA not set or missing: skipping the shared CT volumes");
-        return;
-    }
+TEST_CASE("the shared CThead and headsq NRRD headers read in place", "[volume][nrrd][shared]") {
+    const std::string data = likeness::testing::sharedDataRoot().string();
     const Volume ct = readNrrd(data + "/cthead/CThead.nhdr");
     CHECK(ct.dims() == Vec3i(256, 256, 113));
     CHECK(ct.spacing() == Vec3(1, 1, 2));

@@ -74,11 +74,4 @@ inline std::string int16Bytes(const std::vector<int>& values, bool bigEndian) {
     return s;
 }
 
-// The folder of the shared development data, or "" when LIKENESS_SHARED_DATA is unset or missing.
-inline std::string sharedDataDir() {
-    const char* dir = std::getenv("LIKENESS_SHARED_DATA");
-    if (!dir || !std::filesystem::is_directory(dir)) return {};
-    return dir;
-}
-
 }  // namespace likeness::testing

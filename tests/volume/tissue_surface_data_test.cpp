@@ -8,6 +8,7 @@
 
 #include "mesh/mesh_topology.h"
 #include "raycast/ray_scene.h"
+#include "shared_data.h"
 #include "test_volumes.h"
 #include "volume/inr_reader.h"
 #include "volume/nrrd_reader.h"
@@ -61,13 +62,8 @@ void checkBox(const mesh::TriangleMesh& m, const Vec3& lo, const Vec3& hi) {
 
 }  // namespace
 
-TEST_CASE("headsq: skull and skin, the skin enclosing the skull", "[volume][data][slow]") {
-    const std::string data = likeness::testing::sharedDataDir();
-    if (data.empty()) {
-        WARN("LIKENESS_SHARED_DATA not set or missing: skipping headsq");
-        SUCCEED("skipped");
-        return;
-    }
+TEST_CASE("headsq: skull and skin, the skin enclosing the skull", "[volume][shared][slow]") {
+    const std::string data = likeness::testing::sharedDataRoot().string();
     const Volume ct = readNrrd(data + "/headsq/quarter.nhdr");
     const TissueSurface skull = extractBoneSurface(ct, {1150.0});
     const TissueSurface skin = extractSkinSurface(ct, {500.0});
@@ -84,13 +80,8 @@ TEST_CASE("headsq: skull and skin, the skin enclosing the skull", "[volume][data
     CHECK(e.outsideK.empty());  // measured: 0 of 19941
 }
 
-TEST_CASE("cthead: the skin is the head's, not the wrapping sheet, and encloses the skull", "[volume][data][slow]") {
-    const std::string data = likeness::testing::sharedDataDir();
-    if (data.empty()) {
-        WARN("LIKENESS_SHARED_DATA not set or missing: skipping cthead");
-        SUCCEED("skipped");
-        return;
-    }
+TEST_CASE("cthead: the skin is the head's, not the wrapping sheet, and encloses the skull", "[volume][shared][slow]") {
+    const std::string data = likeness::testing::sharedDataRoot().string();
     const Volume ct = readNrrd(data + "/cthead/CThead.nhdr");
     const TissueSurface skull = extractBoneSurface(ct, {1300.0});
     const TissueSurface skin = extractSkinSurface(ct, {600.0});

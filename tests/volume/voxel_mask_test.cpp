@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "mesh/mesh_topology.h"
+#include "shared_data.h"
 #include "test_volumes.h"
 #include "volume/extract_isosurface.h"
 #include "volume/nrrd_reader.h"
@@ -41,12 +42,8 @@ TEST_CASE("thresholding and the largest 26-connected component", "[volume][mask]
     CHECK(thresholdMask(v, 0.0f, 3.0f).count() < before);
 }
 
-TEST_CASE("the headsq bone surface has a head-sized bounding box", "[volume][mask][data]") {
-    const std::string data = likeness::testing::sharedDataDir();
-    if (data.empty()) {
-        WARN("LIKENESS_SHARED_DATA not set or missing: skipping headsq");
-        return;
-    }
+TEST_CASE("the headsq bone surface has a head-sized bounding box", "[volume][mask][shared]") {
+    const std::string data = likeness::testing::sharedDataRoot().string();
     const Volume ct = readNrrd(data + "/headsq/quarter.nhdr");
     const float bone = 1150.0f;  // README / VTK Medical examples: bone above ~1150
     VoxelMask mask = thresholdMask(ct, bone);

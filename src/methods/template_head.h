@@ -1,0 +1,69 @@
+#pragma once
+// The template head: the generic H-spline head every reconstruction starts from, with the default
+// (u,v) of each catalogue landmark on it.
+//
+// File "format": "likeness-template/1" (units mm, template frame: +Y up, +Z anterior, +X the subject's
+// left, origin between the ears):
+//   {"format", "units": "mm",
+//    "source": {"mesh": "<file name>", "transform": {scale, rotation, translation}},  mesh -> template
+//    "surface": {likeness-hspline/1; its levels[].refined_cells are the refinement regions},
+//    "face_region": {"min_z", "min_y", "max_y"},          the box level 2+ were refined over
+//    "landmarks": [{"name", "uv": [u,v], "skin": [x,y,z], "distance_mm"}],  distance = |S(uv) - skin|
+//    "fit_report": {rays, fit_samples, unknowns, reparameterisations, time_ms,
+//                   mesh_to_surface, mesh_to_surface_face, surface_to_mesh, surface_to_mesh_face}}
+
+#include <string>
+#include <vector>
+
+#include "core/json_file.h"
+#include "forensic/skin_landmarks.h"
+#include "mesh/triangle_mesh.h"
+#include "methods/head_mesh_fit.h"
+#include "spline/hierarchical_surface.h"
+
+namespace likeness::methods {
+
+inline constexpr const char* kTemplateFormat = "likeness-template/1";
+
+struct TemplateLandmark {
+    std::string name;
+    Vec2 uv = Vec2::Zero();    // default parameter on the template surface
+    Vec3 skin = Vec3::Zero();  // skin landmark position, template frame, mm
+    double distance = 0.0;     // |S(uv) - skin|, mm
+};
+
+struct TemplateHead {
+    spline::HierarchicalSurface surface;
+    std::vector<TemplateLandmark> landmarks;  // catalogue order
+    std::string sourceMesh;
+    forensic::HeadTransform transform;  // source mesh -> template frame
+    FaceBox face;
+    HeadFitReport report;
+
+    // The landmark called `name`, or nullptr.
+    const TemplateLandmark* landmark(const std::string& name) const;
+};
+
+struct TemplateBuildOptions {
+    HeadMeshFitOptions fit;
+    std::string sourceMesh;  // recorded in the template (file name)
+};
+
+struct TemplateBuild {
+    TemplateHead head;
+    HeadFitReport report;
+};
+
+// Fits the template to `mesh` (in its own frame; the landmarks' transform takes it to the template
+// frame) and projects every skin landmark to its closest point on the fitted surface.
+TemplateBuild buildTemplate(const mesh::TriangleMesh& mesh, const forensic::SkinLandmarks& landmarks,
+                            const TemplateBuildOptions& options = {});
+
+Json templateToJson(const TemplateHead& head);
+// Errors name `context`: wrong format, missing field, unknown or missing landmark, (u,v) out of range.
+TemplateHead templateFromJson(const Json& doc, const std::string& context);
+// Saved atomically.
+void writeTemplate(const std::string& path, const TemplateHead& head);
+TemplateHead readTemplate(const std::string& path);
+
+}  // namespace likeness::methods
