@@ -29,6 +29,7 @@ add_library(likeness_forensic
   skin_landmarks.cpp
   skull_model.cpp
   skull_projection.cpp
+  skull_symmetry.cpp
   surface_distance.cpp
   template_free.cpp
   template_head.cpp

@@ -4,8 +4,8 @@
 // skull needs to be oriented previously ... an inverse transformation is applied". All rules work in a
 // "sagittal frame": the options' rigid pre-transform into the anatomical frame (+X subject's left, +Y up, +Z
 // anterior), then re-centred and re-oriented so that x = 0 is the mid-sagittal plane fitted by reflective
-// symmetry (below), then turned about x to the Frankfurt horizontal (below) and the user's tilt. A ray along
-// −Z at (x, y) is the back-projection of the front projection's image point (x, y) (SkullProjection);
+// symmetry (skull_symmetry.h), then turned about x to the Frankfurt horizontal (below) and the user's tilt. A
+// ray along −Z at (x, y) is the back-projection of the front projection's image point (x, y) (SkullProjection);
 // rays along ∓X those of the left and right projections at (∓z, y), rays along +Y those of the inferior
 // one. Distances are mm.
 //
@@ -14,11 +14,6 @@
 // orbitales' mean is level, and the rules run again. Where no porion is found the first pass stands; where
 // a rule fails in the turned frame (and the user asked no tilt) the first pass stands too, and the report
 // says why.
-//
-// Mid-sagittal plane: skull vertices p are reflected through the current plane, the closest skull point
-// q of each reflection is found, pairs beyond 2.5 × the median distance (at least 1 mm) are dropped, and
-// the plane is refitted from the pairs: its normal the dominant direction of Σ (p − q)(p − q)ᵀ, its offset
-// the mean of n · (p + q) / 2 (a reflection ICP; a few iterations from the bounding-box centre).
 //
 // The midline profile P(y) is the z of the first hit of a ray along −Z in the plane x = 0 at height y
 // (0.5 mm steps, top to bottom): the most anterior bone of the mid-sagittal section.
@@ -92,22 +87,22 @@
 #include <optional>
 #include <tuple>
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include "core/error.h"
 #include "forensic/dowel_placement.h"
+#include "forensic/skull_symmetry.h"
 
 namespace likeness::forensic {
 namespace {
 
-constexpr double kStep = 0.5;           // scan step, mm
-constexpr int kOrbitGap = 10;           // samples (5 mm) of bone inside an orbit run that are bridged
-constexpr double kOrbitBreadth = 40.0;  // mm, an upper bound of the adult orbit breadth
+constexpr double kStep = 0.5;                   // scan step, mm
+constexpr int kOrbitGap = 10;                   // samples (5 mm) of bone inside an orbit run that are bridged
+constexpr double kOrbitBreadth = 40.0;          // mm, an upper bound of the adult orbit breadth
 constexpr double kPorionBehindOrbitale = 78.0;  // mm
 constexpr double kPorionReach = 25.0;           // mm
 constexpr double kOcclusalCantDeg = 10.0;       // occlusal plane to the Frankfurt horizontal, rising backwards
-constexpr double kFrankfurtMaxPitchDeg = 30.0;   // a larger estimate is taken for a wrong one
+constexpr double kFrankfurtMaxPitchDeg = 30.0;  // a larger estimate is taken for a wrong one
 constexpr double kRamusReach = 50.0;            // mm in front of the porion: the ramus' anterior border at most
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -124,73 +119,10 @@ std::string fmt(const char* f, double a, double b = 0.0, double c = 0.0) {
 // Skull coordinates -> sagittal frame: local = R × skull + t.
 class Placer {
   public:
-    Placer(const SkullModel& skull, Mat3 R, Vec3 t) : skull_(skull), R_(std::move(R)), t_(std::move(t)) {}
+    Placer(const SkullModel& skull, const Mat3& R, const Vec3& t) : skull_(skull) { setFrame(R, t); }
 
     Vec3 toLocal(const Vec3& p) const { return R_ * p + t_; }
     Vec3 toSkull(const Vec3& q) const { return R_.transpose() * (q - t_); }
-
-    // Reflection ICP of the mid-sagittal plane; re-bases the frame on it. Returns the RMS of the kept pairs.
-    double fitSymmetry(int iterations, int samples) {
-        const auto& V = skull_.mesh().positions;
-        const std::size_t stride = std::max<std::size_t>(1, V.size() / std::max(1, samples));
-        std::vector<Vec3> sample;
-        for (std::size_t i = 0; i < V.size(); i += stride) sample.push_back(V[i]);
-        {  // start at the bounding-box centre in x
-            double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-            for (const Vec3& p : sample) {
-                const double x = toLocal(p).x();
-                lo = std::min(lo, x);
-                hi = std::max(hi, x);
-            }
-            t_.x() -= 0.5 * (lo + hi);
-        }
-        double rms = 0.0;
-        for (int it = 0; it < iterations; ++it) {
-            std::vector<Vec3> P, Q;
-            std::vector<double> d;
-            for (const Vec3& s : sample) {
-                const Vec3 p = toLocal(s);
-                const Vec3 r(-p.x(), p.y(), p.z());
-                const Vec3 q = toLocal(skull_.scene().closestPoint(toSkull(r)).point);
-                P.push_back(p);
-                Q.push_back(q);
-                d.push_back((q - r).norm());
-            }
-            std::vector<double> sorted = d;
-            std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-            const double limit =
-                std::max(2.5 * sorted[sorted.size() / 2], 1.0);  // mm; voxel meshes have many exact pairs
-            Mat3 S = Mat3::Zero();
-            double sum2 = 0.0;
-            int kept = 0;
-            for (std::size_t i = 0; i < P.size(); ++i) {
-                if (d[i] > limit) continue;
-                const Vec3 e = P[i] - Q[i];
-                S += e * e.transpose();
-                sum2 += d[i] * d[i];
-                ++kept;
-            }
-            if (kept < 10) fail("mid-sagittal plane", "too few symmetric vertex pairs");
-            rms = std::sqrt(sum2 / kept);
-            Eigen::SelfAdjointEigenSolver<Mat3> eig(S);
-            Vec3 n = eig.eigenvectors().col(2);
-            if (n.x() < 0) n = -n;
-            double c = 0.0;
-            for (std::size_t i = 0; i < P.size(); ++i)
-                if (d[i] <= limit) c += n.dot(0.5 * (P[i] + Q[i]));
-            c /= kept;
-            const Vec3 ey = (Vec3::UnitY() - Vec3::UnitY().dot(n) * n).normalized();
-            Mat3 Rn;
-            Rn.row(0) = n.transpose();
-            Rn.row(1) = ey.transpose();
-            Rn.row(2) = n.cross(ey).transpose();
-            R_ = Rn * R_;
-            t_ = Rn * (t_ - c * n);
-        }
-        box_ = mesh::AxisBox();
-        for (const Vec3& p : V) box_.extend(toLocal(p));
-        return rms;
-    }
 
     // Turns the frame about its x axis (the mid-sagittal plane stays x = 0) by `radians`: a point at
     // (y, z) goes to (y cos θ − z sin θ, y sin θ + z cos θ).
@@ -310,7 +242,6 @@ struct Placed {
     Vec3 local;
     std::string method;
 };
-
 
 // The rules in one frame; also what the Frankfurt horizontal is estimated from.
 struct Orbit {
@@ -738,8 +669,16 @@ std::optional<Vec3> findPorion(const Placer& F, const Vec3& expected, int s) {
 }  // namespace
 
 DowelSet placeRhineDowels(const SkullModel& skull, const RhinePlacementOptions& options, RhinePlacementReport* report) {
-    Placer F(skull, options.rotation, options.translation);
-    const double symmetryRms = F.fitSymmetry(options.symmetryIterations, options.symmetrySamples);
+    SymmetryPlaneOptions so;
+    so.iterations = options.symmetryIterations;
+    so.samples = options.symmetrySamples;
+    SymmetryPlane plane;
+    try {
+        plane = fitSymmetryPlane(skull, {options.rotation, options.translation}, so);
+    } catch (const Error& e) {
+        throw Error(std::string("Rhine placement: ") + e.what());
+    }
+    Placer F(skull, plane.frame.rotation, plane.frame.translation);
     Pass pass = runRules(skull, F);
     FrankfurtEstimate fh;
     if (options.frankfurt) {
@@ -769,7 +708,8 @@ DowelSet placeRhineDowels(const SkullModel& skull, const RhinePlacementOptions& 
             const double pitchDeg = std::atan2(o->y() - p->y(), o->z() - p->z()) * 180.0 / M_PI;
             const double length = std::hypot(o->y() - p->y(), o->z() - p->z());
             if (std::abs(pitchDeg) > kFrankfurtMaxPitchDeg || length < 55.0 || length > 110.0) {
-                fh.failure = fmt("the estimate is implausible (pitch %.1f deg, porion-orbitale %.1f mm)", pitchDeg, length);
+                fh.failure =
+                    fmt("the estimate is implausible (pitch %.1f deg, porion-orbitale %.1f mm)", pitchDeg, length);
             } else {
                 fh.found = true;
                 fh.inputPitchDeg = pitchDeg;
@@ -787,7 +727,8 @@ DowelSet placeRhineDowels(const SkullModel& skull, const RhinePlacementOptions& 
         for (int side = 0; side < 2; ++side)
             if (fh.found && fh.porion[side]) ear[side] = F.toLocal(*fh.porion[side]);
         for (int side = 0; side < 2; ++side)
-            if (!ear[side] && ear[1 - side]) ear[side] = Vec3(-ear[1 - side]->x(), ear[1 - side]->y(), ear[1 - side]->z());
+            if (!ear[side] && ear[1 - side])
+                ear[side] = Vec3(-ear[1 - side]->x(), ear[1 - side]->y(), ear[1 - side]->z());
         try {
             pass = runRules(skull, F, ear);
             fh.applied = fh.found;
@@ -816,7 +757,7 @@ DowelSet placeRhineDowels(const SkullModel& skull, const RhinePlacementOptions& 
         const Mat3& R = F.rotation();
         report->planeNormal = R.row(0).transpose();  // local x axis in skull coordinates
         report->planeOffset = -F.translation().x();
-        report->symmetryRmsMm = symmetryRms;
+        report->symmetryRmsMm = plane.rmsMm;
         report->frankfurt = fh;
         report->frame.rotation = F.rotation();
         report->frame.translation = F.translation();

@@ -23,6 +23,7 @@ likeness_add_test_suite(likeness_forensic_tests
     vault_dowels_test.cpp
     rhine_placement_test.cpp
     skull_projection_test.cpp
+    skull_symmetry_test.cpp
     surface_distance_test.cpp
     template_free_test.cpp
     template_head_test.cpp
