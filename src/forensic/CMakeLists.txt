@@ -15,6 +15,7 @@ add_library(likeness_forensic
   vault_dowels.cpp
   face_measures.cpp
   face_region.cpp
+  frankfurt_horizontal.cpp
   head_alignment.cpp
   head_mesh_fit.cpp
   heatmap.cpp
@@ -24,6 +25,7 @@ add_library(likeness_forensic
   landmark_picks.cpp
   naive_offset.cpp
   outer_surface.cpp
+  projection_rays.cpp
   reconstructor.cpp
   reference_network.cpp
   skin_landmarks.cpp

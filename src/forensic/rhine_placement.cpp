@@ -5,15 +5,14 @@
 // "sagittal frame": the options' rigid pre-transform into the anatomical frame (+X subject's left, +Y up, +Z
 // anterior), then re-centred and re-oriented so that x = 0 is the mid-sagittal plane fitted by reflective
 // symmetry (skull_symmetry.h), then turned about x to the Frankfurt horizontal (below) and the user's tilt. A
-// ray along −Z at (x, y) is the back-projection of the front projection's image point (x, y) (SkullProjection);
+// ray along −Z at (x, y) is the back-projection of the front projection's image point (x, y) (ProjectionRays);
 // rays along ∓X those of the left and right projections at (∓z, y), rays along +Y those of the inferior
 // one. Distances are mm.
 //
-// Frankfurt horizontal: the rules run once in the symmetry frame; orbitale (findOrbitale) and porion
-// (findPorion) are found from that pass; the frame is turned so that the line from the porions' mean to the
-// orbitales' mean is level, and the rules run again. Where no porion is found the first pass stands; where
-// a rule fails in the turned frame (and the user asked no tilt) the first pass stands too, and the report
-// says why.
+// Frankfurt horizontal (frankfurt_horizontal.h): the rules run once in the symmetry frame; orbitale and porion
+// are found from that pass (estimateFrankfurtHorizontal); the frame is turned so that the line from the porions' mean
+// to the orbitales' mean is level, and the rules run again. Where no porion is found the first pass stands; where a
+// rule fails in the turned frame (and the user asked no tilt) the first pass stands too, and the report says why.
 //
 // The midline profile P(y) is the z of the first hit of a ray along −Z in the plane x = 0 at height y
 // (0.5 mm steps, top to bottom): the most anterior bone of the mid-sagittal section.
@@ -87,23 +86,19 @@
 #include <optional>
 #include <tuple>
 
-#include <Eigen/Geometry>
-
 #include "core/error.h"
 #include "forensic/dowel_placement.h"
+#include "forensic/frankfurt_horizontal.h"
+#include "forensic/projection_rays.h"
 #include "forensic/skull_symmetry.h"
 
 namespace likeness::forensic {
 namespace {
 
-constexpr double kStep = 0.5;                   // scan step, mm
-constexpr int kOrbitGap = 10;                   // samples (5 mm) of bone inside an orbit run that are bridged
-constexpr double kOrbitBreadth = 40.0;          // mm, an upper bound of the adult orbit breadth
-constexpr double kPorionBehindOrbitale = 78.0;  // mm
-constexpr double kPorionReach = 25.0;           // mm
-constexpr double kOcclusalCantDeg = 10.0;       // occlusal plane to the Frankfurt horizontal, rising backwards
-constexpr double kFrankfurtMaxPitchDeg = 30.0;  // a larger estimate is taken for a wrong one
-constexpr double kRamusReach = 50.0;            // mm in front of the porion: the ramus' anterior border at most
+constexpr double kStep = 0.5;              // scan step, mm
+constexpr double kOrbitBreadth = 40.0;     // mm, an upper bound of the adult orbit breadth
+constexpr double kOcclusalCantDeg = 10.0;  // occlusal plane to the Frankfurt horizontal, rising backwards
+constexpr double kRamusReach = 50.0;       // mm in front of the porion: the ramus' anterior border at most
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 [[noreturn]] void fail(const std::string& landmark, const std::string& what) {
@@ -115,65 +110,6 @@ std::string fmt(const char* f, double a, double b = 0.0, double c = 0.0) {
     std::snprintf(buffer, sizeof buffer, f, a, b, c);
     return buffer;
 }
-
-// Skull coordinates -> sagittal frame: local = R × skull + t.
-class Placer {
-  public:
-    Placer(const SkullModel& skull, const Mat3& R, const Vec3& t) : skull_(skull) { setFrame(R, t); }
-
-    Vec3 toLocal(const Vec3& p) const { return R_ * p + t_; }
-    Vec3 toSkull(const Vec3& q) const { return R_.transpose() * (q - t_); }
-
-    // Turns the frame about its x axis (the mid-sagittal plane stays x = 0) by `radians`: a point at
-    // (y, z) goes to (y cos θ − z sin θ, y sin θ + z cos θ).
-    void pitch(double radians) {
-        const Mat3 Rx = Eigen::AngleAxisd(radians, Vec3::UnitX()).toRotationMatrix();
-        setFrame(Rx * R_, Rx * t_);
-    }
-    void setFrame(const Mat3& R, const Vec3& t) {
-        R_ = R;
-        t_ = t;
-        box_ = mesh::AxisBox();
-        for (const Vec3& p : skull_.mesh().positions) box_.extend(toLocal(p));
-    }
-
-    const mesh::AxisBox& box() const { return box_; }
-    const Mat3& rotation() const { return R_; }
-    const Vec3& translation() const { return t_; }
-
-    // First hit (local point) of the local ray origin + t·dir whose point satisfies `accept`.
-    std::optional<Vec3> cast(const Vec3& origin, const Vec3& dir,
-                             const std::function<bool(const Vec3&)>& accept = {}) const {
-        raycast::Ray ray;
-        ray.origin = toSkull(origin);
-        ray.direction = R_.transpose() * dir.normalized();
-        if (!accept) {
-            const raycast::Hit h = skull_.scene().intersect(ray);
-            if (!h.hit) return std::nullopt;
-            return toLocal(h.point);
-        }
-        for (const raycast::Hit& h : skull_.scene().intersectAll(ray)) {
-            const Vec3 q = toLocal(h.point);
-            if (accept(q)) return q;
-        }
-        return std::nullopt;
-    }
-    std::optional<Vec3> front(double x, double y) const {
-        return cast(Vec3(x, y, box_.max.z() + 20.0), -Vec3::UnitZ());
-    }
-    // Along −s·X from outside side s; `lateral` = s·x of the hit.
-    std::optional<Vec3> lateral(int s, double y, double z, const std::function<bool(const Vec3&)>& accept = {}) const {
-        const double xo = std::max(std::abs(box_.min.x()), std::abs(box_.max.x())) + 20.0;
-        return cast(Vec3(s * xo, y, z), Vec3(-s, 0, 0), accept);
-    }
-    std::optional<Vec3> below(double x, double z) const { return cast(Vec3(x, box_.min.y() - 20.0, z), Vec3::UnitY()); }
-
-  private:
-    const SkullModel& skull_;
-    Mat3 R_;
-    Vec3 t_;
-    mesh::AxisBox box_;
-};
 
 double zOf(const std::optional<Vec3>& h) {
     return h ? h->z() : kNaN;
@@ -244,17 +180,15 @@ struct Placed {
 };
 
 // The rules in one frame; also what the Frankfurt horizontal is estimated from.
-struct Orbit {
-    double xc = 0, uMed = 0, uLat = 0, yTop = 0, yBot = 0;  // centre line, medial/lateral ends, top/bottom heights
-};
 struct Pass {
     std::vector<Placed> out;
-    std::array<Orbit, 2> orbit;  // [0] the left (+x), [1] the right
+    std::array<OrbitOutline, 2> orbit;  // [0] the left (+x), [1] the right
+    double nasionZ = 0;
 };
 
 // `porion` (local, per side; from the Frankfurt estimate once the frame is level) anchors the rules of the
 // arch, the jaw joint and the ramus where it is known (see the header comment).
-Pass runRules(const SkullModel& skull, const Placer& F, const std::array<std::optional<Vec3>, 2>& porion = {}) {
+Pass runRules(const ProjectionRays& F, const std::array<std::optional<Vec3>, 2>& porion = {}) {
     Pass pass;
     auto& out = pass.out;
     const mesh::AxisBox& box = F.box();
@@ -347,6 +281,7 @@ Pass runRules(const SkullModel& skull, const Placer& F, const std::array<std::op
 
     // ==== bilateral ====
     const double zN = P.z[in], yN = P.y[in];
+    pass.nasionZ = zN;
     const double yBite = yUpperTip;
     const double zIncisor = P.z[profileAt("occlusal-line", yUpperTip)];
     std::vector<std::vector<Placed>> sides(2);
@@ -359,7 +294,7 @@ Pass runRules(const SkullModel& skull, const Placer& F, const std::array<std::op
         };
         auto deepAt = [&](double x, double y) {
             const auto h = F.front(x, y);
-            return !h || h->z() < zN - 25.0;
+            return !h || h->z() < zN - kOrbitDepthBehindNasionMm;
         };
         // orbit: alternate vertical and horizontal scans of the deep (orbit) run
         double xc = 0.23 * width, yTop = 0, yBot = 0, uMed = 0, uLat = 0;
@@ -370,7 +305,7 @@ Pass runRules(const SkullModel& skull, const Placer& F, const std::array<std::op
                 ys.push_back(y);
                 deep.push_back(deepAt(s * xc, y));
             }
-            const auto [a, b] = longestRun(deep, kOrbitGap);
+            const auto [a, b] = longestRun(deep, kOrbitBoneGapSamples);
             if (a < 0 || ys[a] - ys[b] < 15.0) fail("supraorbital" + sfx, "no orbit found below the brow");
             yTop = ys[a];
             yBot = ys[b];
@@ -381,7 +316,7 @@ Pass runRules(const SkullModel& skull, const Placer& F, const std::array<std::op
                 us.push_back(u);
                 deep.push_back(deepAt(s * u, yc));
             }
-            const auto [c, d] = longestRun(deep, kOrbitGap);
+            const auto [c, d] = longestRun(deep, kOrbitBoneGapSamples);
             if (c < 0 || us[d] - us[c] < 15.0) fail("lateral-orbit" + sfx, "no orbit found across the face");
             uMed = us[c];
             uLat = std::min(us[d], uMed + kOrbitBreadth);  // behind a thin lateral rim the temporal fossa is deep too
@@ -500,8 +435,8 @@ Pass runRules(const SkullModel& skull, const Placer& F, const std::array<std::op
             // rigid pre-transform, where the 1 mm grid is not)
             if (go) {
                 const Vec3 seen = *go;
-                for (const Vec3& v : skull.mesh().positions) {
-                    const Vec3 q = F.toLocal(v);
+                for (const Vec3& v : F.skull().mesh().positions) {
+                    const Vec3 q = F.frame().toLocal(v);
                     if ((q - seen).squaredNorm() > 36.0 || s * q.x() < lateralMin) continue;
                     if (-q.y() - q.z() > -go->y() - go->z()) go = q;
                 }
@@ -542,130 +477,6 @@ Pass runRules(const SkullModel& skull, const Placer& F, const std::array<std::op
     return pass;
 }
 
-// ==== Frankfurt horizontal ====
-// Orbitale: the lowest point of the orbit's lower margin, from vertical front-projection scans across the
-// middle 70 % of the orbit's breadth (the bottom of the deep run through the orbit centre; the point is the
-// rim just below it), ignoring columns more than 8 mm below the columns' median.
-std::optional<Vec3> findOrbitale(const Placer& F, const Orbit& o, int s, double zN) {
-    const double yc = 0.5 * (o.yTop + o.yBot);
-    std::vector<Vec3> rims;
-    const double u0 = o.uMed + 0.15 * (o.uLat - o.uMed), u1 = o.uLat - 0.15 * (o.uLat - o.uMed);
-    for (double u = u0; u <= u1; u += kStep) {
-        double y = yc, lastDeep = yc;
-        int gap = 0;
-        for (; y >= yc - 40.0; y -= kStep) {
-            const auto h = F.front(s * u, y);
-            if (!h || h->z() < zN - 25.0) {
-                lastDeep = y;
-                gap = 0;
-            } else if (++gap > kOrbitGap) {
-                break;
-            }
-        }
-        if (const auto rim = F.front(s * u, lastDeep - kStep)) rims.push_back(*rim);
-    }
-    if (rims.empty()) return std::nullopt;
-    // A column whose scan ran on past the orbit floor (into the maxillary sinus) lies far below the others:
-    // the lowest of the columns within 8 mm of their median height.
-    std::vector<double> heights;
-    for (const Vec3& r : rims) heights.push_back(r.y());
-    std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
-    const double median = heights[heights.size() / 2];
-    std::optional<Vec3> best;
-    for (const Vec3& r : rims)
-        if (r.y() >= median - 8.0 && (!best || r.y() < best->y())) best = r;
-    return best;
-}
-
-// Porion: the top of the external acoustic meatus, found in the lateral projection. It is expected 78 mm
-// behind the orbitale at its height (average adult proportions: the Frankfurt line is about 75–85 mm long).
-// The lateral offsets w(y, z) of a 60 × 60 mm window around that place are closed morphologically (a 7 mm
-// disk: dilation then erosion), which fills holes narrower than 14 mm; pixels at least 5 mm below the closed
-// surface, or without bone, are pits. The pit component (4-connected, 10–300 mm², not touching the window's
-// edge) nearest the expected place, within 25 mm of it, is the meatus; porion is the bone just above its
-// highest pixel. Nothing is found on a skull whose meatus is closed or shallow (a smoothed mean skull).
-std::optional<Vec3> findPorion(const Placer& F, const Vec3& expected, int s) {
-    const double z0 = expected.z() - 30.0, y0 = expected.y() - 35.0;
-    const int nz = int(60.0 / kStep) + 1, ny = int(60.0 / kStep) + 1;
-    std::vector<double> w(std::size_t(nz) * ny);
-    double lowest = std::numeric_limits<double>::infinity();
-    for (int j = 0; j < ny; ++j)
-        for (int i = 0; i < nz; ++i) {
-            const auto h = F.lateral(s, y0 + j * kStep, z0 + i * kStep);
-            w[std::size_t(j) * nz + i] = h ? s * h->x() : kNaN;
-            if (h) lowest = std::min(lowest, s * h->x());
-        }
-    if (!std::isfinite(lowest)) return std::nullopt;
-    std::vector<double> filled = w;
-    for (double& v : filled)
-        if (std::isnan(v)) v = lowest - 20.0;
-    const int rad = int(7.0 / kStep);
-    auto morph = [&](const std::vector<double>& in, bool dilate) {
-        std::vector<double> o(in.size());
-        for (int j = 0; j < ny; ++j)
-            for (int i = 0; i < nz; ++i) {
-                double m = dilate ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
-                for (int dj = -rad; dj <= rad; ++dj)
-                    for (int di = -rad; di <= rad; ++di) {
-                        if (di * di + dj * dj > rad * rad) continue;
-                        const int jj = j + dj, ii = i + di;
-                        if (jj < 0 || ii < 0 || jj >= ny || ii >= nz) continue;
-                        const double v = in[std::size_t(jj) * nz + ii];
-                        m = dilate ? std::max(m, v) : std::min(m, v);
-                    }
-                o[std::size_t(j) * nz + i] = m;
-            }
-        return o;
-    };
-    const std::vector<double> closed = morph(morph(filled, true), false);
-    std::vector<int> label(w.size(), -1);
-    auto pit = [&](std::size_t k) { return std::isnan(w[k]) || closed[k] - w[k] >= 5.0; };
-    std::optional<Vec3> best;
-    double bestDistance = std::numeric_limits<double>::infinity();
-    const double ez = expected.z(), ey = expected.y();
-    int next = 0;
-    for (std::size_t start = 0; start < w.size(); ++start) {
-        if (label[start] >= 0 || !pit(start)) continue;
-        std::vector<std::size_t> stack{start}, members;
-        label[start] = next;
-        bool edge = false;
-        while (!stack.empty()) {
-            const std::size_t k = stack.back();
-            stack.pop_back();
-            members.push_back(k);
-            const int i = int(k % nz), j = int(k / nz);
-            if (i == 0 || j == 0 || i == nz - 1 || j == ny - 1) edge = true;
-            const int di[4] = {1, -1, 0, 0}, dj[4] = {0, 0, 1, -1};
-            for (int q = 0; q < 4; ++q) {
-                const int ii = i + di[q], jj = j + dj[q];
-                if (ii < 0 || jj < 0 || ii >= nz || jj >= ny) continue;
-                const std::size_t kk = std::size_t(jj) * nz + ii;
-                if (label[kk] < 0 && pit(kk)) label[kk] = next, stack.push_back(kk);
-            }
-        }
-        ++next;
-        const double area = members.size() * kStep * kStep;
-        if (edge || area < 10.0 || area > 300.0) continue;
-        double cz = 0, cy = 0;
-        int top = 0;
-        for (std::size_t k : members) {
-            cz += z0 + int(k % nz) * kStep, cy += y0 + int(k / nz) * kStep;
-            top = std::max(top, int(k / nz));
-        }
-        cz /= members.size(), cy /= members.size();
-        const double distance = std::hypot(cz - ez, cy - ey);
-        if (distance > kPorionReach || distance >= bestDistance) continue;
-        std::vector<double> topZ;
-        for (std::size_t k : members)
-            if (int(k / nz) == top) topZ.push_back(z0 + int(k % nz) * kStep);
-        const auto rim = F.lateral(s, y0 + (top + 1) * kStep, topZ[topZ.size() / 2]);
-        if (!rim) continue;
-        best = rim;
-        bestDistance = distance;
-    }
-    return best;
-}
-
 }  // namespace
 
 DowelSet placeRhineDowels(const SkullModel& skull, const RhinePlacementOptions& options, RhinePlacementReport* report) {
@@ -678,64 +489,29 @@ DowelSet placeRhineDowels(const SkullModel& skull, const RhinePlacementOptions& 
     } catch (const Error& e) {
         throw Error(std::string("Rhine placement: ") + e.what());
     }
-    Placer F(skull, plane.frame.rotation, plane.frame.translation);
-    Pass pass = runRules(skull, F);
+    SkullFrame frame = plane.frame;
+    Pass pass = runRules(ProjectionRays(skull, frame));
     FrankfurtEstimate fh;
-    if (options.frankfurt) {
-        const auto find = [&](const std::string& name) {
-            for (const Placed& p : pass.out)
-                if (p.name == name) return p.local;
-            fail(name, "missing from the first pass");
-        };
-        const double zN = find("nasion").z();
-        std::array<std::optional<Vec3>, 2> orbitale, porion;
-        for (int side = 0; side < 2; ++side) orbitale[side] = findOrbitale(F, pass.orbit[side], side == 0 ? 1 : -1, zN);
-        for (int side = 0; side < 2; ++side) {
-            const auto& o = orbitale[side] ? orbitale[side] : orbitale[1 - side];
-            if (!o) continue;
-            porion[side] = findPorion(F, *o - Vec3(0, 0, kPorionBehindOrbitale), side == 0 ? 1 : -1);
-        }
-        auto mean = [](const std::array<std::optional<Vec3>, 2>& a) -> std::optional<Vec3> {
-            if (a[0] && a[1]) return 0.5 * (*a[0] + *a[1]);
-            return a[0] ? a[0] : a[1];
-        };
-        const auto o = mean(orbitale), p = mean(porion);
-        for (int side = 0; side < 2; ++side) {
-            if (orbitale[side]) fh.orbitale[side] = F.toSkull(*orbitale[side]);
-            if (porion[side]) fh.porion[side] = F.toSkull(*porion[side]);
-        }
-        if (o && p) {
-            const double pitchDeg = std::atan2(o->y() - p->y(), o->z() - p->z()) * 180.0 / M_PI;
-            const double length = std::hypot(o->y() - p->y(), o->z() - p->z());
-            if (std::abs(pitchDeg) > kFrankfurtMaxPitchDeg || length < 55.0 || length > 110.0) {
-                fh.failure =
-                    fmt("the estimate is implausible (pitch %.1f deg, porion-orbitale %.1f mm)", pitchDeg, length);
-            } else {
-                fh.found = true;
-                fh.inputPitchDeg = pitchDeg;
-            }
-        }
-    }
+    if (options.frankfurt) fh = estimateFrankfurtHorizontal(ProjectionRays(skull, frame), pass.orbit, pass.nasionZ);
     const double pitch = (fh.found ? fh.inputPitchDeg : 0.0) - options.frankfurtTiltDeg;
     if (pitch != 0.0 || fh.found) {
-        const Mat3 inputR = F.rotation();
-        const Vec3 inputT = F.translation();
-        if (pitch != 0.0) F.pitch(pitch * M_PI / 180.0);
+        const SkullFrame input = frame;
+        if (pitch != 0.0) frame = pitchFrame(frame, pitch);
         // The ear anchors of the second pass; one found porion stands, mirrored, for the other side too, so
         // that both sides follow the same rules.
         std::array<std::optional<Vec3>, 2> ear;
         for (int side = 0; side < 2; ++side)
-            if (fh.found && fh.porion[side]) ear[side] = F.toLocal(*fh.porion[side]);
+            if (fh.found && fh.porion[side]) ear[side] = frame.toLocal(*fh.porion[side]);
         for (int side = 0; side < 2; ++side)
             if (!ear[side] && ear[1 - side])
                 ear[side] = Vec3(-ear[1 - side]->x(), ear[1 - side]->y(), ear[1 - side]->z());
         try {
-            pass = runRules(skull, F, ear);
+            pass = runRules(ProjectionRays(skull, frame), ear);
             fh.applied = fh.found;
         } catch (const Error& e) {
             // The estimate alone (no tilt asked for) must not lose a placement the input frame gives.
             if (options.frankfurtTiltDeg != 0.0) throw;
-            F.setFrame(inputR, inputT);
+            frame = input;
             fh.failure = e.what();
         }
     }
@@ -746,7 +522,7 @@ DowelSet placeRhineDowels(const SkullModel& skull, const RhinePlacementOptions& 
     for (const Placed& p : out) {
         Dowel d;
         d.name = p.name;
-        d.position = F.toSkull(p.local);
+        d.position = frame.toSkull(p.local);
         set.dowels.push_back(d);
     }
     PlacementOptions po;
@@ -754,13 +530,11 @@ DowelSet placeRhineDowels(const SkullModel& skull, const RhinePlacementOptions& 
     po.context = "Rhine placement";
     const PlacementReport pr = placeDowels(skull, set, po);
     if (report) {
-        const Mat3& R = F.rotation();
-        report->planeNormal = R.row(0).transpose();  // local x axis in skull coordinates
-        report->planeOffset = -F.translation().x();
+        report->planeNormal = frame.rotation.row(0).transpose();  // local x axis in skull coordinates
+        report->planeOffset = -frame.translation.x();
         report->symmetryRmsMm = plane.rmsMm;
         report->frankfurt = fh;
-        report->frame.rotation = F.rotation();
-        report->frame.translation = F.translation();
+        report->frame = frame;
         report->methods.clear();
         for (const Placed& p : out) report->methods.push_back(p.method);
         report->snapDistanceMm = pr.snapDistanceMm;

@@ -1,16 +1,16 @@
 #pragma once
 // Automatic placement of Rhine's 32 landmarks (seed 001, Appendix B; assets/landmarks/rhine.json) on a
 // skull by seed 000's scheme (section III.A): the skull oriented (the mid-sagittal plane fitted by
-// reflective symmetry, the Frankfurt horizontal estimated from the orbits and the ear openings, which the
-// user can tilt), landmarks located in its front, left, right (and inferior) projections by geometric
-// rules, one per landmark (documented in the .cpp), and back-projected onto the bone.
+// reflective symmetry, skull_symmetry.h; the Frankfurt horizontal estimated from the orbits and the ear
+// openings, frankfurt_horizontal.h, which the user can tilt), landmarks located in its front, left, right (and
+// inferior) projections by geometric rules, one per landmark (documented in the .cpp), and back-projected onto
+// the bone.
 
-#include <array>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include "forensic/dowel.h"
+#include "forensic/frankfurt_horizontal.h"
 #include "forensic/skull_model.h"
 #include "forensic/skull_projection.h"
 
@@ -30,21 +30,6 @@ struct RhinePlacementOptions {
     // The user's correction of the orientation, degrees about the left-right axis, applied after the
     // estimate; positive turns the face up (orbitale above porion).
     double frankfurtTiltDeg = 0.0;
-};
-
-// The Frankfurt horizontal as estimated: the plane through the porions (tops of the ear openings) and the
-// orbitales (lowest points of the orbit margins), skull coordinates. [0] the subject's left, [1] the right.
-struct FrankfurtEstimate {
-    bool found = false;  // an orbitale and a porion on at least one side each
-    std::array<std::optional<Vec3>, 2> porion, orbitale;
-    // The angle of the orbitale − porion line (side means) above the horizontal of the symmetry-fitted input
-    // frame, degrees: the skull was turned by this minus the tilt.
-    double inputPitchDeg = 0.0;
-    // Whether the landmarks were located in the Frankfurt frame. Not when nothing was found, when the estimate
-    // was implausible (over 30 degrees, or a porion-orbitale line outside 55-110 mm), or when a rule found no
-    // bone in that frame; `failure` says which of the last two, and the input frame's placement is returned.
-    bool applied = false;
-    std::string failure;
 };
 
 // How each landmark was found, and the fitted symmetry plane (skull coordinates).

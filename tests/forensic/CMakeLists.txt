@@ -11,6 +11,7 @@ likeness_add_test_suite(likeness_forensic_tests
     extra_dowels_test.cpp
     face_measures_test.cpp
     face_region_test.cpp
+    frankfurt_horizontal_test.cpp
     head_mesh_fit_test.cpp
     heatmap_test.cpp
     inverse_square_interpolation_test.cpp
