@@ -3,32 +3,36 @@
 // front, right and left planes, and landmark positions are calculated into these projection planes ... the
 // skull needs to be oriented previously ... an inverse transformation is applied". All rules work in a
 // "sagittal frame": the options' rigid pre-transform into the anatomical frame (+X subject's left, +Y up, +Z
-// anterior), then re-centred and re-oriented so that x = 0 is the mid-sagittal plane fitted by reflective
-// symmetry (skull_symmetry.h), then turned about x to the Frankfurt horizontal (below) and the user's tilt. A
-// ray along −Z at (x, y) is the back-projection of the front projection's image point (x, y) (ProjectionRays);
-// rays along ∓X those of the left and right projections at (∓z, y), rays along +Y those of the inferior
-// one. Distances are mm.
+// anterior), re-based so that x = 0 is the mid-sagittal plane fitted by reflective symmetry (skull_symmetry.h),
+// then turned about x to the Frankfurt horizontal (frankfurt_horizontal.h) and the user's tilt. A ray along −Z
+// at (x, y) is the back-projection of the front projection's image point (x, y) (ProjectionRays); rays along
+// ∓X those of the left and right projections at (∓z, y), rays along +Y those of the inferior one. Distances
+// are mm.
 //
-// Frankfurt horizontal (frankfurt_horizontal.h): the rules run once in the symmetry frame; orbitale and porion
-// are found from that pass (estimateFrankfurtHorizontal); the frame is turned so that the line from the porions' mean
-// to the orbitales' mean is level, and the rules run again. Where no porion is found the first pass stands; where a
-// rule fails in the turned frame (and the user asked no tilt) the first pass stands too, and the report says why.
+// Frankfurt horizontal: the rules run once in the symmetry frame; orbitale and porion are found from that pass
+// (estimateFrankfurtHorizontal); the frame is turned so that the line from the porions' mean to the orbitales'
+// mean is level, and the rules run again. Where no porion is found the first pass stands; where a rule fails
+// in the turned frame (and the user asked no tilt) the first pass stands too, and the report says why.
 //
 // The midline profile P(y) is the z of the first hit of a ray along −Z in the plane x = 0 at height y
 // (0.5 mm steps, top to bottom): the most anterior bone of the mid-sagittal section.
 //   end-of-nasals   the last profile point above the first backward jump (> 8 mm in one step, or no bone)
-//                   below the forehead: where the rays slip off the nasal bones into the nasal aperture.
+//                   40 mm or more below the top: where the rays slip off the nasal bones into the aperture.
 //   glabella        the most anterior profile point 15–60 mm above end-of-nasals, refined to the most
 //                   anterior point within 30 mm above nasion.
 //   nasion          the most posterior profile point between end-of-nasals and glabella.
 //   supraglabella   the profile 12 mm above glabella (1–1.5 cm above the brow ridges).
 //   (ANS)           the first forward jump of the profile below the aperture back to within 25 mm of
 //                   end-of-nasals: the anterior nasal spine, upper end of the lower face.
-//   beneath-chin    menton: the lowest hit of rays along +Y in x = 0 under the front 50 mm of the skull.
-//   mid-philtrum, upper-lip-margin, lower-lip-margin: the profile at 0.135, 0.27 and 0.56 of the height
-//                   from ANS down to menton (halfway ANS–prosthion, prosthion, infradentale in average
-//                   proportions; the crown/root junction is not visible to ray casts).
-//   mental-eminence the most anterior profile point within 0.35 of that height above menton.
+//   beneath-chin    menton: the lowest hit of rays along +Y in x = 0 under the front 50 mm of the skull, at
+//                   least 30 mm below ANS.
+//   (incisal edges) the maxilla runs down the profile from ANS, the mandible up from menton, each until the
+//                   profile jumps back (> 8 mm); a gap between them is an open mouth and its ends are the upper
+//                   and lower incisal edges; a closed mouth bites at 0.42 of ANS–menton below ANS.
+//   upper-lip-margin prosthion: min(10 mm, 0.36 × the height ANS–upper edge) above the upper incisal edge.
+//   lower-lip-margin infradentale: min(9 mm, 0.3 × the height lower edge–menton) below the lower incisal edge.
+//   mid-philtrum    the profile halfway between ANS and upper-lip-margin.
+//   mental-eminence the most anterior profile point within 0.6 of the height infradentale–menton above menton.
 //   chin-lip-fold   the most posterior profile point between mental eminence and lower-lip-margin.
 // Bilateral rules run on each side s = ±1 independently (so that symmetry is a check, not an assumption).
 //   orbit           rays along −Z in a vertical line, then a horizontal line: the longest run of heights
@@ -49,15 +53,14 @@
 //   zygomatic-arch  the most lateral hit of rays along ∓X over heights from 15 mm below to 3 mm above the
 //                   orbit's bottom and 10–60 mm behind lateral-orbit (zygion, mid-arch).
 //   supraglenoid    the lateral surface 5 mm above and 22 mm behind zygion: the root of the arch.
-//   occlusal-line   the bite height is taken at 0.42 of ANS–menton below ANS; along it, rays along ∓X
-//                   find the teeth (median lateral offset 25–45 mm behind the incisors) and the ramus (the
-//                   first run more than 6 mm lateral of the teeth, at most 35 mm long); the point is the middle of the
-//                   ramus.
+//   occlusal-line   the bite height is the upper incisal edge; along it, rays along ∓X find the teeth (median
+//                   lateral offset 25–45 mm behind the incisors) and the ramus (the first run more than 6 mm
+//                   lateral of the teeth, at most 35 mm long); the point is the middle of the ramus.
 //   supra-m2        12 mm in front of the ramus' anterior border (second molar), halfway between the upper
 //                   gum line (bite + 7 mm) and inferior-malar: the first bone of a lateral ray within 8 mm
 //                   of the teeth (not the cheekbone lateral of it).
-//   sub-m2          there, halfway between the lower gum line (bite − 7 mm) and the mandible's lower
-//                   border (a +Y ray): the first bone of a lateral ray (the body of the mandible).
+//   sub-m2          there, halfway between the lower gum line (lower incisal edge − 7 mm) and the mandible's
+//                   lower border (a +Y ray): the first bone of a lateral ray (the body of the mandible).
 //   gonion          in the side projection (lateral rays, 1 mm steps, from 5 mm below menton to 5 mm below
 //                   the bite and 25–130 mm behind menton), the bone more than 0.2 × width lateral that lies
 //                   furthest in the direction (0, −1, −1) (down and back), refined to the skull vertex
@@ -75,6 +78,18 @@
 //   gonion          as above between P and 50 mm in front of it, more than 0.25 × width lateral (not the
 //                   cervical vertebrae).
 // Every point is then snapped to the closest skull point and given the stable skull normal (placeDowels).
+//
+// Where the constants come from, cited by tag below:
+//   [definition] the landmark definition in assets/landmarks/rhine.json (Rhine, seed 001 Appendix B).
+//   [anatomy]    an average adult dimension as given in the comment; textbook figures, approximate, not from
+//                the seeds.
+//   [tuned]      tuned by looking at the placements on the development skulls (mean-skull-skin, cthead, the
+//                CGAL sample skull) while the rules were written; not fitted, and no skull held out.
+//   [manual]     tuned on mean-skull-skin and cthead against the manual placement
+//                (tests/data/forensic/manual-landmarks, likeness_bench_landmarks).
+//   [sampling]   a resolution or a margin of the scans, not anatomy.
+// Many are [tuned]: they make the rules work on those skulls and are the first place to look when a new
+// skull fails.
 #include "forensic/rhine_placement.h"
 
 #include <algorithm>
@@ -95,24 +110,163 @@
 namespace likeness::forensic {
 namespace {
 
-constexpr double kStep = 0.5;              // scan step, mm
-constexpr double kOrbitBreadth = 40.0;     // mm, an upper bound of the adult orbit breadth
-constexpr double kOcclusalCantDeg = 10.0;  // occlusal plane to the Frankfurt horizontal, rising backwards
-constexpr double kRamusReach = 50.0;       // mm in front of the porion: the ramus' anterior border at most
+// ==== sampling
+constexpr double kStep = 0.5;       // scan step of the profile, orbit, bite and molar scans, mm [sampling]
+constexpr double kGridStep = 1.0;   // step of the side-projection area searches (arch, gonion), mm [sampling]
+constexpr double kTieMm = 0.01;     // profile extremes this close are ties (flat stretches of a scan) [sampling]
+constexpr double kNearestMm = 4.0;  // a profile height is answered by a valid sample this close at most [tuned]
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// ==== midline profile
+// End-of-nasals is sought this far below the top of the profile or more, below the curve of the vault. [tuned]
+constexpr double kBelowTopMm = 40.0;
+// A backward jump of the profile larger than this in one step leaves the bone: off the nasal bones into the
+// aperture, off the incisors into the mouth. [tuned]
+constexpr double kProfileJumpMm = 8.0;
+// Glabella: the most anterior point this high above end-of-nasals first ... [tuned]
+constexpr double kGlabellaMinAboveNasalsMm = 15.0;
+constexpr double kGlabellaMaxAboveNasalsMm = 60.0;
+// ... then within this above nasion. [tuned]
+constexpr double kGlabellaAboveNasionMm = 30.0;
+// Supraglabella this far above glabella: "about 1-1.5 cm above the brow ridges". [definition]
+constexpr double kSupraglabellaAboveMm = 12.0;
+// The anterior nasal spine is sought from this many samples below end-of-nasals ... [tuned]
+constexpr int kSpineStartSamples = 2;
+// ... where the profile returns to within this depth behind end-of-nasals. [tuned]
+constexpr double kSpineDepthMm = 25.0;
+// Menton: upward rays under the front of the skull, this far back from its most anterior point ... [tuned]
+constexpr double kMentonSearchMm = 50.0;
+// ... hitting at least this far below the spine (not the palate or the teeth). [tuned]
+constexpr double kMentonBelowSpineMm = 30.0;
+// A closed mouth bites this far down ANS–menton, as a fraction of it: an average proportion. [tuned]
+constexpr double kClosedBiteFraction = 0.42;
+// Prosthion above the upper incisal edge: the crown length of an upper central incisor, about 10 mm [anatomy],
+// at most this fraction of the height from the spine to the edge (a short face) [tuned].
+constexpr double kProsthionAboveEdgeMm = 10.0;
+constexpr double kProsthionFraction = 0.36;
+// Infradentale below the lower incisal edge: a lower central incisor's crown, about 9 mm [anatomy], at most this
+// fraction of the height from the edge to menton [tuned].
+constexpr double kInfradentaleBelowEdgeMm = 9.0;
+constexpr double kInfradentaleFraction = 0.3;
+// Mental eminence within this fraction of the height menton–infradentale above menton. [tuned]
+constexpr double kMentalEminenceFraction = 0.6;
+
+// ==== orbits (what "into the orbit" means: kOrbitDepthBehindNasionMm, kOrbitBoneGapSamples)
+constexpr double kOrbitStartFraction = 0.23;  // first vertical scan this fraction of the skull width lateral [tuned]
+constexpr int kOrbitAlternations = 2;         // vertical then horizontal scans, this many times [tuned]
+// The vertical scans span this above and below nasion's height (an orbit is about 35 mm high [anatomy]). [tuned]
+constexpr double kOrbitScanAboveNasionMm = 25.0;
+constexpr double kOrbitScanBelowNasionMm = 45.0;
+// The horizontal scans run from this far lateral of the midline to this fraction of the skull width. [tuned]
+constexpr double kOrbitScanMedialMm = 3.0;
+constexpr double kOrbitScanLateralFraction = 0.45;
+constexpr double kOrbitMinMm = 15.0;  // a shorter run is not an orbit (both scans) [tuned]
+// An upper bound of the adult orbit breadth, mm [anatomy]: behind a thin lateral rim the temporal fossa is deep
+// too, and the run would go on.
+constexpr double kOrbitBreadthMm = 40.0;
+// Supraorbital and suborbital: the most anterior point within this above (below) the orbit. [tuned]
+constexpr double kBrowReachMm = 12.0;
+constexpr double kRimReachMm = 12.0;
+// Frontal eminence: "usually 3-4 cm above the middle of the upper orbital margin" [definition]; this far above
+// supraorbital and this fraction of the orbit-centre offset lateral [tuned].
+constexpr double kFrontalEminenceAboveMm = 32.0;
+constexpr double kFrontalEminenceLateralFraction = 0.85;
+// Lateral orbit: "about 10 mm below" the line from the orbit's outer corner [definition], here below the orbit
+// centre; a 45-degree ray aimed at the lateral rim from this far out along x and z [sampling].
+constexpr double kLateralOrbitBelowMm = 10.0;
+constexpr double kLateralOrbitRayStartMm = 80.0;
+// Where the lateral rim's front ray misses, the rim is taken this far behind nasion. [tuned]
+constexpr double kRimBehindNasionMm = 20.0;
+
+// ==== malar
+constexpr double kMalarScanMm = 40.0;  // inferior-malar: scanned down at most this far from suborbital [tuned]
+constexpr double kMalarJumpMm = 8.0;   // a backward jump this large leaves the zygomatic body's lower border [tuned]
+
+// ==== arch and jaw joint, without an ear opening
+// Zygion sought from this far below to this far above the orbit's bottom ... [tuned]
+constexpr double kZygionBelowOrbitMm = 15.0;
+constexpr double kZygionAboveOrbitMm = 3.0;
+// ... and this far behind lateral-orbit. [tuned]
+constexpr double kZygionMinBehindMm = 10.0;
+constexpr double kZygionMaxBehindMm = 60.0;
+// Supraglenoid this far above and behind zygion: the root of the arch. [tuned]
+constexpr double kSupraglenoidAboveZygionMm = 5.0;
+constexpr double kSupraglenoidBehindZygionMm = 22.0;
+// ==== arch and jaw joint, anchored on the ear opening (porion)
+// Zygion sought from this far below to this far above porion, and this far either side of the point midway
+// between lateral-orbit and porion ("midway along the zygomatic arch" [definition]). [manual]
+constexpr double kArchBelowPorionMm = 12.0;
+constexpr double kArchAbovePorionMm = 4.0;
+constexpr double kArchHalfLengthMm = 8.0;
+// Supraglenoid this far above and in front of porion: "slightly in front of and above the external auditory
+// meatus" [definition]. [manual]
+constexpr double kSupraglenoidAbovePorionMm = 1.0;
+constexpr double kSupraglenoidBeforePorionMm = 13.0;
+
+// ==== bite, teeth and ramus
+// The occlusal plane rises backwards at this angle to the Frankfurt horizontal, degrees: its average cant in
+// adults (Downs' cephalometric norm for the cant of the occlusal plane is about 9 degrees) [anatomy]; used in the
+// Frankfurt frame.
+constexpr double kOcclusalCantDeg = 10.0;
+// The lateral scan along the bite runs from this far to this far behind the incisors. [sampling]
+constexpr double kBiteScanStartMm = 10.0;
+constexpr double kBiteScanEndMm = 100.0;
+// The teeth: the median lateral offset of the scan this far behind the incisors (premolars, first molar). [tuned]
+constexpr double kTeethMinBehindMm = 25.0;
+constexpr double kTeethMaxBehindMm = 45.0;
+constexpr double kRamusLateralOfTeethMm = 6.0;  // the ramus stands at least this far lateral of the teeth [tuned]
+// Without an ear opening: the ramus is the first lateral run from this far behind the incisors ... [tuned]
+constexpr double kRamusMinBehindIncisorsMm = 30.0;
+// ... at most this long: "a ramus is about 30 mm wide" [anatomy] with a margin.
+constexpr double kRamusMaxWidthMm = 35.0;
+// With the ear opening: the longest lateral run from this far behind porion to kRamusReachMm in front of it,
+// bridging gaps of this many samples (2 mm). [manual]
+constexpr double kRamusBehindPorionMm = 5.0;
+constexpr double kRamusReachMm = 50.0;  // the ramus' anterior border at most this far in front of porion [manual]
+constexpr int kRamusGapSamples = 4;
+// The second molar this far in front of the ramus' anterior border (the third molar's crown between). [tuned]
+constexpr double kSecondMolarBeforeRamusMm = 12.0;
+// The gum lines this far above (maxilla) and below (mandible) the bite: about a molar crown's height. [tuned]
+constexpr double kGumLineMm = 7.0;
+constexpr double kNearTeethMm = 8.0;  // supra-m2: the first bone within this lateral of the teeth [tuned]
+
+// ==== gonion
+// The side-projection search: from this far below menton to this far below the bite ... [tuned]
+constexpr double kGonionBelowMentonMm = 5.0;
+constexpr double kGonionBelowBiteMm = 5.0;
+// ... and, without an ear opening, this far behind menton (with it: porion to kRamusReachMm in front). [tuned]
+constexpr double kGonionMinBehindMentonMm = 25.0;
+constexpr double kGonionMaxBehindMentonMm = 130.0;
+// Bone at least this fraction of the skull width lateral [tuned]; with the ear known, more (not the cervical
+// vertebrae of a CT with the neck) [manual].
+constexpr double kGonionLateralFraction = 0.2;
+constexpr double kGonionLateralFractionEar = 0.25;
+// The grid point is refined to the skull vertex furthest down and back within this distance. [tuned]
+constexpr double kGonionRefineMm = 6.0;
 
 [[noreturn]] void fail(const std::string& landmark, const std::string& what) {
     throw Error("Rhine placement: " + landmark + ": " + what);
 }
 
-std::string fmt(const char* f, double a, double b = 0.0, double c = 0.0) {
+// printf-style text of the method descriptions and errors; `f` takes doubles only.
+template <class... Numbers>
+std::string fmt(const char* f, Numbers... numbers) {
     char buffer[160];
-    std::snprintf(buffer, sizeof buffer, f, a, b, c);
+    std::snprintf(buffer, sizeof buffer, f, double(numbers)...);
     return buffer;
+}
+
+// Halfway between a and b.
+double midway(double a, double b) {
+    return 0.5 * (a + b);
 }
 
 double zOf(const std::optional<Vec3>& h) {
     return h ? h->z() : kNaN;
+}
+
+const char* sideSuffix(int s) {
+    return s > 0 ? "-l" : "-r";
 }
 
 // The midline profile P(y), top to bottom.
@@ -121,7 +275,7 @@ struct Profile {
     std::vector<Vec3> point;
 
     // Index of the extreme z (max when `most`, else min) over heights [y0, y1]; -1 if none. Ties (within
-    // 0.01 mm, flat stretches of a coarse scan) go to the lowest height when `lowest`, else to the middle.
+    // kTieMm) go to the lowest height when `lowest`, else to the middle.
     int extreme(double y0, double y1, bool most, bool lowest = false) const {
         int best = -1;
         for (std::size_t i = 0; i < y.size(); ++i) {
@@ -131,18 +285,24 @@ struct Profile {
         if (best < 0) return best;
         std::vector<int> ties;
         for (std::size_t i = 0; i < y.size(); ++i)
-            if (y[i] >= y0 && y[i] <= y1 && !std::isnan(z[i]) && std::abs(z[i] - z[best]) <= 0.01)
+            if (y[i] >= y0 && y[i] <= y1 && !std::isnan(z[i]) && std::abs(z[i] - z[best]) <= kTieMm)
                 ties.push_back(int(i));
         return lowest ? ties.back() : ties[ties.size() / 2];
     }
-    // The valid index nearest to height h (within 4 mm), or -1.
+    // The valid index nearest to height h (within kNearestMm), or -1.
     int near(double h) const {
         int best = -1;
         for (std::size_t i = 0; i < y.size(); ++i)
-            if (!std::isnan(z[i]) && std::abs(y[i] - h) <= 4.0 &&
+            if (!std::isnan(z[i]) && std::abs(y[i] - h) <= kNearestMm &&
                 (best < 0 || std::abs(y[i] - h) < std::abs(y[best] - h)))
                 best = int(i);
         return best;
+    }
+    // near(h), or the failure of landmark `name`.
+    int at(const std::string& name, double h) const {
+        const int i = near(h);
+        if (i < 0) fail(name, "no bone on the midline profile at its height");
+        return i;
     }
 };
 
@@ -179,6 +339,470 @@ struct Placed {
     std::string method;
 };
 
+// ==== midline rules
+
+Profile scanProfile(const ProjectionRays& F) {
+    const mesh::AxisBox& box = F.box();
+    Profile P;
+    for (double y = box.max.y(); y >= box.min.y(); y -= kStep) {
+        const auto h = F.front(0.0, y);
+        P.y.push_back(y);
+        P.z.push_back(zOf(h));
+        P.point.push_back(h ? *h : Vec3::Zero());
+    }
+    return P;
+}
+
+// Profile indices of the upper face.
+struct UpperFace {
+    int endOfNasals = -1, glabella = -1, nasion = -1, supraglabella = -1;
+};
+
+UpperFace findUpperFace(const Profile& P) {
+    const int n = int(P.y.size());
+    int top = 0;
+    while (top < n && std::isnan(P.z[top])) ++top;
+    if (top == n) fail("end-of-nasals", "no bone on the midline");
+    int ien = -1;
+    for (int i = top + 1; i < n; ++i) {
+        if (P.y[i] > P.y[top] - kBelowTopMm || std::isnan(P.z[i - 1])) continue;
+        if (std::isnan(P.z[i]) || P.z[i] < P.z[i - 1] - kProfileJumpMm) {
+            ien = i - 1;
+            break;
+        }
+    }
+    if (ien < 0) fail("end-of-nasals", "no nasal aperture found on the midline profile");
+    const double yEN = P.y[ien];
+    int ig = P.extreme(yEN + kGlabellaMinAboveNasalsMm, yEN + kGlabellaMaxAboveNasalsMm, true, true);
+    if (ig < 0)
+        fail("glabella",
+             fmt("no bone %g-%g mm above end-of-nasals", kGlabellaMinAboveNasalsMm, kGlabellaMaxAboveNasalsMm));
+    const int in = P.extreme(yEN, P.y[ig], false);
+    ig = P.extreme(P.y[in] + kStep, P.y[in] + kGlabellaAboveNasionMm, true, true);
+    const int isg = P.near(P.y[ig] + kSupraglabellaAboveMm);
+    if (isg < 0) fail("supraglabella", fmt("no bone %g mm above glabella", kSupraglabellaAboveMm));
+    return {ien, ig, in, isg};
+}
+
+// The anterior nasal spine: the first sample below the aperture where the profile comes forward again.
+int findNasalSpine(const Profile& P, int ien) {
+    const int n = int(P.y.size());
+    for (int i = ien + kSpineStartSamples; i < n; ++i) {
+        const bool wasDeep = std::isnan(P.z[i - 1]) || P.z[i - 1] < P.z[ien] - kSpineDepthMm;
+        if (!std::isnan(P.z[i]) && wasDeep && P.z[i] >= P.z[ien] - kSpineDepthMm) return i;
+    }
+    fail("mid-philtrum", "no maxilla below the nasal aperture");
+}
+
+Vec3 findMenton(const ProjectionRays& F, double yANS) {
+    const mesh::AxisBox& box = F.box();
+    std::optional<Vec3> menton;
+    for (double z = box.max.z(); z >= box.max.z() - kMentonSearchMm; z -= kStep) {
+        const auto h = F.below(0.0, z);
+        if (h && h->y() < yANS - kMentonBelowSpineMm && (!menton || h->y() < menton->y())) menton = h;
+    }
+    if (!menton) fail("beneath-chin", "no mandible under the front of the skull");
+    return *menton;
+}
+
+// The incisal edges' heights: the maxilla runs down the profile from ANS, the mandible up from menton, each until
+// the profile jumps back; a gap between them is an open mouth (the incisal edges).
+struct IncisalEdges {
+    bool open = false;
+    double upperY = 0, lowerY = 0;
+};
+
+IncisalEdges findIncisalEdges(const Profile& P, int ians, const Vec3& menton) {
+    const int n = int(P.y.size());
+    const double yANS = P.y[ians];
+    const double L = yANS - menton.y();
+    int iUpper = ians;
+    while (iUpper + 1 < n && !std::isnan(P.z[iUpper + 1]) && P.z[iUpper + 1] >= P.z[iUpper] - kProfileJumpMm) ++iUpper;
+    int iLower = std::max(P.near(menton.y()), 0);
+    while (iLower - 1 > iUpper && !std::isnan(P.z[iLower - 1]) && P.z[iLower - 1] >= P.z[iLower] - kProfileJumpMm)
+        --iLower;
+    IncisalEdges e;
+    e.open = iLower > iUpper + 1;
+    e.upperY = e.open ? P.y[iUpper] : yANS - kClosedBiteFraction * L;
+    e.lowerY = e.open ? P.y[iLower] : e.upperY;
+    return e;
+}
+
+// Profile indices of the lower face.
+struct LowerFace {
+    int midPhiltrum = -1, upperLip = -1, lowerLip = -1, mentalEminence = -1, chinLipFold = -1;
+};
+
+LowerFace findLowerFace(const Profile& P, double yANS, const Vec3& menton, const IncisalEdges& edges) {
+    const double yProsthion =
+        edges.upperY + std::min(kProsthionAboveEdgeMm, kProsthionFraction * (yANS - edges.upperY));
+    const double yInfradentale =
+        edges.lowerY - std::min(kInfradentaleBelowEdgeMm, kInfradentaleFraction * (edges.lowerY - menton.y()));
+    LowerFace f;
+    f.midPhiltrum = P.at("mid-philtrum", midway(yANS, yProsthion));
+    f.upperLip = P.at("upper-lip-margin", yProsthion);
+    f.lowerLip = P.at("lower-lip-margin", yInfradentale);
+    f.mentalEminence = P.extreme(menton.y(), menton.y() + kMentalEminenceFraction * (yInfradentale - menton.y()), true);
+    if (f.mentalEminence < 0) fail("mental-eminence", "no chin on the midline profile");
+    f.chinLipFold = P.extreme(P.y[f.mentalEminence] + kStep, P.y[f.lowerLip], false);
+    if (f.chinLipFold < 0) fail("chin-lip-fold", "no bone between mental eminence and lower-lip-margin");
+    return f;
+}
+
+void appendMidline(std::vector<Placed>& out, const Profile& P, const UpperFace& u, const LowerFace& l,
+                   const Vec3& menton, const IncisalEdges& edges) {
+    out.push_back({"supraglabella", P.point[u.supraglabella],
+                   fmt("midline profile %g mm above glabella", kSupraglabellaAboveMm)});
+    out.push_back({"glabella", P.point[u.glabella],
+                   fmt("most anterior midline profile point within %g mm above nasion", kGlabellaAboveNasionMm)});
+    out.push_back(
+        {"nasion", P.point[u.nasion], "most posterior midline profile point between end-of-nasals and glabella"});
+    out.push_back({"end-of-nasals", P.point[u.endOfNasals], "last midline profile point before the nasal aperture"});
+    const std::string bite = edges.open ? "open mouth, incisal edges from the profile"
+                                        : fmt("closed mouth, bite at %g of ANS-menton", kClosedBiteFraction);
+    out.push_back({"mid-philtrum", P.point[l.midPhiltrum], "midline profile halfway between ANS and upper-lip-margin"});
+    out.push_back(
+        {"upper-lip-margin", P.point[l.upperLip],
+         fmt("midline profile up to %g mm above the upper incisal edge (", kProsthionAboveEdgeMm) + bite + ")"});
+    out.push_back(
+        {"lower-lip-margin", P.point[l.lowerLip],
+         fmt("midline profile up to %g mm below the lower incisal edge (", kInfradentaleBelowEdgeMm) + bite + ")"});
+    out.push_back(
+        {"chin-lip-fold", P.point[l.chinLipFold], "most posterior midline profile point above mental eminence"});
+    out.push_back({"mental-eminence", P.point[l.mentalEminence], "most anterior midline profile point above menton"});
+    out.push_back(
+        {"beneath-chin", menton, fmt("lowest hit of upward midline rays under the front %g mm", kMentonSearchMm)});
+}
+
+// What the bilateral rules take from the midline, local.
+struct Midline {
+    double nasionY = 0, nasionZ = 0;
+    double biteY = 0, lowerEdgeY = 0;  // the upper and lower incisal edges' heights
+    double incisorZ = 0;               // the profile's depth at the bite height
+    Vec3 menton = Vec3::Zero();
+};
+
+// The ten midline dowels, appended to `out`.
+Midline placeMidline(const ProjectionRays& F, std::vector<Placed>& out) {
+    const Profile P = scanProfile(F);
+    const UpperFace u = findUpperFace(P);
+    const int ians = findNasalSpine(P, u.endOfNasals);
+    const double yANS = P.y[ians];
+    const Vec3 menton = findMenton(F, yANS);
+    const IncisalEdges edges = findIncisalEdges(P, ians, menton);
+    const LowerFace l = findLowerFace(P, yANS, menton, edges);
+    appendMidline(out, P, u, l, menton, edges);
+    Midline m;
+    m.nasionZ = P.z[u.nasion];
+    m.nasionY = P.y[u.nasion];
+    m.biteY = edges.upperY;
+    m.lowerEdgeY = edges.lowerY;
+    m.incisorZ = P.z[P.at("occlusal-line", edges.upperY)];
+    m.menton = menton;
+    return m;
+}
+
+// ==== orbit, brow and cheekbone rules
+
+// The orbit on side s: alternate vertical and horizontal scans of the deep (orbit) run.
+OrbitOutline findOrbit(const ProjectionRays& F, int s, double width, const Midline& m) {
+    const std::string sfx = sideSuffix(s);
+    auto deepAt = [&](double x, double y) {
+        const auto h = F.front(x, y);
+        return !h || h->z() < m.nasionZ - kOrbitDepthBehindNasionMm;
+    };
+    double xc = kOrbitStartFraction * width, yTop = 0, yBot = 0, uMed = 0, uLat = 0;
+    for (int pass = 0; pass < kOrbitAlternations; ++pass) {
+        std::vector<double> ys;
+        std::vector<bool> deep;
+        for (double y = m.nasionY + kOrbitScanAboveNasionMm; y >= m.nasionY - kOrbitScanBelowNasionMm; y -= kStep) {
+            ys.push_back(y);
+            deep.push_back(deepAt(s * xc, y));
+        }
+        const auto [a, b] = longestRun(deep, kOrbitBoneGapSamples);
+        if (a < 0 || ys[a] - ys[b] < kOrbitMinMm) fail("supraorbital" + sfx, "no orbit found below the brow");
+        yTop = ys[a];
+        yBot = ys[b];
+        const double yc = midway(yTop, yBot);
+        std::vector<double> us;
+        deep.clear();
+        for (double u = kOrbitScanMedialMm; u <= kOrbitScanLateralFraction * width; u += kStep) {
+            us.push_back(u);
+            deep.push_back(deepAt(s * u, yc));
+        }
+        const auto [c, d] = longestRun(deep, kOrbitBoneGapSamples);
+        if (c < 0 || us[d] - us[c] < kOrbitMinMm) fail("lateral-orbit" + sfx, "no orbit found across the face");
+        uMed = us[c];
+        uLat = std::min(us[d], uMed + kOrbitBreadthMm);
+        xc = midway(uMed, uLat);
+    }
+    return {xc, uMed, uLat, yTop, yBot};
+}
+
+// Around the orbit: the brow ridge and the rim below it, the frontal eminence, the lateral orbit rim.
+struct Orbital {
+    Vec3 supraorbital, suborbital, frontalEminence, lateralOrbit;
+};
+
+Orbital findOrbital(const ProjectionRays& F, int s, const OrbitOutline& o, double nasionZ) {
+    const std::string sfx = sideSuffix(s);
+    auto need = [&](const std::optional<Vec3>& h, const std::string& name, const std::string& what) {
+        if (!h) fail(name + sfx, what);
+        return *h;
+    };
+    const double yc = midway(o.top, o.bottom);
+    std::optional<Vec3> so, sub;
+    for (double y = o.top; y <= o.top + kBrowReachMm; y += kStep) {
+        const auto h = F.front(s * o.centre, y);
+        if (h && (!so || h->z() > so->z())) so = h;
+    }
+    for (double y = o.bottom; y >= o.bottom - kRimReachMm; y -= kStep) {
+        const auto h = F.front(s * o.centre, y);
+        if (h && (!sub || h->z() > sub->z())) sub = h;
+    }
+    Orbital r;
+    r.supraorbital = need(so, "supraorbital", "no brow ridge above the orbit");
+    r.suborbital = need(sub, "suborbital", "no rim below the orbit");
+    r.frontalEminence = need(F.front(s * kFrontalEminenceLateralFraction * o.centre, so->y() + kFrontalEminenceAboveMm),
+                             "frontal-eminence", "no frontal bone");
+    const auto rim = F.front(s * o.lateral, yc);
+    const double zRim = rim ? rim->z() : nasionZ - kRimBehindNasionMm;
+    r.lateralOrbit = need(F.cast(Vec3(s * (o.lateral + kLateralOrbitRayStartMm), yc - kLateralOrbitBelowMm,
+                                      zRim + kLateralOrbitRayStartMm),
+                                 Vec3(-s, 0, -1)),
+                          "lateral-orbit", "no bone behind the lateral orbit rim");
+    return r;
+}
+
+// Inferior malar: down the zygomatic body from suborbital until the rays jump behind it.
+Vec3 findInferiorMalar(const ProjectionRays& F, int s, const OrbitOutline& o, const Vec3& suborbital) {
+    const double um = midway(o.centre, o.lateral);
+    std::optional<Vec3> im, prev;
+    for (double y = suborbital.y(); y >= suborbital.y() - kMalarScanMm; y -= kStep) {
+        const auto h = F.front(s * um, y);
+        if (prev && (!h || h->z() < prev->z() - kMalarJumpMm)) {
+            im = prev;
+            break;
+        }
+        if (h) prev = h;
+    }
+    if (!im) fail(std::string("inferior-malar") + sideSuffix(s), "no lower border of the zygomatic body found");
+    return *im;
+}
+
+// ==== arch and jaw joint rules
+
+// The most lateral hit of side rays over heights [y0, y1] and depths [z0, z1] (kGridStep grid).
+std::optional<Vec3> mostLateral(const ProjectionRays& F, int s, double y0, double y1, double z0, double z1) {
+    std::optional<Vec3> best;
+    for (double y = y0; y <= y1; y += kGridStep)
+        for (double z = z0; z <= z1; z += kGridStep) {
+            const auto h = F.lateral(s, y, z);
+            if (h && (!best || s * h->x() > s * best->x())) best = h;
+        }
+    return best;
+}
+
+// Zygion: with the ear opening midway between the cheekbone (lateral-orbit) and it, around its height; without,
+// behind lateral-orbit around the orbit floor's height.
+Vec3 findZygion(const ProjectionRays& F, int s, const OrbitOutline& o, const Vec3& lateralOrbit,
+                const std::optional<Vec3>& ear) {
+    std::optional<Vec3> zy;
+    if (ear) {
+        const double zMid = midway(lateralOrbit.z(), ear->z());
+        zy = mostLateral(F, s, ear->y() - kArchBelowPorionMm, ear->y() + kArchAbovePorionMm, zMid - kArchHalfLengthMm,
+                         zMid + kArchHalfLengthMm);
+    } else {
+        zy = mostLateral(F, s, o.bottom - kZygionBelowOrbitMm, o.bottom + kZygionAboveOrbitMm,
+                         lateralOrbit.z() - kZygionMaxBehindMm, lateralOrbit.z() - kZygionMinBehindMm);
+    }
+    if (!zy) fail(std::string("zygomatic-arch") + sideSuffix(s), "no arch lateral of the temporal fossa");
+    return *zy;
+}
+
+Vec3 findSupraglenoid(const ProjectionRays& F, int s, const Vec3& zygion, const std::optional<Vec3>& ear) {
+    const auto h =
+        ear ? F.lateral(s, ear->y() + kSupraglenoidAbovePorionMm, ear->z() + kSupraglenoidBeforePorionMm)
+            : F.lateral(s, zygion.y() + kSupraglenoidAboveZygionMm, zygion.z() - kSupraglenoidBehindZygionMm);
+    if (!h) fail(std::string("supraglenoid") + sideSuffix(s), "no arch root");
+    return *h;
+}
+
+// ==== bite, ramus and molar rules
+
+// The bite: level without the Frankfurt frame; in it, the occlusal plane rising backwards at kOcclusalCantDeg.
+struct Bite {
+    double y = 0, incisorZ = 0, rise = 0;
+    double at(double z) const { return y + rise * (incisorZ - z); }
+};
+
+// Side rays along the bite, from behind the incisors backwards: depths and lateral offsets (NaN: no bone), and
+// the teeth's median lateral offset.
+struct BiteScan {
+    std::vector<double> z, w;
+    double teethW = 0;
+};
+
+BiteScan scanBite(const ProjectionRays& F, int s, const Bite& bite) {
+    BiteScan scan;
+    for (double z = bite.incisorZ - kBiteScanStartMm; z >= bite.incisorZ - kBiteScanEndMm; z -= kStep) {
+        const auto h = F.lateral(s, bite.at(z), z);
+        scan.z.push_back(z);
+        scan.w.push_back(h ? s * h->x() : kNaN);
+    }
+    std::vector<double> teeth;
+    for (std::size_t i = 0; i < scan.z.size(); ++i)
+        if (scan.z[i] <= bite.incisorZ - kTeethMinBehindMm && scan.z[i] >= bite.incisorZ - kTeethMaxBehindMm &&
+            !std::isnan(scan.w[i]))
+            teeth.push_back(scan.w[i]);
+    if (teeth.empty()) fail(std::string("occlusal-line") + sideSuffix(s), "no teeth along the bite height");
+    std::nth_element(teeth.begin(), teeth.begin() + teeth.size() / 2, teeth.end());
+    scan.teethW = teeth[teeth.size() / 2];
+    return scan;
+}
+
+// The ramus as [anterior, posterior] indices of the scan.
+std::pair<int, int> findRamus(const BiteScan& scan, int s, const Bite& bite, const std::optional<Vec3>& ear) {
+    const std::vector<double>& zs = scan.z;
+    const std::vector<double>& ws = scan.w;
+    int ra = -1, rp = -1;
+    if (ear) {
+        // Between the ear opening and kRamusReachMm in front of it: the longest run lateral of the teeth (in front
+        // of it stand the teeth, and the streaks of dental fillings can stand out as far as the ramus).
+        std::vector<bool> lateral(zs.size(), false);
+        for (std::size_t i = 0; i < zs.size(); ++i)
+            lateral[i] = zs[i] <= ear->z() + kRamusReachMm && zs[i] >= ear->z() - kRamusBehindPorionMm &&
+                         !std::isnan(ws[i]) && ws[i] > scan.teethW + kRamusLateralOfTeethMm;
+        std::tie(ra, rp) = longestRun(lateral, kRamusGapSamples);
+    } else {
+        for (int i = 0; i < int(zs.size()); ++i) {
+            if (zs[i] > bite.incisorZ - kRamusMinBehindIncisorsMm) continue;
+            const bool ramus = !std::isnan(ws[i]) && ws[i] > scan.teethW + kRamusLateralOfTeethMm;
+            if (ra < 0 && ramus) ra = i;
+            if (ra >= 0 && (!ramus || zs[i] < zs[ra] - kRamusMaxWidthMm)) {
+                rp = i - 1;
+                break;
+            }
+        }
+    }
+    if (ra < 0 || rp < 0)
+        fail(std::string("occlusal-line") + sideSuffix(s), "no ramus lateral of the teeth along the bite height");
+    return {ra, rp};
+}
+
+// Over the second molar, in front of the ramus: the maxilla above the bite and the mandible below it.
+struct Molars {
+    Vec3 supra, sub;
+    double supraY = 0, subY = 0;
+};
+
+Molars findMolars(const ProjectionRays& F, int s, const BiteScan& scan, int ramusFront, const Bite& bite,
+                  double lowerEdgeY, const Vec3& inferiorMalar) {
+    const std::string sfx = sideSuffix(s);
+    auto need = [&](const std::optional<Vec3>& h, const std::string& name, const std::string& what) {
+        if (!h) fail(name + sfx, what);
+        return *h;
+    };
+    const double zM2 = scan.z[ramusFront] + kSecondMolarBeforeRamusMm;
+    const double wTeeth = scan.teethW;
+    auto nearTeeth = [&](const Vec3& q) { return s * q.x() < wTeeth + kNearTeethMm; };
+    Molars m;
+    // halfway between the upper gum line and the cheekbone's lower border (the definition's "about halfway")
+    m.supraY = midway(bite.at(zM2) + kGumLineMm, inferiorMalar.y());
+    m.supra = need(F.lateral(s, m.supraY, zM2, nearTeeth), "supra-m2", "no maxilla above the second molar");
+    const Vec3 border = need(F.below(s * wTeeth, zM2), "sub-m2", "no mandible under the second molar");
+    // halfway between the lower gum line and the mandible's lower border
+    m.subY = midway(lowerEdgeY + bite.rise * (bite.incisorZ - zM2) - kGumLineMm, border.y());
+    m.sub = need(F.lateral(s, m.subY, zM2), "sub-m2", "no mandible below the second molar");
+    return m;
+}
+
+// ==== gonion rule
+
+// In the side projection, the bone seen below the bite and behind the chin that lies furthest down and back (the
+// outer edge of the angle), refined on the mesh near it: the vertex furthest down and back within kGonionRefineMm
+// (exact under any rigid pre-transform, where the grid is not).
+Vec3 findGonion(const ProjectionRays& F, int s, double width, const Midline& m, const std::optional<Vec3>& ear) {
+    const mesh::AxisBox& box = F.box();
+    std::optional<Vec3> go;
+    const double z0 = ear ? ear->z() : std::max(box.min.z(), m.menton.z() - kGonionMaxBehindMentonMm);
+    const double z1 = ear ? ear->z() + kRamusReachMm : m.menton.z() - kGonionMinBehindMentonMm;
+    const double lateralMin = (ear ? kGonionLateralFractionEar : kGonionLateralFraction) * width;
+    for (double y = m.menton.y() - kGonionBelowMentonMm; y <= m.biteY - kGonionBelowBiteMm; y += kGridStep)
+        for (double z = z0; z <= z1; z += kGridStep) {
+            const auto h = F.lateral(s, y, z);
+            if (!h || s * h->x() < lateralMin) continue;
+            if (!go || -h->y() - h->z() > -go->y() - go->z()) go = h;
+        }
+    if (go) {
+        constexpr double kRefine2 = kGonionRefineMm * kGonionRefineMm;
+        const Vec3 seen = *go;
+        for (const Vec3& v : F.skull().mesh().positions) {
+            const Vec3 q = F.frame().toLocal(v);
+            if ((q - seen).squaredNorm() > kRefine2 || s * q.x() < lateralMin) continue;
+            if (-q.y() - q.z() > -go->y() - go->z()) go = q;
+        }
+    }
+    if (!go) fail(std::string("gonion") + sideSuffix(s), "no mandibular angle");
+    return *go;
+}
+
+// ==== one side
+
+// The eleven dowels of side s in the order of the DowelSet; `orbit` receives the orbit found.
+std::vector<Placed> placeSide(const ProjectionRays& F, int s, double width, const Midline& m,
+                              const std::optional<Vec3>& ear, OrbitOutline& orbit) {
+    const std::string sfx = sideSuffix(s);
+    orbit = findOrbit(F, s, width, m);
+    const OrbitOutline& o = orbit;
+    const Orbital orb = findOrbital(F, s, o, m.nasionZ);
+    const Vec3 im = findInferiorMalar(F, s, o, orb.suborbital);
+    const Vec3 zy = findZygion(F, s, o, orb.lateralOrbit, ear);
+    const Vec3 sg = findSupraglenoid(F, s, zy, ear);
+    const Bite bite{m.biteY, m.incisorZ, ear ? std::tan(kOcclusalCantDeg * M_PI / 180.0) : 0.0};
+    const BiteScan scan = scanBite(F, s, bite);
+    const auto [ra, rp] = findRamus(scan, s, bite, ear);
+    const double zRamus = midway(scan.z[ra], scan.z[rp]);
+    const auto olHit = F.lateral(s, bite.at(zRamus), zRamus);
+    if (!olHit) fail("occlusal-line" + sfx, "no ramus");
+    const Vec3 ol = *olHit;
+    const Molars molars = findMolars(F, s, scan, ra, bite, m.lowerEdgeY, im);
+    const Vec3 go = findGonion(F, s, width, m, ear);
+
+    std::vector<Placed> p;
+    p.push_back({"frontal-eminence" + sfx, orb.frontalEminence,
+                 fmt("frontal bone %g mm above supraorbital, %.1f mm lateral", kFrontalEminenceAboveMm,
+                     kFrontalEminenceLateralFraction * o.centre)});
+    p.push_back({"supraorbital" + sfx, orb.supraorbital,
+                 fmt("most anterior point within %g mm above the orbit (top %.1f mm) at x %.1f", kBrowReachMm, o.top,
+                     o.centre)});
+    p.push_back({"suborbital" + sfx, orb.suborbital,
+                 fmt("most anterior point within %g mm below the orbit (bottom %.1f mm) at x %.1f", kRimReachMm,
+                     o.bottom, o.centre)});
+    p.push_back({"inferior-malar" + sfx, im,
+                 fmt("last zygomatic point before the rays jump behind it, x %.1f", midway(o.centre, o.lateral))});
+    p.push_back({"lateral-orbit" + sfx, orb.lateralOrbit,
+                 fmt("45-degree ray %g mm below the orbit centre at the lateral rim (%.1f mm)", kLateralOrbitBelowMm,
+                     o.lateral)});
+    p.push_back({"zygomatic-arch" + sfx, zy,
+                 ear ? "most lateral hit of lateral rays midway between lateral-orbit and the ear opening"
+                     : "most lateral hit of lateral rays around the orbit-floor level"});
+    p.push_back({"supraglenoid" + sfx, sg,
+                 ear ? fmt("lateral surface %g mm above and %g mm in front of porion (the arch root)",
+                           kSupraglenoidAbovePorionMm, kSupraglenoidBeforePorionMm)
+                     : fmt("lateral surface %g mm above and %g mm behind zygion", kSupraglenoidAboveZygionMm,
+                           kSupraglenoidBehindZygionMm)});
+    p.push_back({"gonion" + sfx, go,
+                 ear ? "side projection: furthest down-and-back on the lateral mandible in front of the ear opening"
+                     : "side projection: furthest down-and-back on the lateral mandible below the bite"});
+    p.push_back({"supra-m2" + sfx, molars.supra,
+                 fmt("maxilla over the second molar (%g mm before the ramus), height %.1f", kSecondMolarBeforeRamusMm,
+                     molars.supraY)});
+    p.push_back({"occlusal-line" + sfx, ol, fmt("middle of the ramus at the bite height %.1f", ol.y())});
+    p.push_back({"sub-m2" + sfx, molars.sub, fmt("mandible under the second molar, height %.1f", molars.subY)});
+    return p;
+}
+
 // The rules in one frame; also what the Frankfurt horizontal is estimated from.
 struct Pass {
     std::vector<Placed> out;
@@ -190,290 +814,17 @@ struct Pass {
 // arch, the jaw joint and the ramus where it is known (see the header comment).
 Pass runRules(const ProjectionRays& F, const std::array<std::optional<Vec3>, 2>& porion = {}) {
     Pass pass;
-    auto& out = pass.out;
     const mesh::AxisBox& box = F.box();
     const double width = box.max.x() - box.min.x();
-
-    // ==== midline ====
-    Profile P;
-    for (double y = box.max.y(); y >= box.min.y(); y -= kStep) {
-        const auto h = F.front(0.0, y);
-        P.y.push_back(y);
-        P.z.push_back(zOf(h));
-        P.point.push_back(h ? *h : Vec3::Zero());
-    }
-    const int n = int(P.y.size());
-    int top = 0;
-    while (top < n && std::isnan(P.z[top])) ++top;
-    if (top == n) fail("end-of-nasals", "no bone on the midline");
-    int ien = -1;
-    for (int i = top + 1; i < n; ++i) {
-        if (P.y[i] > P.y[top] - 40.0 || std::isnan(P.z[i - 1])) continue;
-        if (std::isnan(P.z[i]) || P.z[i] < P.z[i - 1] - 8.0) {
-            ien = i - 1;
-            break;
-        }
-    }
-    if (ien < 0) fail("end-of-nasals", "no nasal aperture found on the midline profile");
-    const double yEN = P.y[ien];
-    int ig = P.extreme(yEN + 15.0, yEN + 60.0, true, true);
-    if (ig < 0) fail("glabella", "no bone 15-60 mm above end-of-nasals");
-    const int in = P.extreme(yEN, P.y[ig], false);
-    ig = P.extreme(P.y[in] + kStep, P.y[in] + 30.0, true, true);
-    const int isg = P.near(P.y[ig] + 12.0);
-    if (isg < 0) fail("supraglabella", "no bone 12 mm above glabella");
-    int ians = -1;
-    for (int i = ien + 2; i < n; ++i) {
-        const bool wasDeep = std::isnan(P.z[i - 1]) || P.z[i - 1] < P.z[ien] - 25.0;
-        if (!std::isnan(P.z[i]) && wasDeep && P.z[i] >= P.z[ien] - 25.0) {
-            ians = i;
-            break;
-        }
-    }
-    if (ians < 0) fail("mid-philtrum", "no maxilla below the nasal aperture");
-    const double yANS = P.y[ians];
-
-    std::optional<Vec3> menton;
-    for (double z = box.max.z(); z >= box.max.z() - 50.0; z -= kStep) {
-        const auto h = F.below(0.0, z);
-        if (h && h->y() < yANS - 30.0 && (!menton || h->y() < menton->y())) menton = h;
-    }
-    if (!menton) fail("beneath-chin", "no mandible under the front of the skull");
-    const double L = yANS - menton->y();
-    // Upper and lower jaw on the profile: the maxilla runs down from ANS, the mandible up from menton, each
-    // until the profile jumps back; a gap between them is an open mouth (the incisal edges).
-    int iUpper = ians;
-    while (iUpper + 1 < n && !std::isnan(P.z[iUpper + 1]) && P.z[iUpper + 1] >= P.z[iUpper] - 8.0) ++iUpper;
-    int iLower = std::max(P.near(menton->y()), 0);
-    while (iLower - 1 > iUpper && !std::isnan(P.z[iLower - 1]) && P.z[iLower - 1] >= P.z[iLower] - 8.0) --iLower;
-    const bool open = iLower > iUpper + 1;
-    const double yUpperTip = open ? P.y[iUpper] : yANS - 0.42 * L;  // closed: average bite proportion
-    const double yLowerTip = open ? P.y[iLower] : yUpperTip;
-    auto profileAt = [&](const std::string& name, double y) {
-        const int i = P.near(y);
-        if (i < 0) fail(name, "no bone on the midline profile at its height");
-        return i;
-    };
-    const double yProsthion = yUpperTip + std::min(10.0, 0.36 * (yANS - yUpperTip));
-    const double yInfradentale = yLowerTip - std::min(9.0, 0.3 * (yLowerTip - menton->y()));
-    const int imp = profileAt("mid-philtrum", 0.5 * (yANS + yProsthion));
-    const int iulm = profileAt("upper-lip-margin", yProsthion);
-    const int illm = profileAt("lower-lip-margin", yInfradentale);
-    const int ime = P.extreme(menton->y(), menton->y() + 0.6 * (yInfradentale - menton->y()), true);
-    if (ime < 0) fail("mental-eminence", "no chin on the midline profile");
-    const int iclf = P.extreme(P.y[ime] + kStep, P.y[illm], false);
-    if (iclf < 0) fail("chin-lip-fold", "no bone between mental eminence and lower-lip-margin");
-
-    out.push_back({"supraglabella", P.point[isg], "midline profile 12 mm above glabella"});
-    out.push_back({"glabella", P.point[ig], "most anterior midline profile point within 30 mm above nasion"});
-    out.push_back({"nasion", P.point[in], "most posterior midline profile point between end-of-nasals and glabella"});
-    out.push_back({"end-of-nasals", P.point[ien], "last midline profile point before the nasal aperture"});
-    const std::string bite =
-        open ? "open mouth, incisal edges from the profile" : "closed mouth, bite at 0.42 of ANS-menton";
-    out.push_back({"mid-philtrum", P.point[imp], "midline profile halfway between ANS and upper-lip-margin"});
-    out.push_back(
-        {"upper-lip-margin", P.point[iulm], "midline profile up to 10 mm above the upper incisal edge (" + bite + ")"});
-    out.push_back(
-        {"lower-lip-margin", P.point[illm], "midline profile up to 9 mm below the lower incisal edge (" + bite + ")"});
-    out.push_back({"chin-lip-fold", P.point[iclf], "most posterior midline profile point above mental eminence"});
-    out.push_back({"mental-eminence", P.point[ime], "most anterior midline profile point above menton"});
-    out.push_back({"beneath-chin", *menton, "lowest hit of upward midline rays under the front 50 mm"});
-
-    // ==== bilateral ====
-    const double zN = P.z[in], yN = P.y[in];
-    pass.nasionZ = zN;
-    const double yBite = yUpperTip;
-    const double zIncisor = P.z[profileAt("occlusal-line", yUpperTip)];
-    std::vector<std::vector<Placed>> sides(2);
-    for (int side = 0; side < 2; ++side) {
-        const int s = side == 0 ? 1 : -1;
-        const std::string sfx = s > 0 ? "-l" : "-r";
-        auto need = [&](const std::optional<Vec3>& h, const std::string& name, const std::string& what) {
-            if (!h) fail(name + sfx, what);
-            return *h;
-        };
-        auto deepAt = [&](double x, double y) {
-            const auto h = F.front(x, y);
-            return !h || h->z() < zN - kOrbitDepthBehindNasionMm;
-        };
-        // orbit: alternate vertical and horizontal scans of the deep (orbit) run
-        double xc = 0.23 * width, yTop = 0, yBot = 0, uMed = 0, uLat = 0;
-        for (int pass = 0; pass < 2; ++pass) {
-            std::vector<double> ys;
-            std::vector<bool> deep;
-            for (double y = yN + 25.0; y >= yN - 45.0; y -= kStep) {
-                ys.push_back(y);
-                deep.push_back(deepAt(s * xc, y));
-            }
-            const auto [a, b] = longestRun(deep, kOrbitBoneGapSamples);
-            if (a < 0 || ys[a] - ys[b] < 15.0) fail("supraorbital" + sfx, "no orbit found below the brow");
-            yTop = ys[a];
-            yBot = ys[b];
-            const double yc = 0.5 * (yTop + yBot);
-            std::vector<double> us;
-            deep.clear();
-            for (double u = 3.0; u <= 0.45 * width; u += kStep) {
-                us.push_back(u);
-                deep.push_back(deepAt(s * u, yc));
-            }
-            const auto [c, d] = longestRun(deep, kOrbitBoneGapSamples);
-            if (c < 0 || us[d] - us[c] < 15.0) fail("lateral-orbit" + sfx, "no orbit found across the face");
-            uMed = us[c];
-            uLat = std::min(us[d], uMed + kOrbitBreadth);  // behind a thin lateral rim the temporal fossa is deep too
-            xc = 0.5 * (uMed + uLat);
-        }
-        const double yc = 0.5 * (yTop + yBot);
-        pass.orbit[side] = {xc, uMed, uLat, yTop, yBot};
-        std::optional<Vec3> so, sub;
-        for (double y = yTop; y <= yTop + 12.0; y += kStep) {
-            const auto h = F.front(s * xc, y);
-            if (h && (!so || h->z() > so->z())) so = h;
-        }
-        for (double y = yBot; y >= yBot - 12.0; y -= kStep) {
-            const auto h = F.front(s * xc, y);
-            if (h && (!sub || h->z() > sub->z())) sub = h;
-        }
-        need(so, "supraorbital", "no brow ridge above the orbit");
-        need(sub, "suborbital", "no rim below the orbit");
-        const Vec3 fe = need(F.front(s * 0.85 * xc, so->y() + 32.0), "frontal-eminence", "no frontal bone");
-        const auto rim = F.front(s * uLat, yc);
-        const double zRim = rim ? rim->z() : zN - 20.0;
-        const Vec3 lo = need(F.cast(Vec3(s * (uLat + 80.0), yc - 10.0, zRim + 80.0), Vec3(-s, 0, -1)), "lateral-orbit",
-                             "no bone behind the lateral orbit rim");
-        // inferior malar: down the zygomatic body until the rays jump behind it
-        const double um = 0.5 * (xc + uLat);
-        std::optional<Vec3> im, prev;
-        for (double y = sub->y(); y >= sub->y() - 40.0; y -= kStep) {
-            const auto h = F.front(s * um, y);
-            if (prev && (!h || h->z() < prev->z() - 8.0)) {
-                im = prev;
-                break;
-            }
-            if (h) prev = h;
-        }
-        need(im, "inferior-malar", "no lower border of the zygomatic body found");
-        const std::optional<Vec3>& ear = porion[side];
-        std::optional<Vec3> zy;
-        if (ear) {  // midway between the cheekbone (lateral-orbit) and the ear opening, around its height
-            const double zMid = 0.5 * (lo.z() + ear->z());
-            for (double y = ear->y() - 12.0; y <= ear->y() + 4.0; y += 1.0)
-                for (double z = zMid - 8.0; z <= zMid + 8.0; z += 1.0) {
-                    const auto h = F.lateral(s, y, z);
-                    if (h && (!zy || s * h->x() > s * zy->x())) zy = h;
-                }
-        } else {
-            for (double y = yBot - 15.0; y <= yBot + 3.0; y += 1.0)
-                for (double z = lo.z() - 60.0; z <= lo.z() - 10.0; z += 1.0) {
-                    const auto h = F.lateral(s, y, z);
-                    if (h && (!zy || s * h->x() > s * zy->x())) zy = h;
-                }
-        }
-        need(zy, "zygomatic-arch", "no arch lateral of the temporal fossa");
-        const Vec3 sg = ear ? need(F.lateral(s, ear->y() + 1.0, ear->z() + 13.0), "supraglenoid", "no arch root")
-                            : need(F.lateral(s, zy->y() + 5.0, zy->z() - 22.0), "supraglenoid", "no arch root");
-        // The bite: level without the Frankfurt frame; in it, the occlusal plane rising backwards at the average
-        // 10 degrees to the Frankfurt horizontal.
-        const double rise = ear ? std::tan(kOcclusalCantDeg * M_PI / 180.0) : 0.0;
-        auto biteAt = [&](double z) { return yBite + rise * (zIncisor - z); };
-        // teeth and ramus along the bite height
-        std::vector<double> zs, ws;
-        for (double z = zIncisor - 10.0; z >= zIncisor - 100.0; z -= kStep) {
-            const auto h = F.lateral(s, biteAt(z), z);
-            zs.push_back(z);
-            ws.push_back(h ? s * h->x() : kNaN);
-        }
-        std::vector<double> teeth;
-        for (std::size_t i = 0; i < zs.size(); ++i)
-            if (zs[i] <= zIncisor - 25.0 && zs[i] >= zIncisor - 45.0 && !std::isnan(ws[i])) teeth.push_back(ws[i]);
-        if (teeth.empty()) fail("occlusal-line" + sfx, "no teeth along the bite height");
-        std::nth_element(teeth.begin(), teeth.begin() + teeth.size() / 2, teeth.end());
-        const double wTeeth = teeth[teeth.size() / 2];
-        int ra = -1, rp = -1;
-        if (ear) {
-            // Between the ear opening and 50 mm in front of it: the longest run lateral of the teeth (in front
-            // of it stand the teeth, and the streaks of dental fillings can stand out as far as the ramus).
-            std::vector<bool> lateral(zs.size(), false);
-            for (std::size_t i = 0; i < zs.size(); ++i)
-                lateral[i] = zs[i] <= ear->z() + kRamusReach && zs[i] >= ear->z() - 5.0 && !std::isnan(ws[i]) &&
-                             ws[i] > wTeeth + 6.0;
-            std::tie(ra, rp) = longestRun(lateral, 4);
-        } else {
-            for (int i = 0; i < int(zs.size()); ++i) {
-                if (zs[i] > zIncisor - 30.0) continue;
-                const bool ramus = !std::isnan(ws[i]) && ws[i] > wTeeth + 6.0;
-                if (ra < 0 && ramus) ra = i;
-                if (ra >= 0 && (!ramus || zs[i] < zs[ra] - 35.0)) {  // a ramus is about 30 mm wide
-                    rp = i - 1;
-                    break;
-                }
-            }
-        }
-        if (ra < 0 || rp < 0) fail("occlusal-line" + sfx, "no ramus lateral of the teeth along the bite height");
-        const double zRamus = 0.5 * (zs[ra] + zs[rp]);
-        const Vec3 ol = need(F.lateral(s, biteAt(zRamus), zRamus), "occlusal-line", "no ramus");
-        const double zM2 = zs[ra] + 12.0;
-        auto nearTeeth = [&](const Vec3& q) { return s * q.x() < wTeeth + 8.0; };
-        const double ySupra = 0.5 * (biteAt(zM2) + 7.0 + im->y());
-        const Vec3 sm = need(F.lateral(s, ySupra, zM2, nearTeeth), "supra-m2", "no maxilla above the second molar");
-        const Vec3 border = need(F.below(s * wTeeth, zM2), "sub-m2", "no mandible under the second molar");
-        const double ySub = 0.5 * (yLowerTip + rise * (zIncisor - zM2) - 7.0 + border.y());
-        const Vec3 bm = need(F.lateral(s, ySub, zM2), "sub-m2", "no mandible below the second molar");
-        // gonion: in the side projection, the bone seen below the bite and behind the chin that lies furthest
-        // down and back (the outer edge of the angle)
-        std::optional<Vec3> go;
-        {
-            const double z0 = ear ? ear->z() : std::max(box.min.z(), menton->z() - 130.0);
-            const double z1 = ear ? ear->z() + kRamusReach : menton->z() - 25.0;
-            const double lateralMin = (ear ? 0.25 : 0.2) * width;  // with the ear known: not the neck either
-            for (double y = menton->y() - 5.0; y <= yBite - 5.0; y += 1.0)
-                for (double z = z0; z <= z1; z += 1.0) {
-                    const auto h = F.lateral(s, y, z);
-                    if (!h || s * h->x() < lateralMin) continue;
-                    if (!go || -h->y() - h->z() > -go->y() - go->z()) go = h;
-                }
-            // refined on the mesh near it: the vertex furthest down and back within 6 mm (exact under any
-            // rigid pre-transform, where the 1 mm grid is not)
-            if (go) {
-                const Vec3 seen = *go;
-                for (const Vec3& v : F.skull().mesh().positions) {
-                    const Vec3 q = F.frame().toLocal(v);
-                    if ((q - seen).squaredNorm() > 36.0 || s * q.x() < lateralMin) continue;
-                    if (-q.y() - q.z() > -go->y() - go->z()) go = q;
-                }
-            }
-        }
-        need(go, "gonion", "no mandibular angle");
-
-        auto& o = sides[side];
-        o.push_back(
-            {"frontal-eminence" + sfx, fe, fmt("frontal bone 32 mm above supraorbital, %.1f mm lateral", 0.85 * xc)});
-        o.push_back({"supraorbital" + sfx, *so,
-                     fmt("most anterior point within 12 mm above the orbit (top %.1f mm) at x %.1f", yTop, xc)});
-        o.push_back({"suborbital" + sfx, *sub,
-                     fmt("most anterior point within 12 mm below the orbit (bottom %.1f mm) at x %.1f", yBot, xc)});
-        o.push_back(
-            {"inferior-malar" + sfx, *im, fmt("last zygomatic point before the rays jump behind it, x %.1f", um)});
-        o.push_back({"lateral-orbit" + sfx, lo,
-                     fmt("45-degree ray 10 mm below the orbit centre at the lateral rim (%.1f mm)", uLat)});
-        o.push_back({"zygomatic-arch" + sfx, *zy,
-                     ear ? "most lateral hit of lateral rays midway between lateral-orbit and the ear opening"
-                         : "most lateral hit of lateral rays around the orbit-floor level"});
-        o.push_back({"supraglenoid" + sfx, sg,
-                     ear ? "lateral surface 1 mm above and 13 mm in front of porion (the arch root)"
-                         : "lateral surface 5 mm above and 22 mm behind zygion"});
-        o.push_back({"gonion" + sfx, *go,
-                     ear ? "side projection: furthest down-and-back on the lateral mandible in front of the ear opening"
-                         : "side projection: furthest down-and-back on the lateral mandible below the bite"});
-        o.push_back(
-            {"supra-m2" + sfx, sm, fmt("maxilla over the second molar (12 mm before the ramus), height %.1f", ySupra)});
-        o.push_back({"occlusal-line" + sfx, ol, fmt("middle of the ramus at the bite height %.1f", ol.y())});
-        o.push_back({"sub-m2" + sfx, bm, fmt("mandible under the second molar, height %.1f", ySub)});
-    }
+    const Midline m = placeMidline(F, pass.out);
+    pass.nasionZ = m.nasionZ;
+    std::array<std::vector<Placed>, 2> sides;
+    for (int side = 0; side < 2; ++side)
+        sides[side] = placeSide(F, side == 0 ? 1 : -1, width, m, porion[side], pass.orbit[side]);
     for (std::size_t k = 0; k < sides[0].size(); ++k) {
-        out.push_back(sides[0][k]);
-        out.push_back(sides[1][k]);
+        pass.out.push_back(sides[0][k]);
+        pass.out.push_back(sides[1][k]);
     }
-
     return pass;
 }
 
