@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
+#include <memory>
 #include <optional>
 
 #include <Eigen/Geometry>
@@ -22,24 +24,26 @@ using namespace likeness::forensic;
 
 namespace {
 
-// The block skull, mm, in the anatomical frame (+X the subject's left, +Y up, +Z anterior), from 1 mm voxels:
-// a block |x| <= 60, |y| <= 45, −80 <= z <= 20 (its surfaces half a voxel out: the face at z = 20.5, the sides at
-// |x| = 60.5); two orbits 15 <= |x| <= 50, 0 <= y <= 35, 40 mm deep, their floor (y = −0.5) dropping 15 mm behind
-// a 4 mm rim, as an orbit floor dips behind the margin; and, with `ears`, a round ear opening in each side,
-// radius 5 mm and 7 mm deep, its centre 5.5 mm below the orbit floor and 78 mm behind the face.
-constexpr double kFaceZ = 20.5, kOrbitFloorY = -0.5, kSideX = 60.5;
+// The block skull, mm, in the anatomical frame (+X the subject's left, +Y up, +Z anterior), from voxels of 2 mm
+// across and 1 mm up and along: a block |x| <= 60, |y| <= 40, −75 <= z <= 20 (its surfaces half a voxel out: the
+// face at z = 20.5, the sides at |x| = 61); two orbits 16 <= |x| <= 50, 0 <= y <= 35, 40 mm deep, their floor
+// (y = −0.5) dropping 15 mm behind a 4 mm rim, as an orbit floor dips behind the margin; and, with `ears`, a round
+// ear opening in each side, radius 5 mm and 7 mm deep, its centre 5.5 mm below the orbit floor and 78 mm behind
+// the face.
+constexpr double kFaceZ = 20.5, kOrbitFloorY = -0.5, kSideX = 61.0;
 constexpr double kEarY = -6.0, kEarZ = -58.0, kEarRadius = 5.0;
 
-mesh::TriangleMesh blockSkull(bool ears) {
-    const Vec3 origin(-65.0, -50.0, -85.0);
-    volume::Volume v(Vec3i(131, 101, 111), Vec3::Ones(), origin);
+mesh::TriangleMesh makeBlockSkull(bool ears) {
+    const Vec3 origin(-66.0, -45.0, -80.0), spacing(2.0, 1.0, 1.0);
+    volume::Volume v(Vec3i(67, 91, 106), spacing, origin);
     for (int k = 0; k < v.nz(); ++k)
         for (int j = 0; j < v.ny(); ++j)
             for (int i = 0; i < v.nx(); ++i) {
-                const double x = origin.x() + i, y = origin.y() + j, z = origin.z() + k, ax = std::abs(x);
-                const bool block = ax <= 60 && std::abs(y) <= 45 && z >= -80 && z <= 20;
-                const bool orbit = ax >= 15 && ax <= 50 && z >= -20 && y <= 35 && y >= (z >= 17 ? 0 : -15);
-                const bool ear = ears && ax >= 54 && std::hypot(y - kEarY, z - kEarZ) <= kEarRadius;
+                const Vec3 p = origin + spacing.cwiseProduct(Vec3(i, j, k));
+                const double x = std::abs(p.x()), y = p.y(), z = p.z();
+                const bool block = x <= 60 && std::abs(y) <= 40 && z >= -75 && z <= 20;
+                const bool orbit = x >= 15 && x <= 50 && z >= -20 && y <= 35 && y >= (z >= 17 ? 0 : -15);
+                const bool ear = ears && x >= 54 && std::hypot(y - kEarY, z - kEarZ) <= kEarRadius;
                 v.at(i, j, k) = block && !orbit && !ear ? 1.0f : 0.0f;
             }
     volume::IsosurfaceOptions o;
@@ -48,18 +52,31 @@ mesh::TriangleMesh blockSkull(bool ears) {
     return volume::extractIsosurface(v, o);
 }
 
-// The orbits of the block skull as the Rhine orbit rule would report them (a little inside the opening).
-std::array<OrbitOutline, 2> blockOrbits() {
-    const OrbitOutline o{32.5, 15.0, 50.0, 35.2, 0.2};
-    return {o, o};
-}
-
 // The skull turned about its x axis through the orbit rims' edge by `degrees`, positive the face up.
 mesh::TriangleMesh pitched(mesh::TriangleMesh m, double degrees) {
     const Vec3 pivot(0.0, kOrbitFloorY, kFaceZ);
     const Mat3 R = Eigen::AngleAxisd(-degrees * M_PI / 180.0, Vec3::UnitX()).toRotationMatrix();
     for (Vec3& p : m.positions) p = pivot + R * (p - pivot);
     return m;
+}
+
+// The block skull turned by `degrees`, made once per test run (a model takes a few tenths of a second).
+const SkullModel& blockSkull(double degrees, bool ears = true) {
+    static std::map<std::pair<double, bool>, std::unique_ptr<SkullModel>> made;
+    std::unique_ptr<SkullModel>& model = made[{degrees, ears}];
+    if (!model) model = std::make_unique<SkullModel>(pitched(makeBlockSkull(ears), degrees));
+    return *model;
+}
+
+// The orbits of the block skull as the Rhine orbit rule would report them (a little inside the opening).
+std::array<OrbitOutline, 2> blockOrbits() {
+    const OrbitOutline o{32.5, 15.0, 50.0, 35.2, 0.2};
+    return {o, o};
+}
+
+// The Frankfurt estimate of a block skull.
+FrankfurtEstimate estimate(const SkullModel& skull, const FrankfurtOptions& options = {}) {
+    return estimateFrankfurtHorizontal(ProjectionRays(skull, {}), blockOrbits(), kFaceZ, options);
 }
 
 // The angle of the rotation a × bᵀ, degrees.
@@ -79,8 +96,7 @@ std::optional<std::filesystem::path> sharedData(const std::string& relative) {
 
 TEST_CASE("Frankfurt horizontal of a block skull: orbitale on the orbit floor, porion over the ear opening",
           "[frankfurt]") {
-    const SkullModel skull(blockSkull(true));
-    const FrankfurtEstimate fh = estimateFrankfurtHorizontal(ProjectionRays(skull, {}), blockOrbits(), kFaceZ);
+    const FrankfurtEstimate fh = estimate(blockSkull(0.0));
     REQUIRE(fh.found);
     CHECK(fh.failure.empty());
     CHECK(!fh.applied);  // the placement decides that
@@ -95,7 +111,7 @@ TEST_CASE("Frankfurt horizontal of a block skull: orbitale on the orbit floor, p
         CHECK(s * o.x() < 50.0);
         CHECK(std::abs(o.y() - kOrbitFloorY) < 1.0);
         CHECK(std::abs(o.z() - kFaceZ) < 1.0);
-        CHECK(std::abs(s * p.x() - kSideX) < 0.5);
+        CHECK(std::abs(s * p.x() - kSideX) < 1.0);  // on the opening's edge, which the voxel surface bevels
         CHECK(std::abs(p.y() - (kEarY + kEarRadius + 0.5)) < 1.0);  // the bone just above the opening
         CHECK(std::abs(p.z() - kEarZ) < 1.0);
     }
@@ -106,14 +122,11 @@ TEST_CASE("Frankfurt horizontal of a block skull: orbitale on the orbit floor, p
 
 TEST_CASE("Frankfurt horizontal: a block skull turned by a known pitch is measured so and levelled back",
           "[frankfurt]") {
-    const mesh::TriangleMesh level = blockSkull(true);
-    const FrankfurtEstimate reference =
-        estimateFrankfurtHorizontal(ProjectionRays(SkullModel(level), {}), blockOrbits(), kFaceZ);
+    const FrankfurtEstimate reference = estimate(blockSkull(0.0));
     REQUIRE(reference.found);
     for (const double turn : {8.0, -5.0}) {
         INFO("turned " << turn << " degrees");
-        const SkullModel skull(pitched(level, turn));
-        const FrankfurtEstimate fh = estimateFrankfurtHorizontal(ProjectionRays(skull, {}), blockOrbits(), kFaceZ);
+        const FrankfurtEstimate fh = estimate(blockSkull(turn));
         REQUIRE(fh.found);
         std::printf("block skull turned %.0f deg: measured %.3f deg more than level\n", turn,
                     fh.inputPitchDeg - reference.inputPitchDeg);
@@ -132,13 +145,10 @@ TEST_CASE("Frankfurt horizontal: a block skull turned by a known pitch is measur
 
 TEST_CASE("Frankfurt horizontal: an implausible estimate is refused, a missing ear opening finds nothing",
           "[frankfurt]") {
-    const mesh::TriangleMesh level = blockSkull(true);
     SECTION("a pitch beyond the limit") {
-        const SkullModel skull(pitched(level, 8.0));
         FrankfurtOptions options;
         options.maxPitchDeg = 5.0;
-        const FrankfurtEstimate fh =
-            estimateFrankfurtHorizontal(ProjectionRays(skull, {}), blockOrbits(), kFaceZ, options);
+        const FrankfurtEstimate fh = estimate(blockSkull(8.0), options);
         CHECK(!fh.found);
         CHECK(fh.inputPitchDeg == 0.0);
         CHECK_THAT(fh.failure, Catch::Contains("implausible (pitch 7.") || Catch::Contains("implausible (pitch 8."));
@@ -146,17 +156,14 @@ TEST_CASE("Frankfurt horizontal: an implausible estimate is refused, a missing e
         CHECK(fh.orbitale[0].has_value());
     }
     SECTION("a porion-orbitale line shorter than the limit") {
-        const SkullModel skull(level);
         FrankfurtOptions options;
         options.minLineMm = 90.0;
-        const FrankfurtEstimate fh =
-            estimateFrankfurtHorizontal(ProjectionRays(skull, {}), blockOrbits(), kFaceZ, options);
+        const FrankfurtEstimate fh = estimate(blockSkull(0.0), options);
         CHECK(!fh.found);
         CHECK_THAT(fh.failure, Catch::Contains("porion-orbitale 78."));
     }
     SECTION("no ear opening") {
-        const SkullModel skull(blockSkull(false));
-        const FrankfurtEstimate fh = estimateFrankfurtHorizontal(ProjectionRays(skull, {}), blockOrbits(), kFaceZ);
+        const FrankfurtEstimate fh = estimate(blockSkull(0.0, false));
         CHECK(!fh.found);
         CHECK(fh.failure.empty());
         CHECK(fh.orbitale[0].has_value());
