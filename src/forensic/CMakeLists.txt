@@ -5,14 +5,17 @@ add_library(likeness_forensic
   dowel_file.cpp
   dowel_mesh.cpp
   dowel_placement.cpp
-  rhine_placement.cpp
+  frankfurt_horizontal.cpp
   landmark_catalogue.cpp
   landmark_network.cpp
   landmark_picks.cpp
+  projection_rays.cpp
   reference_network.cpp
+  rhine_placement.cpp
   skin_landmarks.cpp
   skull_model.cpp
   skull_projection.cpp
+  skull_symmetry.cpp
   tissue_depth_library.cpp
   tissue_depth_table.cpp
 )

@@ -4,11 +4,13 @@ likeness_add_test_suite(likeness_forensic_tests SHARED
     depth_lookup_test.cpp
     dowel_file_test.cpp
     dowel_placement_test.cpp
+    frankfurt_horizontal_test.cpp
     landmark_catalogue_test.cpp
     landmark_network_test.cpp
     reference_network_test.cpp
     rhine_placement_test.cpp
     skull_projection_test.cpp
+    skull_symmetry_test.cpp
     tissue_depth_table_test.cpp
   LIBS likeness::forensic likeness::evaluation likeness::spline likeness::volume
   LABELS forensic)
