@@ -1,5 +1,5 @@
 #pragma once
-// The dowel file, "format": "likeness-dowels/1" (README, "File formats"): units mm, skull coordinates,
+// The dowel file, "format": "likeness-dowels/1" (docs/formats.md): units mm, skull coordinates,
 // {"format", "units", "landmark_set", "dowels": [{"name", "position", "direction"?, "depth_mm"?, "uv"?,
 // "set"?}]}. A missing direction means the skull normal; a missing depth, the chosen table's value.
 

@@ -1,5 +1,5 @@
 #pragma once
-// The project file, "format": "likeness-project/1" (README, "File formats"), units mm:
+// The project file, "format": "likeness-project/1" (docs/formats.md), units mm:
 //   {"format", "units": "mm",
 //    "skull": {"mesh", "scale", "ct": {"volume", "bone_threshold", "skin_threshold"?}?} | null,
 //    "orientation": {"front": [x,y,z], "up": [x,y,z]} | null,
