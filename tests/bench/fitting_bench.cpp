@@ -10,9 +10,9 @@
 //
 // Usage: likeness_bench_fitting [--quick]   (--quick: counts up to 1000, levels up to 3)
 //
-// The fitter runs its per-constraint loops (association, distribution, residuals) with TBB in chunks of
-// 2048 constraints, so the one-shot fits of 10 000 and more constraints use every core; the refit table
-// pins TBB to one thread. Evaluation and tessellation are single-threaded.
+// The fitter runs its per-constraint loops (association, distribution, residuals) with TBB once a pass has
+// 4096 constraints or more, so the one-shot fits of 10 000 and more constraints use every core; the refit
+// table pins TBB to one thread. Evaluation and tessellation are single-threaded.
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 
@@ -206,8 +206,8 @@ int main(int argc, char** argv) {
     std::printf("- targets: head point at (u,v) + (6 sin(6 pi u) sin(4 pi v) + 3 mm) along the head normal; "
                 "(u,v) from std::mt19937(seed %u), u in [0,1), v in [0.15,0.9]\n",
                 kSeed);
-    std::printf("- threads: the fitter's per-constraint loops run on TBB in chunks of 2048 constraints (so 10 000 "
-                "and more use every core, %d here); evaluation and tessellation are single-threaded\n\n",
+    std::printf("- threads: the fitter's per-constraint loops run on TBB from 4096 constraints on (so 10 000 and "
+                "more use every core, %d here); evaluation and tessellation are single-threaded\n\n",
                 static_cast<int>(tbb::info::default_concurrency()));
 
     // ---------------------------------------------------------------- 1. fit table
