@@ -8,7 +8,8 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
 [ -f build/CMakeCache.txt ] || cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
 cmake --build build
-if ! ctest --test-dir build -N -L left-out | grep -q "Total Tests: [1-9]"; then
+stand_ins=$(ctest --test-dir build -N -L left-out)
+if ! grep -q "Total Tests: [1-9]" <<<"$stand_ins"; then
   ctest --test-dir build --output-on-failure "$@"
   exit 0
 fi
