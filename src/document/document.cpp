@@ -4,7 +4,6 @@
 #include <filesystem>
 #include <map>
 #include <optional>
-#include <set>
 
 #include "core/error.h"
 #include "core/json_file.h"
@@ -18,9 +17,6 @@
 #include "growth/growth_model.h"
 #include "mesh/mesh_reader.h"
 #include "mesh/vertex_normals.h"
-#include "methods/cylinder_frame.h"
-#include "methods/cylinder_method.h"
-#include "methods/template_free.h"
 #include "project/project_case.h"
 #include "project/project_file.h"
 #include "reconstruction/load_case.h"

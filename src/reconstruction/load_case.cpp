@@ -62,17 +62,17 @@ void warnDoubtfulDowels(const Case& c, const forensic::PlacementOptions& placeme
 
 }  // namespace
 
-void checkTables(const CaseInputs& in) {
+forensic::TissueDepthLibrary checkTables(const CaseInputs& in) {
     if (in.variants.empty()) throw Error("the case has no variants: choose at least one depth table");
-    const forensic::TissueDepthLibrary library = depthLibrary(in.tableFiles);
+    forensic::TissueDepthLibrary library = depthLibrary(in.tableFiles);
     for (const VariantChoice& v : in.variants) library.resolve(v.table);
     forensic::parseFillPolicy(in.fill);
+    return library;
 }
 
 Case loadCase(const CaseInputs& in) {
     // Depth tables first: an unknown id fails before any heavy work.
-    checkTables(in);
-    const forensic::TissueDepthLibrary library = depthLibrary(in.tableFiles);
+    const forensic::TissueDepthLibrary library = checkTables(in);
     const forensic::FillPolicy fill = forensic::parseFillPolicy(in.fill);
 
     Case c;

@@ -24,8 +24,8 @@ DepthVariant depthVariant(const forensic::TissueDepthLibrary& library, const Var
                           const std::string& context);
 
 // The cheap checks of `inputs`, made before anything heavy is read: every variant's table resolves (in the
-// shipped tables and the user's CSVs) and the fill policy is known. Throws Error.
-void checkTables(const CaseInputs& inputs);
+// shipped tables and the user's CSVs) and the fill policy is known. Returns the library. Throws Error.
+forensic::TissueDepthLibrary checkTables(const CaseInputs& inputs);
 
 // The case for `inputs`. Logs a warning per doubtful dowel (forensic::validateDowels, with the first
 // variant's depths). Throws Error naming the file and what is wrong.
