@@ -9,6 +9,7 @@
 #include "mesh/mesh_reader.h"
 #include "mesh/mesh_writer.h"
 #include "methods/template_head.h"
+#include "methods/template_modes.h"
 #include "spline/tessellate.h"
 
 namespace likeness::cli {
@@ -22,7 +23,28 @@ struct TemplateBuildArgs {
     std::string surfaceMesh;
     int faceLevels = methods::HeadMeshFitOptions{}.faceLevels;
     int reparameterisations = methods::HeadMeshFitOptions{}.reparameterisations;
+    std::string modes;
+    int modeCount = -1;
 };
+
+// Projects the model's identity modes onto the template and reports how well they reproduce it.
+void addModes(const TemplateBuildArgs& a, const forensic::SkinLandmarks& landmarks, methods::TemplateBuild& build) {
+    Stopwatch clock;
+    const auto local = methods::modesInTemplateFrame(
+        landmarks.transform, methods::readVertexModes(a.modes, static_cast<int>(build.mesh.vertexCount()), a.modeCount));
+    methods::TemplateHead& t = build.head;
+    t.modes = std::make_shared<methods::HeadModes>(methods::templateModes(build, local));
+    t.modesSource = std::filesystem::path(a.modes).filename().string() + ", modes 1-" + std::to_string(local.size());
+    const methods::ModeFidelity f = methods::modeFidelity(t.surface, *t.modes, build.mesh, local, t.face);
+    double worst = 0.0;
+    int worstMode = 0;
+    for (std::size_t k = 0; k < f.rmsErrorMm.size(); ++k)
+        if (f.rmsErrorMm[k] > worst) worst = f.rmsErrorMm[(worstMode = static_cast<int>(k))];
+    std::printf("modes: %zu projected in %.2f s; at %d face vertices, rms error mode 1 %.3f mm (of %.2f mm), "
+                "largest %.3f mm (mode %d, of %.2f mm)\n",
+                local.size(), clock.elapsedMs() / 1000.0, f.vertices, f.rmsErrorMm.front(), f.rmsModeMm.front(), worst,
+                worstMode + 1, f.rmsModeMm[worstMode]);
+}
 
 int runTemplateBuild(const TemplateBuildArgs& a) {
     Stopwatch total;
@@ -38,7 +60,8 @@ int runTemplateBuild(const TemplateBuildArgs& a) {
     options.sourceMesh = std::filesystem::path(a.mesh).filename().string();
     options.fit.faceLevels = a.faceLevels;
     options.fit.reparameterisations = a.reparameterisations;
-    const methods::TemplateBuild build = methods::buildTemplate(m, landmarks, options);
+    methods::TemplateBuild build = methods::buildTemplate(m, landmarks, options);
+    if (!a.modes.empty()) addModes(a, landmarks, build);
     const methods::TemplateHead& t = build.head;
     methods::writeTemplate(a.out, t);
 
@@ -83,6 +106,11 @@ void addTemplateCommand(CLI::App& app, Runner& run) {
     cmd->add_option("--reparameterisations", a->reparameterisations, "Closest-point re-parameterisations")
         ->capture_default_str()
         ->check(CLI::Range(0, 20));
+    cmd->add_option("--modes", a->modes,
+                    "Identity modes of the mesh's model: float32 [mode][vertex][xyz] displacements, the mesh's units")
+        ->check(CLI::ExistingFile);
+    cmd->add_option("--mode-count", a->modeCount, "Modes to keep (the first; all by default)")
+        ->check(CLI::PositiveNumber);
     cmd->callback([a, &run] { run = [a] { return runTemplateBuild(*a); }; });
 }
 

@@ -6,13 +6,18 @@ add_library(likeness_methods
   dowel_association.cpp
   extra_dowels.cpp
   head_alignment.cpp
+  head_level_system.cpp
   head_mesh_fit.cpp
+  head_modes.cpp
   inverse_square_interpolation.cpp
   network_subdivision.cpp
   reconstruction_method.cpp
   reconstructor.cpp
+  statistical_fit.cpp
   template_free.cpp
   template_head.cpp
+  template_modes.cpp
+  tip_uncertainty.cpp
   vault_dowels.cpp
 )
 add_library(likeness::methods ALIAS likeness_methods)

@@ -13,12 +13,11 @@
 #include <set>
 
 #include <tbb/parallel_for.h>
-#include <Eigen/SparseCholesky>
-#include <Eigen/SparseCore>
 
 #include "core/error.h"
 #include "core/log.h"
 #include "core/stopwatch.h"
+#include "methods/head_level_system.h"
 #include "raycast/ray_scene.h"
 #include "spline/closest_parameter.h"
 #include "spline/generic_head.h"
@@ -27,7 +26,6 @@
 namespace likeness::methods {
 namespace {
 
-using Sparse = Eigen::SparseMatrix<double>;
 
 // The ray of sample (u,v) (see the header).
 raycast::Ray sampleRay(const HeadMeshFitOptions& o, double yBottom, double u, double v) {
@@ -47,64 +45,25 @@ raycast::Ray sampleRay(const HeadMeshFitOptions& o, double yBottom, double u, do
 // One least-squares solve for the unknowns of `level` (objective in the header); applies the result.
 void fitLevel(spline::HierarchicalSurface& s, int level, const std::vector<Vec2>& uv, const std::vector<Vec3>& p,
               const HeadMeshFitOptions& o) {
-    const int n = s.dofCount(level);
-    if (n == 0) return;
-    std::vector<Eigen::Triplet<double>> a, g;
-    std::vector<Vec3> residual;
-    a.reserve(uv.size() * 16);
-    residual.reserve(uv.size());
+    const HeadLevelSystem sys = headLevelSystem(s, level, uv, o.smoothness, o.damping);
+    if (sys.empty()) return;
+    const int n = sys.unknowns;
     const spline::TensorSurface& flat = s.flattened();
-    int rows = 0;
-    for (std::size_t i = 0; i < uv.size(); ++i) {
-        const spline::DofStencil st = s.dofStencil(level, uv[i].x(), uv[i].y());
-        if (st.count == 0) continue;
-        for (int k = 0; k < st.count; ++k) a.emplace_back(rows, st.dof[k], st.w[k]);
-        residual.push_back(p[i] - flat.evaluatePosition(uv[i].x(), uv[i].y()));
-        ++rows;
+    Eigen::MatrixXd residual(sys.sampleOfRow.size(), 3);
+    for (std::size_t r = 0; r < sys.sampleOfRow.size(); ++r) {
+        const int i = sys.sampleOfRow[r];
+        residual.row(r) = (p[i] - flat.evaluatePosition(uv[i].x(), uv[i].y())).transpose();
     }
-    if (rows == 0) return;
-    const spline::SurfaceDomain& d = s.domain(level);
-    const double hu = 1.0 / d.cellsU, hv = 1.0 / d.cellsV;
-    int q = 0;
-    const int quadrature = 4 * d.cellsU * d.cellsV;
-    for (int cv = 0; cv < d.cellsV; ++cv)
-        for (int cu = 0; cu < d.cellsU; ++cu)
-            for (double su : {0.25, 0.75})
-                for (double sv : {0.25, 0.75}) {
-                    const spline::DofStencil st = s.dofStencil(level, (cu + su) * hu, (cv + sv) * hv);
-                    if (st.count == 0) continue;
-                    for (int k = 0; k < st.count; ++k) {
-                        g.emplace_back(2 * q, st.dof[k], hu * st.wu[k]);
-                        g.emplace_back(2 * q + 1, st.dof[k], hv * st.wv[k]);
-                    }
-                    ++q;
-                }
-    Sparse A(rows, n), G(std::max(2 * q, 1), n);
-    A.setFromTriplets(a.begin(), a.end());
-    G.setFromTriplets(g.begin(), g.end());
-    Sparse N = Sparse(A.transpose() * A) * (1.0 / rows) + Sparse(G.transpose() * G) * (o.smoothness / quadrature);
-    double meanDiag = 0.0;
-    for (int k = 0; k < n; ++k) meanDiag += N.coeff(k, k);
-    meanDiag /= n;
-    Sparse I(n, n);
-    I.setIdentity();
-    N += I * (o.damping * meanDiag);
-    Eigen::MatrixXd R(rows, 3);
-    for (int i = 0; i < rows; ++i) R.row(i) = residual[i].transpose();
-    Eigen::MatrixXd rhs = (A.transpose() * R) * (1.0 / rows);
+    Eigen::MatrixXd current;
     if (level > 0) {
         // Finer levels: the membrane acts on the level's whole contribution (current + d), so where no
         // data reach (below the neck opening) the detail fades smoothly instead of drifting.
         const spline::TensorSurface contribution = s.levelContribution(level);
         const auto points = s.activeControlPoints(level);
-        Eigen::MatrixXd current(n, 3);
+        current.resize(n, 3);
         for (int k = 0; k < n; ++k) current.row(k) = contribution.controlPoint(points[k][0], points[k][1]).transpose();
-        rhs -= (G.transpose() * (G * current)) * (o.smoothness / quadrature);
     }
-    Eigen::SimplicialLDLT<Sparse> ldlt(N);
-    if (ldlt.info() != Eigen::Success)
-        throw Error("head fit: the level " + std::to_string(level) + " system is singular");
-    const Eigen::MatrixXd x = ldlt.solve(rhs);
+    const Eigen::MatrixXd x = sys.solve(residual, level > 0 ? &current : nullptr);
     std::vector<int> dofs(n);
     std::vector<Vec3> deltas(n);
     for (int k = 0; k < n; ++k) {
@@ -186,6 +145,7 @@ HeadMeshFit fitHeadToMesh(const mesh::TriangleMesh& m, const HeadMeshFitOptions&
     // Targets from the outermost hit of each ray.
     std::vector<Vec2> uv;
     std::vector<Vec3> target;
+    std::vector<HeadMeshSample> samples;
     std::vector<raycast::Ray> rays;
     std::vector<Vec2> rayUV;
     for (int j = 0; j < o.samplesV; ++j)
@@ -200,6 +160,7 @@ HeadMeshFit fitHeadToMesh(const mesh::TriangleMesh& m, const HeadMeshFitOptions&
         if (!hits[k].empty()) {
             uv.push_back(rayUV[k]);
             target.push_back(hits[k].back().point);
+            samples.push_back({rayUV[k], hits[k].back().face, hits[k].back().barycentric});
         }
 
     spline::GenericHeadOptions g;
@@ -303,6 +264,8 @@ HeadMeshFit fitHeadToMesh(const mesh::TriangleMesh& m, const HeadMeshFitOptions&
         r.surfaceToMeshFace = face.result();
     }
     r.timeMs = clock.elapsedMs();
+    for (std::size_t k = 0; k < uv.size(); ++k) samples[k].uv = uv[k];
+    out.samples = std::move(samples);
     out.surface = std::move(s);
     return out;
 }

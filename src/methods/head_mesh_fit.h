@@ -74,9 +74,19 @@ struct HeadFitReport {
     double timeMs = 0.0;
 };
 
+// A fit sample: the mesh point a ray hit (face, Embree barycentrics) and its final (u,v) on the surface.
+struct HeadMeshSample {
+    Vec2 uv = Vec2::Zero();
+    int face = -1;
+    Vec2 barycentric = Vec2::Zero();  // point = (1-b.x-b.y) p0 + b.x p1 + b.y p2
+};
+
 struct HeadMeshFit {
     spline::HierarchicalSurface surface;
     HeadFitReport report;
+    // The samples the fit ended on: the parameterisation that carries anything else defined on the
+    // mesh's vertices (the identity modes) onto the surface.
+    std::vector<HeadMeshSample> samples;
 };
 
 // Fits a head to `mesh` (already in the template frame, mm). Throws Error when fewer rays hit the mesh

@@ -32,6 +32,9 @@ struct MethodFace {
     mesh::TriangleMesh mesh;     // the skin, mm
     // Per standard dowel, for a method that fits a surface through the tips; empty otherwise.
     std::vector<double> residualMm, normalAngleDeg;
+    // Per mesh vertex, the face's standard deviation along its normal from the method's statistical
+    // prior, mm; empty for a method or a run without one.
+    std::vector<float> sdMm;
     double ms = 0.0;                // making this face
     Json figures = Json::object();  // the method's own figures for it (the report's variant entry)
 };

@@ -41,8 +41,12 @@ fitting::FitPlan defaultPlan(int levels) {
 Reconstructor::Reconstructor(const spline::HierarchicalSurface& head, std::map<std::string, Vec2> landmarkUv,
                              const forensic::SkullModel& skull, std::vector<forensic::Dowel> standard,
                              const std::vector<double>& firstDepths, ReconstructionOptions options)
-    : options_(std::move(options)), standard_(std::move(standard)) {
+    : options_(std::move(options)), standard_(std::move(standard)), template_(head) {
     Stopwatch clock;
+    if (options_.modes && options_.modeCount != 0) {
+        options_.modes->checkMatches(head, "statistical prior");
+        modes_ = options_.modes->truncated(options_.modeCount);
+    }
     if (firstDepths.size() != standard_.size())
         throw Error("the depth set has " + std::to_string(firstDepths.size()) + " depths for " +
                     std::to_string(standard_.size()) + " dowels");
@@ -135,6 +139,16 @@ Reconstructor::Reconstructor(const spline::HierarchicalSurface& head, std::map<s
             throw Error("dowel " + std::to_string(i) + ": head parameter (" + std::to_string(uvs_[i].x()) + ", " +
                         std::to_string(uvs_[i].y()) + ") is outside the head");
 
+    if (!modes_.empty()) {
+        for (Vec2 uv : uvs_) {
+            uv.x() -= std::floor(uv.x());
+            model_.mean.push_back(template_.evaluate(uv.x(), uv.y()).position);
+            model_.basis.push_back(modes_.basisAt(template_, uv.x(), uv.y()));
+        }
+        lastPrior_.transform = alignment_.transform;
+        lastPrior_ = fitPrior(tipsAll, firstDepths, aligned_);
+    }
+
     std::vector<fitting::Constraint> constraints(total);
     const std::size_t firstVault = standard_.size() + extras_.size();
     for (std::size_t i = 0; i < total; ++i) {
@@ -182,6 +196,40 @@ std::vector<Vec3> Reconstructor::tipsFor(const std::vector<double>& depths) cons
     return tips;
 }
 
+std::vector<double> Reconstructor::tipSigmas(const std::vector<double>& depths) const {
+    std::vector<double> sigmas;
+    for (double d : depths) sigmas.push_back(options_.uncertainty.sigma(d));
+    for (const ExtraDowel& x : extras_) sigmas.push_back(options_.uncertainty.sigma(blendedDepth(x, depths)));
+    for (const forensic::Dowel& d : vault_) sigmas.push_back(options_.uncertainty.sigma(d.depthMm.value_or(0.0)));
+    return sigmas;
+}
+
+StatisticalFit Reconstructor::fitPrior(const std::vector<Vec3>& tips, const std::vector<double>& depths,
+                                       spline::HierarchicalSurface& placed) {
+    StatisticalFit fit = fitStatistical(model_, tips, tipSigmas(depths), lastPrior_.transform, options_.statistical);
+    placed = modelHead(template_, modes_, fit.weights);
+    const double s = fit.transform.scale.x();
+    placed.transform(fit.transform.linear(), fit.transform.translation, s);
+    return fit;
+}
+
+std::vector<float> Reconstructor::faceSd(const Variant& v) {
+    if (!v.prior || modes_.empty()) return {};
+    if (vertexBasis_.size() != v.mesh.vertexCount()) {
+        vertexBasis_.clear();
+        for (Vec2 uv : v.mesh.uvs) {
+            uv.x() -= std::floor(uv.x());
+            vertexBasis_.push_back(modes_.basisAt(template_, uv.x(), std::clamp(uv.y(), 0.0, 1.0)));
+        }
+    }
+    std::vector<float> sd(v.mesh.vertexCount(), 0.0f);
+    for (std::size_t i = 0; i < sd.size(); ++i)
+        if (i < v.mesh.normals.size())
+            sd[i] = static_cast<float>(v.prior->normalSd(
+                vertexBasis_[i], inverseApply(v.prior->transform, v.mesh.positions[i]), v.mesh.normals[i]));
+    return sd;
+}
+
 void Reconstructor::previewMove(std::size_t index, const forensic::Dowel& placed) {
     if (index >= standard_.size())
         throw Error("dowel " + std::to_string(index) + " is not one of the " + std::to_string(standard_.size()) +
@@ -205,6 +253,14 @@ Variant Reconstructor::reconstruct(const std::vector<double>& depths) {
     v.depths = depths;
     v.tips = tipsFor(depths);
     Stopwatch clock;
+    if (!modes_.empty()) {
+        spline::HierarchicalSurface placed;
+        lastPrior_ = fitPrior(v.tips, depths, placed);
+        v.prior = lastPrior_;
+        fitter_->setBase(placed);
+        v.priorMs = clock.elapsedMs();
+        clock.restart();
+    }
     fitter_->setTargets(v.tips);
     v.fit = fitter_->fit();
     v.fitMs = clock.elapsedMs();
@@ -228,7 +284,21 @@ MethodFace Reconstructor::face(const std::vector<double>& depths) {
                  {"iterations", v.fit.iterations},
                  {"fit_ms", v.fitMs},
                  {"tessellate_ms", v.tessellateMs}};
-    f.ms = v.fitMs + v.tessellateMs;
+    if (v.prior) {
+        const StatisticalFit& p = *v.prior;
+        std::vector<double> w(p.weights.data(), p.weights.data() + p.weights.size());
+        f.figures["prior"] = {{"modes", modes_.count()},
+                              {"weights", w},
+                              {"weights_norm", p.weights.norm()},
+                              {"scale", p.transform.scale.x()},
+                              {"rms_mm", p.rmsMm},
+                              {"chi2", p.chi2},
+                              {"iterations", p.iterations},
+                              {"converged", p.converged},
+                              {"ms", v.priorMs}};
+        f.sdMm = faceSd(v);
+    }
+    f.ms = v.priorMs + v.fitMs + v.tessellateMs;
     f.depths = std::move(v.depths);
     f.tips = std::move(v.tips);
     f.mesh = std::move(v.mesh);
@@ -252,6 +322,7 @@ Json Reconstructor::setupReport() const {
               {"dropped_no_bone", vaultReport_.droppedNoBone},
               {"dropped_turned", vaultReport_.droppedTurned}}},
             {"tangent_planes_dropped", droppedTangents_},
+            {"prior", priorReport()},
             {"associated_along_line", reassociated_},
             {"alignment",
              {{"rotation", rotation},
@@ -261,6 +332,18 @@ Json Reconstructor::setupReport() const {
               {"iterations", al.iterations},
               {"rms_named_mm", al.rmsNamedMm},
               {"rms_all_mm", al.rmsAllMm}}}};
+}
+
+Json Reconstructor::priorReport() const {
+    if (modes_.empty()) return {{"kind", "none"}, {"modes", 0}};
+    const TipUncertainty& u = options_.uncertainty;
+    return {{"kind", "modes"},
+            {"modes", modes_.count()},
+            {"prior_weight", options_.statistical.priorWeight},
+            {"tip_sigma",
+             {{"relative_depth_sd", u.relativeDepthSd},
+              {"min_depth_sd_mm", u.minDepthSdMm},
+              {"placement_mm", u.placementMm}}}};
 }
 
 std::string Reconstructor::setupSummary() const {
@@ -275,6 +358,9 @@ std::string Reconstructor::setupSummary() const {
         standard_.size(), alignment_.namedPairs, extras.c_str(), vault_.size(),
         options_.extraDowels ? "" : " (no extra dowels: --extra adds them)", droppedTangents_, alignment_.rmsNamedMm,
         alignment_.rmsAllMm, setupMs_);
+    line += modes_.empty() ? std::string("\n  prior: none (the template alone)")
+                           : printfString("\n  prior: %d identity modes fitted to the tips before the exact fit",
+                                          modes_.count());
     if (!reassociated_.empty()) {
         std::string names;
         for (const std::string& n : reassociated_) names += (names.empty() ? "" : ", ") + n;
@@ -290,8 +376,12 @@ std::string Reconstructor::faceSummary(const MethodFace& face) const {
         maxTip = std::max(maxTip, face.residualMm[i]);
         maxAngle = std::max(maxAngle, face.normalAngleDeg[i]);
     }
-    return printfString("tips max %.3f mm, normals max %.2f deg, fit %.1f ms, tessellate %.1f ms", maxTip, maxAngle,
-                        face.figures.value("fit_ms", 0.0), face.figures.value("tessellate_ms", 0.0));
+    std::string prior;
+    if (face.figures.contains("prior"))
+        prior = printfString("prior |w| %.2f, %.1f ms, ", face.figures["prior"].value("weights_norm", 0.0),
+                             face.figures["prior"].value("ms", 0.0));
+    return printfString("tips max %.3f mm, normals max %.2f deg, %sfit %.1f ms, tessellate %.1f ms", maxTip, maxAngle,
+                        prior.c_str(), face.figures.value("fit_ms", 0.0), face.figures.value("tessellate_ms", 0.0));
 }
 
 Json Reconstructor::dowelFigures(std::size_t index) const {

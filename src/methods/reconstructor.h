@@ -6,6 +6,7 @@
 // targets, so it refits without any set-up.
 
 #include <map>
+#include <optional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -19,7 +20,10 @@
 #include "mesh/triangle_mesh.h"
 #include "methods/extra_dowels.h"
 #include "methods/head_alignment.h"
+#include "methods/head_modes.h"
 #include "methods/reconstruction_method.h"
+#include "methods/statistical_fit.h"
+#include "methods/tip_uncertainty.h"
 #include "methods/vault_dowels.h"
 #include "spline/tessellate.h"
 
@@ -56,6 +60,13 @@ struct ReconstructionOptions {
     // (an open mouth, an unusual skull) pulls the head point its line meets instead: pulling the
     // landmark's own point that far folds the skin over itself.
     double maxLandmarkDistanceMm = 25.0;
+    // The statistical prior: the template's identity modes, fitted with the similarity to every tip before
+    // the exact fit (statistical_fit.h), which then fits what remains. Null or empty: no prior (the
+    // template alone, aligned). modeCount < 0: every mode the template has.
+    std::shared_ptr<const HeadModes> modes;
+    int modeCount = -1;
+    StatisticalFitOptions statistical;
+    TipUncertainty uncertainty;
 };
 
 // The default plan for a head of `levels` levels: every level in turn, the coarse ones taking part of
@@ -70,7 +81,8 @@ struct Variant {
     spline::HierarchicalSurface surface;
     mesh::TriangleMesh mesh;  // tessellated face, (u,v) per vertex
     fitting::FitResult fit;
-    double fitMs = 0, tessellateMs = 0;
+    std::optional<StatisticalFit> prior;  // the statistical fit the exact fit started from
+    double priorMs = 0, fitMs = 0, tessellateMs = 0;
 };
 
 class Reconstructor : public ReconstructionMethod {
@@ -92,6 +104,8 @@ class Reconstructor : public ReconstructionMethod {
     // The plan, the extra and vault dowels, dropped tangent planes, re-associated dowels and the alignment.
     Json setupReport() const override;
     std::string setupSummary() const override;
+    // {"kind": "modes" | "none", "modes", the prior's weight and the tips' uncertainty rule}.
+    Json priorReport() const;
     std::string faceSummary(const MethodFace& face) const override;
     // {"uv": [u, v]}: the head parameter the dowel pulls.
     Json dowelFigures(std::size_t index) const override;
@@ -112,8 +126,15 @@ class Reconstructor : public ReconstructionMethod {
     // (u,v) per constraint: standard dowels, then extras, then vault dowels.
     const std::vector<Vec2>& parameters() const { return uvs_; }
     const fitting::FitPlan& plan() const { return fitter_->plan(); }
-    // The aligned template before fitting.
+    // The aligned template before fitting (with the prior: the first depth set's model head).
     const spline::HierarchicalSurface& alignedHead() const { return aligned_; }
+    // The modes the statistical fit uses (none without the prior).
+    int modeCount() const { return modes_.count(); }
+    // The tips' uncertainties for a depth set (standard, extra, vault), mm.
+    std::vector<double> tipSigmas(const std::vector<double>& depths) const;
+    // Per face vertex of `v`, the standard deviation of the face along its normal from the prior's
+    // posterior (empty without the prior). The first call caches the modes at the tessellation's (u,v).
+    std::vector<float> faceSd(const Variant& v);
     double setupMs() const override { return setupMs_; }
     // Dowels fitted without their tangent plane (see maxTangentTurnDeg).
     int droppedTangents() const { return droppedTangents_; }
@@ -123,6 +144,9 @@ class Reconstructor : public ReconstructionMethod {
 
   private:
     std::vector<Vec3> tipsFor(const std::vector<double>& depths) const;
+    // The statistical fit to `tips`, starting from the last one, and the head it gives, placed.
+    StatisticalFit fitPrior(const std::vector<Vec3>& tips, const std::vector<double>& depths,
+                            spline::HierarchicalSurface& placed);
 
     ReconstructionOptions options_;
     std::vector<forensic::Dowel> standard_;
@@ -137,6 +161,11 @@ class Reconstructor : public ReconstructionMethod {
     double setupMs_ = 0;
     int droppedTangents_ = 0;
     std::vector<std::string> reassociated_;
+    spline::HierarchicalSurface template_;  // unaligned, for the model heads
+    HeadModes modes_;
+    ModelPoints model_;
+    StatisticalFit lastPrior_;
+    std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> vertexBasis_;  // faceSd's cache
 };
 
 }  // namespace likeness::methods

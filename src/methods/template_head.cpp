@@ -1,6 +1,7 @@
 #include "methods/template_head.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <map>
 
 #include "core/error.h"
@@ -55,6 +56,8 @@ TemplateBuild buildTemplate(const mesh::TriangleMesh& source, const forensic::Sk
     }
     t.surface = std::move(fit.surface);
     out.report = t.report;
+    out.mesh = std::move(m);
+    out.samples = std::move(fit.samples);
     return out;
 }
 
@@ -75,13 +78,19 @@ Json templateToJson(const TemplateHead& t) {
                    {"mesh_to_surface_face", statisticsToJson(r.meshToSurfaceFace)},
                    {"surface_to_mesh", statisticsToJson(r.surfaceToMesh)},
                    {"surface_to_mesh_face", statisticsToJson(r.surfaceToMeshFace)}};
-    return {{"format", kTemplateFormat},
+    Json doc = {{"format", kTemplateFormat},
             {"units", "mm"},
             {"source", {{"mesh", t.sourceMesh}, {"transform", forensic::headTransformToJson(t.transform)}}},
             {"surface", spline::surfaceToJson(t.surface)},
             {"face_region", {{"min_z", t.face.minZ}, {"min_y", t.face.minY}, {"max_y", t.face.maxY}}},
             {"landmarks", std::move(lms)},
             {"fit_report", std::move(report)}};
+    if (t.modes)
+        doc["modes"] = {{"file", t.modesFile},
+                        {"count", t.modes->count()},
+                        {"unknowns", t.modes->dofs()},
+                        {"source", t.modesSource}};
+    return doc;
 }
 
 TemplateHead templateFromJson(const Json& doc, const std::string& context) {
@@ -143,11 +152,36 @@ TemplateHead templateFromJson(const Json& doc, const std::string& context) {
 }
 
 void writeTemplate(const std::string& path, const TemplateHead& head) {
-    writeJsonFile(path, templateToJson(head));
+    if (!head.modes) {
+        writeJsonFile(path, templateToJson(head));
+        return;
+    }
+    TemplateHead named = head;
+    if (named.modesFile.empty()) named.modesFile = std::filesystem::path(path).stem().string() + ".modes.f32";
+    writeModes((std::filesystem::path(path).parent_path() / named.modesFile).string(), *named.modes);
+    writeJsonFile(path, templateToJson(named));
 }
 
 TemplateHead readTemplate(const std::string& path) {
-    return templateFromJson(readJsonFile(path), path);
+    const Json doc = readJsonFile(path);
+    TemplateHead t = templateFromJson(doc, path);
+    if (doc.contains("modes")) {
+        const std::string context = path + ": modes";
+        try {
+            const Json& m = doc["modes"];
+            t.modesFile = requireField(m, "file", context).get<std::string>();
+            t.modesSource = m.value("source", std::string());
+            const int count = requireField(m, "count", context).get<int>();
+            const auto dofs = requireField(m, "unknowns", context).get<std::vector<int>>();
+            auto modes = std::make_shared<HeadModes>(
+                readModes((std::filesystem::path(path).parent_path() / t.modesFile).string(), dofs, count));
+            modes->checkMatches(t.surface, context);
+            t.modes = std::move(modes);
+        } catch (const Json::exception& e) {
+            throw Error(context + ": " + e.what());
+        }
+    }
+    return t;
 }
 
 }  // namespace likeness::methods

@@ -10,8 +10,11 @@
 //    "face_region": {"min_z", "min_y", "max_y"},          the box level 2+ were refined over
 //    "landmarks": [{"name", "uv": [u,v], "skin": [x,y,z], "distance_mm"}],  distance = |S(uv) - skin|
 //    "fit_report": {rays, fit_samples, unknowns, reparameterisations, time_ms,
-//                   mesh_to_surface, mesh_to_surface_face, surface_to_mesh, surface_to_mesh_face}}
+//                   mesh_to_surface, mesh_to_surface_face, surface_to_mesh, surface_to_mesh_face},
+//    "modes": {"file", "count", "unknowns": [per level], "source"}}   optional: the identity modes
+// The modes file (head_modes.h) lies beside the template; its name is relative to the template's folder.
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -19,6 +22,7 @@
 #include "forensic/skin_landmarks.h"
 #include "mesh/triangle_mesh.h"
 #include "methods/head_mesh_fit.h"
+#include "methods/head_modes.h"
 #include "spline/hierarchical_surface.h"
 
 namespace likeness::methods {
@@ -39,6 +43,10 @@ struct TemplateHead {
     forensic::HeadTransform transform;  // source mesh -> template frame
     FaceBox face;
     HeadFitReport report;
+    // The identity modes on this surface (null: none), their file name and where they came from.
+    std::shared_ptr<const HeadModes> modes;
+    std::string modesFile;
+    std::string modesSource;
 
     // The landmark called `name`, or nullptr.
     const TemplateLandmark* landmark(const std::string& name) const;
@@ -52,6 +60,8 @@ struct TemplateBuildOptions {
 struct TemplateBuild {
     TemplateHead head;
     HeadFitReport report;
+    mesh::TriangleMesh mesh;               // the source mesh in the template frame
+    std::vector<HeadMeshSample> samples;  // the fit's parameterisation of it
 };
 
 // Fits the template to `mesh` (in its own frame; the landmarks' transform takes it to the template
@@ -62,7 +72,8 @@ TemplateBuild buildTemplate(const mesh::TriangleMesh& mesh, const forensic::Skin
 Json templateToJson(const TemplateHead& head);
 // Errors name `context`: wrong format, missing field, unknown or missing landmark, (u,v) out of range.
 TemplateHead templateFromJson(const Json& doc, const std::string& context);
-// Saved atomically.
+// Saved atomically; the modes, if any, to their file beside it (named after the template when
+// modesFile is empty).
 void writeTemplate(const std::string& path, const TemplateHead& head);
 TemplateHead readTemplate(const std::string& path);
 

@@ -1,0 +1,22 @@
+#pragma once
+// The uncertainty (one standard deviation, mm) of a dowel tip for the statistical fit: the spread of its
+// tissue depth and the error of placing the dowel, added in quadrature,
+//   sigma = sqrt(depthSd² + placementMm²).
+// depthSd is the table's printed SD where there is one; otherwise relativeDepthSd times the depth, at
+// least minDepthSdMm. The default 0.22 is the median coefficient of variation (SD / mean) of the 198
+// cells of Manhein's tables that print both (assets/tissue-depth/c1, c2); Rhine's tables print no SD.
+// The placement default, 1.5 mm, is the error along the dowel of a careful manual placement.
+
+#include <optional>
+
+namespace likeness::methods {
+
+struct TipUncertainty {
+    double relativeDepthSd = 0.22;
+    double minDepthSdMm = 1.0;
+    double placementMm = 1.5;
+
+    double sigma(double depthMm, std::optional<double> tableSdMm = std::nullopt) const;
+};
+
+}  // namespace likeness::methods
