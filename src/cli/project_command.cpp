@@ -58,7 +58,7 @@ void addProjectCommand(CLI::App& app, Runner& run) {
     create->add_option("--skull", a->files.skull, "Skull mesh (default: the sample skull)");
     create->add_option("--scale", a->files.skullScale, "Skull mesh units -> mm")->check(CLI::PositiveNumber);
     create->add_option("--dowels", a->files.dowels, "Dowel file, likeness-dowels/1 (default: the sample case's)");
-    create->add_option("--template", a->files.templateHead, "Template head (default: the sample's)");
+    create->add_option("--template", a->files.templateHead, "Template head: ict (the default), makehuman, cgal, or a likeness-template/1 file");
     create->add_option("--table", a->files.table, "Depth table id of the active variant")->capture_default_str();
     create->add_option("--variants", a->files.groups, "Builds or age groups of --table, one variant each")
         ->delimiter(',');

@@ -19,6 +19,7 @@
 #include "reconstruction/load_case.h"
 #include "reconstruction/make_method.h"
 #include "reconstruction/reconstruction_report.h"
+#include "reconstruction/template_library.h"
 
 namespace likeness::cli {
 namespace {
@@ -75,7 +76,8 @@ reconstruction::CaseInputs caseInputs(ReconstructArgs a) {
     const std::string sample = sampleDirectory();
     if (in.skull.empty()) in.skull = sample + "/skull.ply";
     if (in.dowels.empty()) in.dowels = forensic::assetsDirectory() + "/cases/cgal-skull/dowels.json";
-    if (in.templateHead.empty()) in.templateHead = sample + "/template.json";
+    if (in.templateHead.empty()) in.templateHead = reconstruction::kDefaultTemplate;
+    in.sampleDir = sample;
     if (a.groups.empty() && a.tables.empty()) a.groups = {"emaciated", "normal", "obese"};
     in.variants = reconstruction::variantChoices(a.table, a.groups, a.tables);
     in.method = methods::parseMethod(a.method, "--method");
@@ -92,7 +94,8 @@ int runReconstruct(const ReconstructArgs& a) {
     // The tables and the fill policy first: an unknown id fails before any heavy work.
     reconstruction::checkTables(in);
     std::vector<std::string> needed{in.skull};
-    if (in.method == methods::Method::HSpline) needed.push_back(in.templateHead);
+    if (in.method == methods::Method::HSpline)
+        needed.push_back(reconstruction::resolveTemplate(in.templateHead, in.sampleDir));
     for (const std::string& path : needed)
         if (!fs::exists(path))
             throw Error(path +
@@ -138,7 +141,14 @@ void addReconstructCommand(CLI::App& app, Runner& run) {
     cmd->add_option("--tables", a->tables, "Explicit table ids, one face each")->delimiter(',')->excludes(variants);
     cmd->add_option("--csv", a->in.tableFiles, "Extra depth table CSV (same columns); repeatable")
         ->check(CLI::ExistingFile);
-    cmd->add_option("--template", a->in.templateHead, "Template head, likeness-template/1 (default: the sample's)");
+    cmd->add_option("--template", a->in.templateHead,
+                    "Template head: ict (the default), makehuman, cgal, or a likeness-template/1 file");
+    cmd->add_option("--prior", a->in.prior,
+                    "H-spline: modes (fit the template's identity modes to the tips first) or none (the template alone)")
+        ->check(CLI::IsMember({"modes", "none"}))
+        ->capture_default_str();
+    cmd->add_option("--modes", a->in.modeCount, "H-spline: identity modes the prior uses (default: all the template has)")
+        ->check(CLI::NonNegativeNumber);
     cmd->add_option("--method", a->method,
                     "hspline (fit the template head), template-free (seed 000's landmark network) or cylinder "
                     "(seed 001's projection)")

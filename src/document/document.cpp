@@ -21,6 +21,7 @@
 #include "project/project_file.h"
 #include "reconstruction/load_case.h"
 #include "reconstruction/make_method.h"
+#include "reconstruction/template_library.h"
 #include "spline/tessellate.h"
 
 namespace likeness::document {
@@ -163,7 +164,9 @@ const forensic::SkullModel& Document::skull() const {
 }
 
 void Document::loadTemplate(const std::string& path) const {
-    cache_->head.get(path, [&] { return std::make_unique<methods::TemplateHead>(methods::readTemplate(path)); });
+    cache_->head.get(path, [&] {
+        return std::make_unique<methods::TemplateHead>(methods::readTemplate(reconstruction::resolveTemplate(path)));
+    });
 }
 
 const methods::TemplateHead& Document::templateHead() const {
@@ -386,7 +389,8 @@ methods::Reconstructor& Document::reconstructor() const {
             const std::vector<double> first = depths(project_.variants.variants.front().name);
 
             const methods::ReconstructionOptions options =
-                project::hsplineOptions(project_.plan, head.surface.levelCount(), placed);
+                reconstruction::withPrior(project::hsplineOptions(project_.plan, head.surface.levelCount(), placed),
+                                          head, project_.plan.prior, project_.plan.modeCount);
             cache_->tessellation = options.tessellation;
             auto r = std::make_unique<methods::Reconstructor>(head.surface, reconstruction::landmarkParameters(head),
                                                               skull(), placed, first, options);
@@ -433,6 +437,8 @@ reconstruction::Case Document::reconstructionCase() const {
         c.templatePath = project_.templateHead;
         c.templateHead = std::shared_ptr<const methods::TemplateHead>(std::shared_ptr<void>(), &head);  // not owned
         c.hspline = project::hsplineOptions(project_.plan, head.surface.levelCount(), c.dowels.dowels);
+        c.prior = project_.plan.prior;
+        c.modeCount = project_.plan.modeCount;
     }
     return c;
 }

@@ -80,6 +80,10 @@ struct PlanSpec {
     // cylinder (seed 001, a cylinder projected onto the skull). The other two give a mesh per variant and have
     // no surface to sculpt. Saved by its name (methods::methodName).
     methods::Method method = methods::Method::HSpline;
+    // The H-spline's statistical prior: "modes" (the template's identity modes fitted to the tips before the
+    // exact fit) or "none"; how many modes (-1: all the template has). Saved as "prior" and "modes".
+    std::string prior = "modes";
+    int modeCount = -1;
     // The cylinder method's hole outlines the user drew on the skull (seed 001, section 15.2: temples and
     // cheeks where the rays miss or meet thin bone): each a closed polygon of at least 3 skull points (mm,
     // skull coordinates), filled from its rim like the holes (CylinderOptions::fillOutlines, in the cylinder
@@ -155,7 +159,7 @@ struct Project {
     std::optional<SkullOrientation> orientation;  // empty: not oriented yet
     std::string landmarkSet = "rhine";            // catalogue id (assets/landmarks/<id>.json)
     std::vector<forensic::Dowel> dowels;          // positions on the skull; standard dowels are named
-    std::string templateHead;                     // likeness-template/1 file
+    std::string templateHead;                     // a template name (ict, makehuman, cgal) or a likeness-template/1 file
     VariantSet variants;
     PlanSpec plan;
     SculptEdits sculpt;

@@ -13,6 +13,7 @@
 #include "methods/template_head.h"
 #include "project/project_file.h"
 #include "reconstruction/load_case.h"
+#include "reconstruction/template_library.h"
 
 namespace likeness::project {
 
@@ -55,6 +56,8 @@ reconstruction::CaseInputs caseInputs(const Project& p, const std::string& path)
     in.tableFiles = p.variants.tableFiles;
     in.method = p.plan.method;
     in.templateHead = p.templateHead;
+    in.prior = p.plan.prior;
+    in.modeCount = p.plan.modeCount;
     in.cylinderOutlines = p.plan.cylinderOutlines;
     return in;
 }
@@ -89,7 +92,7 @@ CaseFiles sampleCase(const std::string& sampleDir) {
 Project projectFromCase(const CaseFiles& files) {
     Project p;
     p.skull = SkullSource{MeshSource{absolutePath(files.skull), files.skullScale}, std::nullopt};
-    p.templateHead = absolutePath(files.templateHead);
+    p.templateHead = reconstruction::isTemplateName(files.templateHead) ? files.templateHead : absolutePath(files.templateHead);
     forensic::DowelSet dowels = forensic::readDowelFile(files.dowels);
     if (!dowels.landmarkSet.empty()) p.landmarkSet = dowels.landmarkSet;
 
@@ -101,7 +104,7 @@ Project projectFromCase(const CaseFiles& files) {
     p.steps.current = 3;
     p.steps.complete = {1, 2};
 
-    methods::readTemplate(p.templateHead);  // unreadable files fail here, with their names
+    methods::readTemplate(reconstruction::resolveTemplate(p.templateHead));  // unreadable files fail here, with their names
     const forensic::TissueDepthLibrary library = reconstruction::depthLibrary(p.variants.tableFiles);
     for (const VariantChoice& v : p.variants.variants) library.resolve(v.table);
     // The bases as placed on the skull; directions and depths stay as the file gives them.

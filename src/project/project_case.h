@@ -39,7 +39,7 @@ struct CaseFiles {
     std::string skull;                                                   // mesh, any supported format
     double skullScale = 1.0;                                             // its units -> mm
     std::string dowels;                                                  // likeness-dowels/1
-    std::string templateHead;                                            // likeness-template/1
+    std::string templateHead;                                            // a template name (template_library.h) or a likeness-template/1 file
     std::string table = "rhine:american-caucasian:male:normal";          // the active variant's table
     std::vector<std::string> groups = {"emaciated", "normal", "obese"};  // one variant per group of `table`
 };

@@ -11,6 +11,7 @@
 #include "forensic/dowel_file.h"
 #include "growth/growth_landmark_file.h"
 #include "growth/growth_weights_file.h"
+#include "reconstruction/template_library.h"
 
 namespace likeness::project {
 namespace {
@@ -225,6 +226,8 @@ Json planToJson(const PlanSpec& plan) {
             {"tangents", plan.tangents},
             {"extra_dowels", plan.extraDowels},
             {"method", methods::methodName(plan.method)},
+            {"prior", plan.prior},
+            {"modes", plan.modeCount},
             {"cylinder_outlines", outlinesToJson(plan.cylinderOutlines)}};
 }
 
@@ -238,7 +241,7 @@ Json projectToJson(const Project& p, const std::string& folder) {
     Json dowels = Json::array();
     for (const forensic::Dowel& d : p.dowels) dowels.push_back(forensic::dowelToJson(d));
     doc["dowels"] = std::move(dowels);
-    doc["template"] = relativePath(p.templateHead, folder);
+    doc["template"] = reconstruction::isTemplateName(p.templateHead) ? p.templateHead : relativePath(p.templateHead, folder);
 
     Json tables = Json::array();
     for (const VariantChoice& v : p.variants.variants) tables.push_back({{"name", v.name}, {"table", v.table}});
@@ -307,7 +310,7 @@ Project projectFromJson(const Json& doc, const std::string& folder, const std::s
         if (!d.name.empty() && !names.insert(d.name).second) throw Error(where + ": duplicate name '" + d.name + "'");
         p.dowels.push_back(std::move(d));
     }
-    p.templateHead = r.pathIn("template", folder);
+    p.templateHead = reconstruction::isTemplateName(r.string("template")) ? r.string("template") : r.pathIn("template", folder);
 
     {
         const Reader v = r.object("variants");
@@ -367,6 +370,16 @@ Project projectFromJson(const Json& doc, const std::string& folder, const std::s
             } catch (const Error& e) {
                 plan.failField("method", e.what());
             }
+        }
+        if (plan.has("prior")) {
+            p.plan.prior = plan.string("prior");
+            if (p.plan.prior != "modes" && p.plan.prior != "none")
+                plan.failField("prior", "expected \"modes\" or \"none\", got \"" + p.plan.prior + "\"");
+        }
+        if (plan.has("modes")) {
+            const Json& m = plan.at("modes");
+            if (!m.is_number_integer() || m.get<int>() < -1) plan.failField("modes", "expected an integer >= -1");
+            p.plan.modeCount = m.get<int>();
         }
         if (plan.has("cylinder_outlines")) {
             const Json& outlines = plan.array("cylinder_outlines");

@@ -6,6 +6,7 @@ add_library(likeness_reconstruction
   load_case.cpp
   make_method.cpp
   reconstruction_report.cpp
+  template_library.cpp
 )
 add_library(likeness::reconstruction ALIAS likeness_reconstruction)
 likeness_module(likeness_reconstruction reconstruction)

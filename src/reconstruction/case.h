@@ -45,6 +45,8 @@ struct Case {
     // The H-spline fit (seed 002).
     std::string templatePath;
     std::shared_ptr<const methods::TemplateHead> templateHead;
+    std::string prior = "modes";  // "modes" or "none" (CaseInputs::prior)
+    int modeCount = -1;
     methods::ReconstructionOptions hspline;
     // The template-free method (seed 000): the reference network file (the catalogue's by default).
     std::string networkPath;

@@ -1,5 +1,7 @@
 #include "reconstruction/case_inputs.h"
 
+#include "reconstruction/template_library.h"
+
 #include "forensic/assets_directory.h"
 #include "forensic/tissue_depth_library.h"
 
@@ -23,7 +25,8 @@ std::vector<VariantChoice> variantChoices(const std::string& table, const std::v
 CaseInputs sampleCaseInputs(const std::string& sampleDir) {
     CaseInputs in;
     in.skull = sampleDir + "/skull.ply";
-    in.templateHead = sampleDir + "/template.json";
+    in.templateHead = kDefaultTemplate;
+    in.sampleDir = sampleDir;
     in.dowels = forensic::assetsDirectory() + "/cases/cgal-skull/dowels.json";
     in.variants = variantChoices("rhine:american-caucasian:male:normal", {"emaciated", "normal", "obese"});
     return in;

@@ -36,7 +36,12 @@ struct CaseInputs {
     std::string fill = "none";                   // missing depths: none, nearest-build, nearest-age-group
     std::vector<std::string> tableFiles;         // the user's depth-table CSVs, loaded after the shipped tables
     methods::Method method = methods::Method::HSpline;
-    std::string templateHead;  // likeness-template/1 (the H-spline fit)
+    std::string templateHead = "ict";  // a template_library.h name or a likeness-template/1 file (the H-spline fit)
+    std::string sampleDir;             // where the library's cgal template lies (empty: $LIKENESS_SAMPLE_DIR)
+    // The H-spline's statistical prior: "modes" (the template's identity modes, when it has them) or
+    // "none" (the template alone); how many modes (-1: all the template has).
+    std::string prior = "modes";
+    int modeCount = -1;
     methods::ReconstructionOptions hspline;
     std::string network;  // template-free: reference network file; empty: the catalogue's
     methods::TemplateFreeOptions templateFree;

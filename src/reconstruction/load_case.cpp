@@ -8,6 +8,7 @@
 #include "forensic/landmark_catalogue.h"
 #include "forensic/reference_network.h"
 #include "mesh/mesh_reader.h"
+#include "reconstruction/template_library.h"
 
 namespace likeness::reconstruction {
 
@@ -105,8 +106,12 @@ Case loadCase(const CaseInputs& in) {
     c.templateFree = in.templateFree;
     c.cylinderOutlines = in.cylinderOutlines;
     if (c.method == methods::Method::HSpline) {
-        c.templatePath = in.templateHead;
-        c.templateHead = std::make_shared<const methods::TemplateHead>(methods::readTemplate(in.templateHead));
+        if (in.prior != "modes" && in.prior != "none")
+            throw Error("prior '" + in.prior + "': expected modes or none");
+        c.prior = in.prior;
+        c.modeCount = in.modeCount;
+        c.templatePath = resolveTemplate(in.templateHead, in.sampleDir);
+        c.templateHead = std::make_shared<const methods::TemplateHead>(methods::readTemplate(c.templatePath));
     }
     if (c.method == methods::Method::TemplateFree)
         c.networkPath = in.network.empty() ? forensic::referenceNetworkFile(assets, catalogueName) : in.network;

@@ -30,6 +30,13 @@ methods::CylinderOptions cylinderOptions(const methods::CylinderFrame& frame,
     return options;
 }
 
+methods::ReconstructionOptions withPrior(methods::ReconstructionOptions options, const methods::TemplateHead& head,
+                                         const std::string& prior, int modeCount) {
+    options.modes = prior == "modes" ? head.modes : nullptr;
+    options.modeCount = modeCount;
+    return options;
+}
+
 std::unique_ptr<methods::ReconstructionMethod> makeMethod(const Case& c) {
     if (!c.skull) throw Error("the case has no skull");
     if (c.variants.empty()) throw Error("the case has no variants: choose at least one depth table");
@@ -38,7 +45,8 @@ std::unique_ptr<methods::ReconstructionMethod> makeMethod(const Case& c) {
             if (!c.templateHead) throw Error("the H-spline method needs a template head");
             const methods::TemplateHead& head = *c.templateHead;
             return std::make_unique<methods::Reconstructor>(head.surface, landmarkParameters(head), *c.skull,
-                                                            c.dowels.dowels, c.variants[0].depths, c.hspline);
+                                                            c.dowels.dowels, c.variants[0].depths,
+                                                            withPrior(c.hspline, head, c.prior, c.modeCount));
         }
         case methods::Method::TemplateFree:
             return std::make_unique<methods::TemplateFreeReconstructor>(

@@ -23,6 +23,11 @@ std::map<std::string, Vec2> landmarkParameters(const methods::TemplateHead& head
 methods::CylinderOptions cylinderOptions(const methods::CylinderFrame& frame,
                                          const std::vector<std::vector<Vec3>>& outlines);
 
+// The H-spline options with the statistical prior `prior` ("modes": the template's identity modes, the first
+// `modeCount` or all when negative; "none", or a template without modes: no prior).
+methods::ReconstructionOptions withPrior(methods::ReconstructionOptions options, const methods::TemplateHead& head,
+                                         const std::string& prior, int modeCount);
+
 // The method of `c`, set up on its skull and dowels (the H-spline aligned with the first variant's depths).
 // Throws Error when the set-up cannot be made (see each method).
 std::unique_ptr<methods::ReconstructionMethod> makeMethod(const Case& c);

@@ -35,7 +35,7 @@ document::Document startingDocument(const std::string& project) {
     if (!project.empty()) return document::Document::open(project);
     const char* env = std::getenv("LIKENESS_SAMPLE_DIR");
     const std::string sample = env && *env ? env : LIKENESS_DEFAULT_SAMPLE_DIR;
-    if (fs::exists(sample + "/skull.ply") && fs::exists(sample + "/template.json"))
+    if (fs::exists(sample + "/skull.ply"))
         return document::documentFromCase(project::sampleCase(sample));
     return document::Document();
 }
