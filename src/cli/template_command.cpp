@@ -54,6 +54,9 @@ int runTemplateBuild(const TemplateBuildArgs& a) {
             worstName = l.name;
         }
     std::printf("landmarks: %zu, largest |S(uv) - skin| %.3f mm (%s)\n", t.landmarks.size(), worst, worstName.c_str());
+    std::string covered;
+    for (const std::string& c : methods::coveredCatalogues(t)) covered += (covered.empty() ? "" : ", ") + c;
+    std::printf("catalogues covered: %s\n", covered.c_str());
     if (!a.surfaceMesh.empty()) {
         mesh::writeMesh(a.surfaceMesh, spline::tessellate(t.surface, {256, 256, true}));
         std::printf("wrote %s\n", a.surfaceMesh.c_str());

@@ -2,24 +2,51 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
 
 #include "core/error.h"
+#include "forensic/assets_directory.h"
+#include "forensic/landmark_catalogue.h"
 
 namespace likeness::forensic {
 
+const std::vector<SkinLandmarkCatalogue>& skinLandmarkCatalogues() {
+    static const std::vector<SkinLandmarkCatalogue> catalogues = [] {
+        const std::string assets = assetsDirectory();
+        std::vector<SkinLandmarkCatalogue> out;
+        for (const char* name : kSkinLandmarkCatalogues) {
+            SkinLandmarkCatalogue c{name, {}};
+            const LandmarkCatalogue catalogue = loadLandmarkCatalogue(assets, name);
+            for (const Landmark& l : catalogue.landmarks()) c.names.push_back(l.name);
+            out.push_back(std::move(c));
+        }
+        return out;
+    }();
+    return catalogues;
+}
+
 const std::vector<std::string>& skinLandmarkCatalogue() {
     static const std::vector<std::string> names = [] {
-        std::vector<std::string> n = {"supraglabella",   "glabella",         "nasion",           "end-of-nasals",
-                                      "mid-philtrum",    "upper-lip-margin", "lower-lip-margin", "chin-lip-fold",
-                                      "mental-eminence", "beneath-chin"};
-        for (const char* b : {"frontal-eminence", "supraorbital", "suborbital", "inferior-malar", "lateral-orbit",
-                              "zygomatic-arch", "supraglenoid", "gonion", "supra-m2", "occlusal-line", "sub-m2"}) {
-            n.push_back(std::string(b) + "-l");
-            n.push_back(std::string(b) + "-r");
-        }
+        std::vector<std::string> n;
+        for (const SkinLandmarkCatalogue& c : skinLandmarkCatalogues())
+            for (const std::string& name : c.names)
+                if (std::find(n.begin(), n.end(), name) == n.end()) n.push_back(name);
         return n;
     }();
     return names;
+}
+
+const std::vector<std::string>& requiredSkinLandmarks() {
+    return skinLandmarkCatalogues().front().names;
+}
+
+std::vector<std::string> coveredCatalogues(const std::vector<std::string>& names) {
+    const std::set<std::string> have(names.begin(), names.end());
+    std::vector<std::string> out;
+    for (const SkinLandmarkCatalogue& c : skinLandmarkCatalogues())
+        if (std::all_of(c.names.begin(), c.names.end(), [&](const std::string& n) { return have.count(n) > 0; }))
+            out.push_back(c.catalogue);
+    return out;
 }
 
 Json headTransformToJson(const HeadTransform& t) {
@@ -53,19 +80,25 @@ SkinLandmarks skinLandmarksFromJson(const Json& doc, const std::string& context)
         const Json& list = requireField(doc, "landmarks", context);
         if (!list.is_array()) throw Error(context + ": landmarks must be an array");
         const auto& catalogue = skinLandmarkCatalogue();
-        std::map<std::string, int> seen;
+        std::map<std::string, SkinLandmark> byName;
         for (std::size_t k = 0; k < list.size(); ++k) {
             const std::string where = context + ": landmarks[" + std::to_string(k) + "]";
             SkinLandmark l;
             l.name = requireField(list[k], "name", where).get<std::string>();
             if (std::find(catalogue.begin(), catalogue.end(), l.name) == catalogue.end())
-                throw Error(where + ": unknown landmark '" + l.name + "'");
-            if (seen[l.name]++) throw Error(where + ": landmark '" + l.name + "' given twice");
+                throw Error(where + ": unknown landmark '" + l.name +
+                            "' (not in the rhine, manhein or helmer catalogue)");
+            if (byName.count(l.name)) throw Error(where + ": landmark '" + l.name + "' given twice");
             l.position = vec3FromJson(requireField(list[k], "position", where), where + ": position");
-            out.landmarks.push_back(std::move(l));
+            byName[l.name] = std::move(l);
         }
-        for (const std::string& name : catalogue)
-            if (!seen.count(name)) throw Error(context + ": missing landmark '" + name + "'");
+        for (const std::string& name : requiredSkinLandmarks())
+            if (!byName.count(name))
+                throw Error(context + ": missing landmark '" + name + "' (every Rhine landmark is required)");
+        for (const std::string& name : catalogue) {
+            auto it = byName.find(name);
+            if (it != byName.end()) out.landmarks.push_back(std::move(it->second));
+        }
     } catch (const Json::exception& e) {
         throw Error(context + ": " + e.what());
     }

@@ -1,6 +1,7 @@
 #pragma once
-// Skin landmarks of a head mesh: the skin-surface points over Rhine's craniofacial landmarks, in the
-// mesh's own frame and units, with the transform that takes them (and the mesh) to the template frame.
+// Skin landmarks of a head mesh: the skin-surface points over the catalogues' craniofacial landmarks
+// (Rhine's 32 always, Manhein's and Helmer's where placed), in the mesh's own frame and units, with the
+// transform that takes them (and the mesh) to the template frame.
 //
 // File "format": "likeness-skin-landmarks/1":
 //   {"format", "mesh": "<file name>", "units": "source" | "mm",
@@ -43,11 +44,29 @@ struct SkinLandmarks {
     std::vector<SkinLandmark> landmarks;
 };
 
-// The landmark names a template carries (Rhine's table: 10 midline, 11 bilateral with -l / -r for the
-// subject's left and right), in table order.
-const std::vector<std::string>& skinLandmarkCatalogue();
+// The catalogues whose landmarks a template may carry, in this order (assets/landmarks/<name>.json).
+inline constexpr const char* kSkinLandmarkCatalogues[] = {"rhine", "manhein", "helmer"};
 
-// Reads and checks a landmark file: format, fields, every name in the catalogue exactly once.
+// One of those catalogues' names (every entry, bilateral ones as <point>-l / <point>-r), in file order.
+struct SkinLandmarkCatalogue {
+    std::string catalogue;  // "rhine", "manhein", "helmer"
+    std::vector<std::string> names;
+};
+// The three catalogues, read once from forensic::assetsDirectory(); throws Error when they cannot be read.
+const std::vector<SkinLandmarkCatalogue>& skinLandmarkCatalogues();
+
+// Every name a skin landmark file or a template may carry: the union of the three catalogues (95 names),
+// in catalogue order (Rhine's 32, then Manhein's new names, then Helmer's new names, each in file order).
+const std::vector<std::string>& skinLandmarkCatalogue();
+// The names every file must carry: Rhine's 32 (10 midline, 11 bilateral), in table order. The others
+// are optional.
+const std::vector<std::string>& requiredSkinLandmarks();
+// The catalogues of which every name is in `names`, in catalogue order (always "rhine" first for a
+// checked file).
+std::vector<std::string> coveredCatalogues(const std::vector<std::string>& names);
+
+// Reads and checks a landmark file: format, fields, every name from skinLandmarkCatalogue() at most once,
+// every required (Rhine) name present. The landmarks come back in catalogue order.
 SkinLandmarks readSkinLandmarks(const std::string& path);
 SkinLandmarks skinLandmarksFromJson(const Json& doc, const std::string& context);
 Json skinLandmarksToJson(const SkinLandmarks& landmarks);

@@ -47,15 +47,23 @@ TemplateBuild buildTemplate(const mesh::TriangleMesh& source, const forensic::Sk
     const spline::ClosestParameterFinder finder(fit.surface);
     std::map<std::string, Vec3> given;
     for (const forensic::SkinLandmark& l : landmarks.landmarks) given[l.name] = landmarks.transform.apply(l.position);
+    for (const std::string& name : forensic::requiredSkinLandmarks())
+        if (!given.count(name)) throw Error("template build: landmark '" + name + "' is missing");
     for (const std::string& name : forensic::skinLandmarkCatalogue()) {
         auto it = given.find(name);
-        if (it == given.end()) throw Error("template build: landmark '" + name + "' is missing");
+        if (it == given.end()) continue;  // an optional (Manhein or Helmer) name not placed on this head
         const spline::ClosestParameterResult r = finder.find(it->second);
         t.landmarks.push_back({name, r.uv, it->second, r.distance});
     }
     t.surface = std::move(fit.surface);
     out.report = t.report;
     return out;
+}
+
+std::vector<std::string> coveredCatalogues(const TemplateHead& head) {
+    std::vector<std::string> names;
+    for (const TemplateLandmark& l : head.landmarks) names.push_back(l.name);
+    return forensic::coveredCatalogues(names);
 }
 
 Json templateToJson(const TemplateHead& t) {
@@ -108,7 +116,8 @@ TemplateHead templateFromJson(const Json& doc, const std::string& context) {
             TemplateLandmark l;
             l.name = requireField(list[k], "name", where).get<std::string>();
             if (std::find(catalogue.begin(), catalogue.end(), l.name) == catalogue.end())
-                throw Error(where + ": unknown landmark '" + l.name + "'");
+                throw Error(where + ": unknown landmark '" + l.name +
+                            "' (not in the rhine, manhein or helmer catalogue)");
             if (byName.count(l.name)) throw Error(where + ": landmark '" + l.name + "' given twice");
             const Json& uv = requireField(list[k], "uv", where);
             if (!uv.is_array() || uv.size() != 2 || !uv[0].is_number() || !uv[1].is_number())
@@ -120,10 +129,12 @@ TemplateHead templateFromJson(const Json& doc, const std::string& context) {
             l.distance = requireField(list[k], "distance_mm", where).get<double>();
             byName[l.name] = l;
         }
+        for (const std::string& name : forensic::requiredSkinLandmarks())
+            if (!byName.count(name))
+                throw Error(context + ": missing landmark '" + name + "' (every Rhine landmark is required)");
         for (const std::string& name : catalogue) {
             auto it = byName.find(name);
-            if (it == byName.end()) throw Error(context + ": missing landmark '" + name + "'");
-            t.landmarks.push_back(it->second);
+            if (it != byName.end()) t.landmarks.push_back(it->second);
         }
         const Json& r = requireField(doc, "fit_report", context);
         const std::string rc = context + ": fit_report";

@@ -1,6 +1,7 @@
 #pragma once
 // The template head: the generic H-spline head every reconstruction starts from, with the default
-// (u,v) of each catalogue landmark on it.
+// (u,v) of each catalogue landmark on it (Rhine's 32 always; Manhein's and Helmer's where its skin
+// landmark file placed them).
 //
 // File "format": "likeness-template/1" (units mm, template frame: +Y up, +Z anterior, +X the subject's
 // left, origin between the ears):
@@ -34,7 +35,7 @@ struct TemplateLandmark {
 
 struct TemplateHead {
     spline::HierarchicalSurface surface;
-    std::vector<TemplateLandmark> landmarks;  // catalogue order
+    std::vector<TemplateLandmark> landmarks;  // forensic::skinLandmarkCatalogue() order
     std::string sourceMesh;
     forensic::HeadTransform transform;  // source mesh -> template frame
     FaceBox face;
@@ -55,12 +56,17 @@ struct TemplateBuild {
 };
 
 // Fits the template to `mesh` (in its own frame; the landmarks' transform takes it to the template
-// frame) and projects every skin landmark to its closest point on the fitted surface.
+// frame) and projects every skin landmark to its closest point on the fitted surface. Throws Error when
+// a Rhine landmark is missing.
 TemplateBuild buildTemplate(const mesh::TriangleMesh& mesh, const forensic::SkinLandmarks& landmarks,
                             const TemplateBuildOptions& options = {});
 
+// The catalogues ("rhine", "manhein", "helmer") whose every landmark the template carries, in that order.
+std::vector<std::string> coveredCatalogues(const TemplateHead& head);
+
 Json templateToJson(const TemplateHead& head);
-// Errors name `context`: wrong format, missing field, unknown or missing landmark, (u,v) out of range.
+// Errors name `context`: wrong format, missing field, unknown landmark, missing Rhine landmark, (u,v) out
+// of range. Landmarks come back in catalogue order.
 TemplateHead templateFromJson(const Json& doc, const std::string& context);
 // Saved atomically.
 void writeTemplate(const std::string& path, const TemplateHead& head);

@@ -71,7 +71,7 @@ inline methods::TemplateHead syntheticTemplate() {
             if (u > 0.3 && u < 0.7 && v > 0.3 && v < 0.9) face.push_back({cu, cv});
         }
     head.surface.refine(1, face);
-    const auto& names = forensic::skinLandmarkCatalogue();
+    const auto& names = forensic::requiredSkinLandmarks();
     for (std::size_t k = 0; k < names.size(); ++k) {
         const Vec2 uv(0.40 + 0.03 * static_cast<double>(k % 8), 0.45 + 0.10 * static_cast<double>(k / 8));
         head.landmarks.push_back({names[k], uv, head.surface.evaluate(uv.x(), uv.y()).position, 0.0});

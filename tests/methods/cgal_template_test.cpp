@@ -20,10 +20,12 @@ TEST_CASE("the default template fits the CGAL head and carries every landmark", 
     CHECK(m.vertexCount() == 1487);
     CHECK(m.faceCount() == 2918);
     const SkinLandmarks s = readSkinLandmarks(std::string(LIKENESS_ASSETS_DIR) + "/templates/cgal-head-landmarks.json");
-    CHECK(s.landmarks.size() == skinLandmarkCatalogue().size());
+    CHECK(s.landmarks.size() >= requiredSkinLandmarks().size());
     TemplateBuildOptions o;
     o.sourceMesh = "head.off";
     const TemplateBuild b = buildTemplate(m, s, o);
+    CHECK(b.head.landmarks.size() == s.landmarks.size());
+    CHECK(coveredCatalogues(b.head).front() == "rhine");
     const HeadFitReport& r = b.report;
     INFO(formatHeadFitReport(r));
     CHECK(r.meshToSurfaceFace.rms <= 0.5);

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -29,7 +30,7 @@ TemplateHead handMadeTemplate() {
     t.report.meshToSurfaceFace = {12, 0.25, 0.2, 0.75};
     const auto& names = skinLandmarkCatalogue();
     for (std::size_t k = 0; k < names.size(); ++k) {
-        const Vec2 uv(0.3 + 0.4 * k / names.size(), 0.35 + 0.01 * k);
+        const Vec2 uv(0.3 + 0.4 * k / names.size(), 0.35 + 0.3 * k / names.size());
         t.landmarks.push_back({names[k], uv, t.surface.evaluate(uv.x(), uv.y()).position, 0.0});
     }
     return t;
@@ -43,12 +44,25 @@ std::string writeText(const std::string& name, const std::string& text) {
 
 }  // namespace
 
-TEST_CASE("the catalogue holds Rhine's 32 skin landmarks", "[forensic][template]") {
+TEST_CASE("skin landmarks may carry every catalogue's names; Rhine's 32 are required", "[forensic][template]") {
     const auto& names = skinLandmarkCatalogue();
-    CHECK(names.size() == 32);
+    CHECK(names.size() == 95);  // Rhine 32, then Manhein's 18 new names, then Helmer's 45 new names
     CHECK(names.front() == "supraglabella");
-    CHECK(std::count(names.begin(), names.end(), "gonion-l") == 1);
-    CHECK(std::count(names.begin(), names.end(), "sub-m2-r") == 1);
+    CHECK(names[31] == "sub-m2-r");
+    CHECK(names[32] == "lateral-nostril-l");
+    CHECK(names[50] == "vertex");
+    CHECK(names.back() == "opisthocranion");
+    CHECK(std::count(names.begin(), names.end(), "gonion-l") == 1);  // in all three catalogues, listed once
+    CHECK(std::count(names.begin(), names.end(), "end-of-nasal") == 1);
+    const auto& required = requiredSkinLandmarks();
+    CHECK(required.size() == 32);
+    CHECK(std::equal(required.begin(), required.end(), names.begin()));
+    CHECK(coveredCatalogues(required) == std::vector<std::string>{"rhine"});
+    CHECK(coveredCatalogues(names) == std::vector<std::string>{"rhine", "manhein", "helmer"});
+    REQUIRE(skinLandmarkCatalogues().size() == 3);
+    CHECK(skinLandmarkCatalogues()[1].catalogue == "manhein");
+    CHECK(skinLandmarkCatalogues()[1].names.size() == 31);
+    CHECK(skinLandmarkCatalogues()[2].names.size() == 53);
 }
 
 TEST_CASE("a template survives a save and load exactly", "[forensic][template]") {
@@ -93,8 +107,8 @@ TEST_CASE("corrupt template files are refused with errors naming the file and th
     j["landmarks"][3]["name"] = "bregma";
     refuse(j, "unknown landmark 'bregma'");
     j = good;
-    j["landmarks"].erase(j["landmarks"].begin() + 5);
-    refuse(j, "missing landmark");
+    j["landmarks"].erase(j["landmarks"].begin() + 5);  // a Rhine name
+    refuse(j, "missing landmark 'upper-lip-margin'");
     j = good;
     j["landmarks"][0]["uv"] = {0.5, 1.5};
     refuse(j, "uv must lie in");
@@ -108,13 +122,57 @@ TEST_CASE("corrupt template files are refused with errors naming the file and th
     CHECK_THROWS_WITH(readTemplate(broken), Catch::Contains("not valid JSON"));
 }
 
+TEST_CASE("a template's landmarks tell which catalogues it covers", "[forensic][template]") {
+    TemplateHead t = handMadeTemplate();
+    CHECK(coveredCatalogues(t) == std::vector<std::string>{"rhine", "manhein", "helmer"});
+    // Without one Helmer-only name the template still covers Rhine and Manhein.
+    t.landmarks.erase(std::find_if(t.landmarks.begin(), t.landmarks.end(),
+                                   [](const TemplateLandmark& l) { return l.name == "euryon-l"; }));
+    CHECK(coveredCatalogues(t) == std::vector<std::string>{"rhine", "manhein"});
+    // A file with only Rhine's names reads back and covers Rhine alone; an optional name alone is kept.
+    Json j = templateToJson(t);
+    Json kept = Json::array();
+    for (const Json& l : j["landmarks"]) {
+        const std::string name = l["name"].get<std::string>();
+        const auto& req = requiredSkinLandmarks();
+        if (std::find(req.begin(), req.end(), name) != req.end() || name == "pogonion") kept.push_back(l);
+    }
+    std::reverse(kept.begin(), kept.end());  // read back in catalogue order whatever the file's order
+    j["landmarks"] = kept;
+    const TemplateHead back = templateFromJson(j, "T.json");
+    REQUIRE(back.landmarks.size() == 33);
+    CHECK(back.landmarks.front().name == "supraglabella");
+    CHECK(back.landmarks.back().name == "pogonion");
+    CHECK(coveredCatalogues(back) == std::vector<std::string>{"rhine"});
+}
+
 TEST_CASE("skin landmark files are checked name by name", "[forensic][template]") {
     SkinLandmarks s;
     s.mesh = "head.off";
-    for (const std::string& name : skinLandmarkCatalogue()) s.landmarks.push_back({name, Vec3(1, 2, 3)});
+    for (const std::string& name : requiredSkinLandmarks()) s.landmarks.push_back({name, Vec3(1, 2, 3)});
     const Json good = skinLandmarksToJson(s);
     const SkinLandmarks back = skinLandmarksFromJson(good, "L.json");
     CHECK(back.landmarks.size() == 32);
+    {
+        // Other catalogues' names are accepted and kept, in catalogue order (Manhein's before Helmer's).
+        Json extra = good;
+        extra["landmarks"].insert(extra["landmarks"].begin(), Json{{"name", "euryon-r"}, {"position", {4, 5, 6}}});
+        extra["landmarks"].push_back({{"name", "lateral-nostril-l"}, {"position", {7, 8, 9}}});
+        const SkinLandmarks more = skinLandmarksFromJson(extra, "L.json");
+        REQUIRE(more.landmarks.size() == 34);
+        CHECK(more.landmarks[0].name == "supraglabella");
+        CHECK(more.landmarks[32].name == "lateral-nostril-l");
+        CHECK(more.landmarks[32].position == Vec3(7, 8, 9));
+        CHECK(more.landmarks[33].name == "euryon-r");
+        CHECK(more.landmarks[33].position == Vec3(4, 5, 6));
+    }
+    {
+        // A missing Rhine name is an error naming it.
+        Json missing = good;
+        missing["landmarks"].erase(missing["landmarks"].begin() + 24);
+        CHECK_THROWS_WITH(skinLandmarksFromJson(missing, "L.json"),
+                          Catch::Contains("L.json") && Catch::Contains("missing landmark 'gonion-l'"));
+    }
     Json j = good;
     j["landmarks"][0]["name"] = "nose-tip";
     CHECK_THROWS_WITH(skinLandmarksFromJson(j, "L.json"),
@@ -147,7 +205,7 @@ TEST_CASE("building a template projects each skin landmark to its foot point", "
     s.transform = tr;
     const auto& names = skinLandmarkCatalogue();
     for (std::size_t k = 0; k < names.size(); ++k) {
-        const double u = 0.3 + 0.4 * k / names.size(), v = 0.3 + 0.015 * k;
+        const double u = 0.3 + 0.4 * k / names.size(), v = 0.3 + 0.45 * k / names.size();
         s.landmarks.push_back({names[k], toSource(truth.evaluate(u, v).position)});
     }
     TemplateBuildOptions o;
