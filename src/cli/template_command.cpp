@@ -1,6 +1,7 @@
 // `likeness template build`: fits the template head to a head mesh and stores the default (u,v) of
 // every catalogue landmark from the skin landmarks placed on that mesh.
 #include <cstdio>
+#include <limits>
 #include <filesystem>
 #include <memory>
 
@@ -25,6 +26,8 @@ struct TemplateBuildArgs {
     int reparameterisations = methods::HeadMeshFitOptions{}.reparameterisations;
     std::string modes;
     int modeCount = -1;
+    double cropBelow = std::numeric_limits<double>::quiet_NaN();
+    double cropTilt = 0.0;
 };
 
 // Projects the model's identity modes onto the template and reports how well they reproduce it.
@@ -60,6 +63,8 @@ int runTemplateBuild(const TemplateBuildArgs& a) {
     options.sourceMesh = std::filesystem::path(a.mesh).filename().string();
     options.fit.faceLevels = a.faceLevels;
     options.fit.reparameterisations = a.reparameterisations;
+    options.cropBelowY = a.cropBelow;
+    options.cropTiltDeg = a.cropTilt;
     methods::TemplateBuild build = methods::buildTemplate(m, landmarks, options);
     if (!a.modes.empty()) addModes(a, landmarks, build);
     const methods::TemplateHead& t = build.head;
@@ -109,6 +114,10 @@ void addTemplateCommand(CLI::App& app, Runner& run) {
     cmd->add_option("--reparameterisations", a->reparameterisations, "Closest-point re-parameterisations")
         ->capture_default_str()
         ->check(CLI::Range(0, 20));
+    cmd->add_option("--crop-below", a->cropBelow,
+                    "Leave out the mesh below this height, template frame mm (a mesh that runs down to the shoulders)");
+    cmd->add_option("--crop-tilt", a->cropTilt, "Tilt of the --crop-below cut, degrees, rising towards the back")
+        ->check(CLI::Range(-60.0, 60.0));
     cmd->add_option("--modes", a->modes,
                     "Identity modes of the mesh's model: float32 [mode][vertex][xyz] displacements, the mesh's units")
         ->check(CLI::ExistingFile);

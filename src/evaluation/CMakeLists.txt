@@ -9,6 +9,7 @@ add_library(likeness_evaluation
   naive_offset.cpp
   outer_surface.cpp
   surface_distance.cpp
+  uncertainty_calibration.cpp
 )
 add_library(likeness::evaluation ALIAS likeness_evaluation)
 likeness_module(likeness_evaluation evaluation)

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <map>
 #include <numbers>
@@ -140,7 +141,10 @@ std::vector<Vec3> areaSamples(const mesh::TriangleMesh& m, double spacing) {
 HeadMeshFit fitHeadToMesh(const mesh::TriangleMesh& m, const HeadMeshFitOptions& o) {
     Stopwatch clock;
     const raycast::RayScene scene(m);
-    const double yBottom = m.bounds().min.y();
+    // The lowest point of the surface (vertices no face uses, as a cropped mesh keeps, do not count).
+    double yBottom = std::numeric_limits<double>::infinity();
+    for (const Eigen::Vector3i& f : m.faces)
+        for (int k = 0; k < 3; ++k) yBottom = std::min(yBottom, m.positions[f[k]].y());
 
     // Targets from the outermost hit of each ray.
     std::vector<Vec2> uv;

@@ -102,16 +102,19 @@ Reconstructor::Reconstructor(const spline::HierarchicalSurface& head, std::map<s
     // keeps it; every other one is associated along its line.
     const std::size_t total = standard_.size() + extras_.size() + vault_.size();
     uvs_.assign(total, Vec2::Zero());
+    tiedAcross_.assign(total, false);
     std::vector<std::size_t> toAssociate;
     for (std::size_t i = 0; i < standard_.size(); ++i) {
         const forensic::Dowel& d = standard_[i];
         const auto it = d.name.empty() ? landmarkUv.end() : landmarkUv.find(d.name);
         if (d.uv) {
             uvs_[i] = *d.uv;
+            tiedAcross_[i] = true;
         } else if (it != landmarkUv.end() &&
                    (aligned_.evaluate(it->second.x(), it->second.y()).position - tips0[i]).norm() <=
                        options_.maxLandmarkDistanceMm) {
             uvs_[i] = it->second;
+            tiedAcross_[i] = true;
         } else {
             if (it != landmarkUv.end()) reassociated_.push_back(d.name);
             toAssociate.push_back(i);
@@ -147,6 +150,17 @@ Reconstructor::Reconstructor(const spline::HierarchicalSurface& head, std::map<s
         }
         lastPrior_.transform = alignment_.transform;
         lastPrior_ = fitPrior(tipsAll, firstDepths, aligned_);
+        // The statistical fit has placed the head's skin beside each tip, across it within the template
+        // landmark's uncertainty; the exact fit pulls the point the dowel's line meets on that head, so it
+        // corrects along the dowels and does not drag a misplaced landmark across the skin.
+        spline::TessellationOptions tess;
+        tess.samplesU = tess.samplesV = 128;
+        tess.normals = false;
+        std::vector<Vec3> directions;
+        for (const forensic::Dowel& d : standard_) directions.push_back(d.direction);
+        for (const ExtraDowel& x : extras_) directions.push_back(x.dowel.direction);
+        for (const forensic::Dowel& d : vault_) directions.push_back(d.direction);
+        uvs_ = associateDowels(spline::tessellate(aligned_, tess), tipsAll, directions);
     }
 
     std::vector<fitting::Constraint> constraints(total);
@@ -196,25 +210,40 @@ std::vector<Vec3> Reconstructor::tipsFor(const std::vector<double>& depths) cons
     return tips;
 }
 
-std::vector<double> Reconstructor::tipSigmas(const std::vector<double>& depths) const {
-    std::vector<double> sigmas;
-    for (double d : depths) sigmas.push_back(options_.uncertainty.sigma(d));
-    for (const ExtraDowel& x : extras_) sigmas.push_back(options_.uncertainty.sigma(blendedDepth(x, depths)));
-    for (const forensic::Dowel& d : vault_) sigmas.push_back(options_.uncertainty.sigma(d.depthMm.value_or(0.0)));
-    return sigmas;
+std::vector<TipNoise> Reconstructor::tipNoise(const std::vector<double>& depths) const {
+    const TipUncertainty& u = options_.uncertainty;
+    std::vector<TipNoise> noise;
+    const auto add = [&](double depth, const Vec3& direction) {
+        const std::size_t i = noise.size();
+        const double along = u.sigma(depth);
+        noise.push_back({along, tiedAcross_[i] ? std::hypot(along, u.landmarkAcrossMm) : u.freeAcrossMm, direction});
+    };
+    for (std::size_t i = 0; i < standard_.size(); ++i) add(depths[i], standard_[i].direction);
+    for (const ExtraDowel& x : extras_) add(blendedDepth(x, depths), x.dowel.direction);
+    for (const forensic::Dowel& d : vault_) add(d.depthMm.value_or(0.0), d.direction);
+    return noise;
 }
 
 StatisticalFit Reconstructor::fitPrior(const std::vector<Vec3>& tips, const std::vector<double>& depths,
                                        spline::HierarchicalSurface& placed) {
-    StatisticalFit fit = fitStatistical(model_, tips, tipSigmas(depths), lastPrior_.transform, options_.statistical);
+    StatisticalFitOptions o = options_.statistical;
+    o.covariance = false;  // faceSd computes it when asked
+    Stopwatch clock;
+    StatisticalFit fit = fitStatistical(model_, tips, tipNoise(depths), lastPrior_.transform, o);
+    priorFitMs_ = clock.elapsedMs();
+    clock.restart();
     placed = modelHead(template_, modes_, fit.weights);
     const double s = fit.transform.scale.x();
     placed.transform(fit.transform.linear(), fit.transform.translation, s);
+    priorHeadMs_ = clock.elapsedMs();
     return fit;
 }
 
 std::vector<float> Reconstructor::faceSd(const Variant& v) {
     if (!v.prior || modes_.empty()) return {};
+    StatisticalFit prior = *v.prior;
+    if (prior.covariance.size() == 0)
+        prior.covariance = posteriorCovariance(model_, prior, tipNoise(v.depths), options_.statistical.priorWeight);
     if (vertexBasis_.size() != v.mesh.vertexCount()) {
         vertexBasis_.clear();
         for (Vec2 uv : v.mesh.uvs) {
@@ -225,7 +254,7 @@ std::vector<float> Reconstructor::faceSd(const Variant& v) {
     std::vector<float> sd(v.mesh.vertexCount(), 0.0f);
     for (std::size_t i = 0; i < sd.size(); ++i)
         if (i < v.mesh.normals.size())
-            sd[i] = static_cast<float>(v.prior->normalSd(
+            sd[i] = static_cast<float>(prior.normalSd(
                 vertexBasis_[i], inverseApply(v.prior->transform, v.mesh.positions[i]), v.mesh.normals[i]));
     return sd;
 }
@@ -291,11 +320,19 @@ MethodFace Reconstructor::face(const std::vector<double>& depths) {
                               {"weights", w},
                               {"weights_norm", p.weights.norm()},
                               {"scale", p.transform.scale.x()},
+                              {"rotation", {vec3ToJson(p.transform.rotation.row(0).transpose()),
+                                            vec3ToJson(p.transform.rotation.row(1).transpose()),
+                                            vec3ToJson(p.transform.rotation.row(2).transpose())}},
+                              {"translation", vec3ToJson(p.transform.translation)},
                               {"rms_mm", p.rmsMm},
                               {"chi2", p.chi2},
                               {"iterations", p.iterations},
                               {"converged", p.converged},
-                              {"ms", v.priorMs}};
+                              {"ms", v.priorMs},
+                              {"standard_misfit_mm", std::vector<double>(p.misfitMm.begin(),
+                                                                         p.misfitMm.begin() + static_cast<long>(standard_.size()))},
+                              {"fit_ms", priorFitMs_},
+                              {"head_ms", priorHeadMs_}};
         f.sdMm = faceSd(v);
     }
     f.ms = v.priorMs + v.fitMs + v.tessellateMs;
@@ -343,7 +380,9 @@ Json Reconstructor::priorReport() const {
             {"tip_sigma",
              {{"relative_depth_sd", u.relativeDepthSd},
               {"min_depth_sd_mm", u.minDepthSdMm},
-              {"placement_mm", u.placementMm}}}};
+              {"placement_mm", u.placementMm},
+              {"landmark_across_mm", u.landmarkAcrossMm},
+              {"free_across_mm", u.freeAcrossMm}}}};
 }
 
 std::string Reconstructor::setupSummary() const {

@@ -130,8 +130,9 @@ class Reconstructor : public ReconstructionMethod {
     const spline::HierarchicalSurface& alignedHead() const { return aligned_; }
     // The modes the statistical fit uses (none without the prior).
     int modeCount() const { return modes_.count(); }
-    // The tips' uncertainties for a depth set (standard, extra, vault), mm.
-    std::vector<double> tipSigmas(const std::vector<double>& depths) const;
+    // The tips' uncertainties for a depth set (standard, extra, vault): along each dowel, and across it
+    // (a template landmark's, or free), mm.
+    std::vector<TipNoise> tipNoise(const std::vector<double>& depths) const;
     // Per face vertex of `v`, the standard deviation of the face along its normal from the prior's
     // posterior (empty without the prior). The first call caches the modes at the tessellation's (u,v).
     std::vector<float> faceSd(const Variant& v);
@@ -161,10 +162,12 @@ class Reconstructor : public ReconstructionMethod {
     double setupMs_ = 0;
     int droppedTangents_ = 0;
     std::vector<std::string> reassociated_;
+    std::vector<bool> tiedAcross_;  // per constraint: pulls a template landmark (or the dowel's own (u,v))
     spline::HierarchicalSurface template_;  // unaligned, for the model heads
     HeadModes modes_;
     ModelPoints model_;
     StatisticalFit lastPrior_;
+    double priorFitMs_ = 0, priorHeadMs_ = 0;  // the last statistical fit's two parts
     std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> vertexBasis_;  // faceSd's cache
 };
 

@@ -1,6 +1,7 @@
 #include "methods/template_head.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <map>
 
@@ -37,6 +38,14 @@ TemplateBuild buildTemplate(const mesh::TriangleMesh& source, const forensic::Sk
     mesh::TriangleMesh m = source;
     for (Vec3& p : m.positions) p = landmarks.transform.apply(p);
     m.normals.clear();
+    if (!std::isnan(options.cropBelowY)) {
+        const double slope = std::tan(options.cropTiltDeg * M_PI / 180.0);
+        const auto below = [&](int v) { return m.positions[v].y() < options.cropBelowY - slope * m.positions[v].z(); };
+        std::erase_if(m.faces, [&](const Eigen::Vector3i& f) { return below(f[0]) || below(f[1]) || below(f[2]); });
+        if (m.faces.empty())
+            throw Error("template build: no face of the mesh lies above the crop height " +
+                        std::to_string(options.cropBelowY) + " mm");
+    }
     HeadMeshFit fit = fitHeadToMesh(m, options.fit);
 
     TemplateBuild out;

@@ -15,6 +15,7 @@
 //    "modes": {"file", "count", "unknowns": [per level], "source"}}   optional: the identity modes
 // The modes file (head_modes.h) lies beside the template; its name is relative to the template's folder.
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -56,6 +57,12 @@ struct TemplateHead {
 struct TemplateBuildOptions {
     HeadMeshFitOptions fit;
     std::string sourceMesh;  // recorded in the template (file name)
+    // Faces with a vertex below the cut are left out of the fit: a mesh that runs down to the shoulders (the
+    // ICT head) would give the neck's rays the shoulders and the slope of the back. The cut is the plane
+    // y = cropBelowY - tan(cropTiltDeg) z (template frame, mm): at cropBelowY under the ears, rising towards
+    // the back by the tilt. Vertices keep their indices (the modes are per vertex). NaN: the whole mesh.
+    double cropBelowY = std::numeric_limits<double>::quiet_NaN();
+    double cropTiltDeg = 0.0;
 };
 
 struct TemplateBuild {

@@ -6,6 +6,12 @@
 // least minDepthSdMm. The default 0.22 is the median coefficient of variation (SD / mean) of the 198
 // cells of Manhein's tables that print both (assets/tissue-depth/c1, c2); Rhine's tables print no SD.
 // The placement default, 1.5 mm, is the error along the dowel of a careful manual placement.
+//
+// Across the dowel the statistical fit asks how far the template point a tip pulls may lie beside it along
+// the skin: a template landmark placed by eye on a head without its skull is uncertain by landmarkAcrossMm
+// (one SD; the default, 10 mm, is the spread of the same skin landmark between the shipped templates'
+// placements, ict against cgal, after a similarity); a point found along the dowel's line, or a vault
+// dowel's, is free across.
 
 #include <optional>
 
@@ -15,6 +21,8 @@ struct TipUncertainty {
     double relativeDepthSd = 0.22;
     double minDepthSdMm = 1.0;
     double placementMm = 1.5;
+    double landmarkAcrossMm = 10.0;
+    double freeAcrossMm = 1e3;
 
     double sigma(double depthMm, std::optional<double> tableSdMm = std::nullopt) const;
 };

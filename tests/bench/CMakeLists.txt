@@ -41,3 +41,10 @@ target_compile_definitions(likeness_bench_growth PRIVATE LIKENESS_BENCH_SOURCE_D
 add_executable(likeness_bench_landmarks landmark_bench.cpp)
 target_link_libraries(likeness_bench_landmarks PRIVATE likeness::forensic likeness::evaluation likeness::volume likeness::options TBB::tbb)
 target_compile_definitions(likeness_bench_landmarks PRIVATE LIKENESS_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The statistical prior: how many identity modes pay for themselves and the calibration of the face's SD,
+# on mean-skull-skin (tuning) and cthead (validation) from ../shared/data:
+#   cmake --build build --target likeness_bench_prior && build/bin/likeness_bench_prior [--template T.json]
+add_executable(likeness_bench_prior prior_bench.cpp)
+target_link_libraries(likeness_bench_prior PRIVATE likeness::reconstruction likeness::evaluation likeness::volume likeness::options TBB::tbb)
+target_compile_definitions(likeness_bench_prior PRIVATE LIKENESS_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -111,7 +111,7 @@ TEST_CASE("the statistical fit recovers a model head's weights and similarity fr
     const double sigma = 0.01;  // noise-free points, held tightly
     Similarity start;           // the identity: 0.2 rad and 30 mm away
     const StatisticalFit fit =
-        fitStatistical(modelAt(h, modes, uvs), tips, std::vector<double>(tips.size(), sigma), start);
+        fitStatistical(modelAt(h, modes, uvs), tips, isotropicNoise(std::vector<double>(tips.size(), sigma)), start);
     REQUIRE(fit.converged);
     // Without noise the estimate's only error is the prior's pull, -lambda C w at the true similarity: with
     // sigma = 0.01 mm that is about 1e-6 per weight (bounded here by twice |C w| plus 1e-5: the similarity
@@ -158,7 +158,7 @@ TEST_CASE("with noisy tips the posterior SD brackets the face's error as a Gauss
         for (const Vec2& uv : uvs)
             tips.push_back(head.evaluate(uv.x(), uv.y()).position +
                            sigma * Vec3(noise(rng), noise(rng), noise(rng)));
-        const StatisticalFit fit = fitStatistical(model, tips, std::vector<double>(tips.size(), sigma), truth);
+        const StatisticalFit fit = fitStatistical(model, tips, isotropicNoise(std::vector<double>(tips.size(), sigma)), truth);
         for (std::size_t p = 0; p < probes.size(); ++p) {
             const spline::SurfacePoint t = head.evaluate(probes[p].x(), probes[p].y());
             const Vec3 local = h.evaluate(probes[p].x(), probes[p].y()).position + probeBasis[p] * fit.weights;
@@ -181,10 +181,10 @@ TEST_CASE("the statistical fit refuses mismatched or meaningless input", "[modes
     const std::vector<Vec2> uvs = facePoints();
     const ModelPoints model = modelAt(h, modes, uvs);
     std::vector<Vec3> tips = model.mean;
-    CHECK_THROWS_AS(fitStatistical(model, tips, std::vector<double>(tips.size() - 1, 1.0), Similarity()), Error);
+    CHECK_THROWS_AS(fitStatistical(model, tips, isotropicNoise(std::vector<double>(tips.size() - 1, 1.0)), Similarity()), Error);
     std::vector<double> sigmas(tips.size(), 1.0);
     sigmas[4] = 0.0;
-    CHECK_THROWS_WITH(fitStatistical(model, tips, sigmas, Similarity()), Catch::Contains("tip 4"));
+    CHECK_THROWS_WITH(fitStatistical(model, tips, isotropicNoise(sigmas), Similarity()), Catch::Contains("tip 4"));
     // Modes made for another surface are refused by name.
     spline::HierarchicalSurface other = likeness::testing::analyticHead();
     CHECK_THROWS_WITH(modelHead(other, modes, Eigen::VectorXd::Zero(3)), Catch::Contains("unknowns"));
