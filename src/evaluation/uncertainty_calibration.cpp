@@ -67,6 +67,17 @@ Calibration calibrate(const mesh::TriangleMesh& face, const std::vector<float>& 
         c.meanErrorMm += e;
     }
     const double n = static_cast<double>(points.size());
+    const auto share = [&](double s0) {
+        int in = 0;
+        for (std::size_t i = 0; i < points.size(); ++i) in += cps[i].distance <= std::hypot(sds[i], s0);
+        return in / n;
+    };
+    if (share(0.0) < 0.683) {
+        double lo = 0.0, hi = 1.0;
+        while (share(hi) < 0.683 && hi < 1e3) hi *= 2.0;
+        for (int it = 0; it < 40; ++it) (share(0.5 * (lo + hi)) < 0.683 ? lo : hi) = 0.5 * (lo + hi);
+        c.missingSdMm = hi;
+    }
     c.within1Sd /= n;
     c.within2Sd /= n;
     c.meanSdMm /= n;

@@ -23,6 +23,9 @@ struct Calibration {
     int vertices = 0;
     double within1Sd = 0.0, within2Sd = 0.0;  // shares
     double meanSdMm = 0.0, meanErrorMm = 0.0;  // mean predicted SD, mean |distance to the truth|
+    // The SD s0 that, added in quadrature to every vertex's, would put 68.3 % within one SD (0 when the
+    // prediction already covers that much): what the prediction leaves out.
+    double missingSdMm = 0.0;
 };
 
 // Mean and p95 of `sd` (one per vertex of `face`) over the region and each sub-region. Throws Error when the

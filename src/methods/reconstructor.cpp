@@ -254,8 +254,9 @@ std::vector<float> Reconstructor::faceSd(const Variant& v) {
     std::vector<float> sd(v.mesh.vertexCount(), 0.0f);
     for (std::size_t i = 0; i < sd.size(); ++i)
         if (i < v.mesh.normals.size())
-            sd[i] = static_cast<float>(prior.normalSd(
-                vertexBasis_[i], inverseApply(v.prior->transform, v.mesh.positions[i]), v.mesh.normals[i]));
+            sd[i] = static_cast<float>(std::hypot(
+                prior.normalSd(vertexBasis_[i], inverseApply(v.prior->transform, v.mesh.positions[i]), v.mesh.normals[i]),
+                options_.uncertainty.unexplainedSdMm));
     return sd;
 }
 
@@ -382,6 +383,7 @@ Json Reconstructor::priorReport() const {
               {"min_depth_sd_mm", u.minDepthSdMm},
               {"placement_mm", u.placementMm},
               {"landmark_across_mm", u.landmarkAcrossMm},
+              {"unexplained_sd_mm", u.unexplainedSdMm},
               {"free_across_mm", u.freeAcrossMm}}}};
 }
 

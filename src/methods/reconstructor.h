@@ -134,7 +134,8 @@ class Reconstructor : public ReconstructionMethod {
     // (a template landmark's, or free), mm.
     std::vector<TipNoise> tipNoise(const std::vector<double>& depths) const;
     // Per face vertex of `v`, the standard deviation of the face along its normal from the prior's
-    // posterior (empty without the prior). The first call caches the modes at the tessellation's (u,v).
+    // posterior with TipUncertainty::unexplainedSdMm added in quadrature (empty without the prior). The first
+    // call caches the modes at the tessellation's (u,v).
     std::vector<float> faceSd(const Variant& v);
     double setupMs() const override { return setupMs_; }
     // Dowels fitted without their tangent plane (see maxTangentTurnDeg).

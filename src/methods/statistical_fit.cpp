@@ -141,6 +141,40 @@ double stepSizeMm(const ModelPoints& m, const Eigen::VectorXd& delta, const Simi
            delta.segment<3>(K + 3).norm();
 }
 
+// Gauss-Newton with step halving from fit's weights and transform.
+void gaussNewton(const ModelPoints& m, const std::vector<Vec3>& y, const std::vector<Weight>& W, double radius,
+                 const StatisticalFitOptions& o, const Eigen::MatrixXd& G, StatisticalFit& fit) {
+    const int K = m.modes();
+    double current = objective(m, y, W, fit.weights, fit.transform, o.priorWeight);
+    Eigen::MatrixXd H;
+    Eigen::VectorXd grad;
+    fit.converged = false;
+    for (fit.iterations = 1; fit.iterations <= o.iterations; ++fit.iterations) {
+        gaussNewtonSystem(m, y, W, fit.weights, fit.transform, o.priorWeight, G, H, grad);
+        const Eigen::VectorXd delta = -H.ldlt().solve(grad);
+        double step = 1.0;
+        bool improved = false;
+        for (int halving = 0; halving < 8 && !improved; ++halving, step *= 0.5) {
+            const Eigen::VectorXd d = step * delta;
+            const Eigen::VectorXd w = fit.weights + d.head(K);
+            const Similarity t = stepped(fit.transform, d, K);
+            const double next = objective(m, y, W, w, t, o.priorWeight);
+            if (next <= current) {
+                improved = true;
+                current = next;
+                fit.weights = w;
+                fit.transform = t;
+            }
+        }
+        const double moveMm = stepSizeMm(m, delta, fit.transform, radius);
+        if (!improved || moveMm < o.convergenceMm) {
+            fit.converged = improved || moveMm < 10.0 * o.convergenceMm;
+            break;
+        }
+    }
+    fit.iterations = std::min(fit.iterations, o.iterations);
+}
+
 void checkInput(const ModelPoints& m, const std::vector<Vec3>& y, const std::vector<TipNoise>& noise) {
     if (m.mean.size() != y.size() || m.basis.size() != y.size() || noise.size() != y.size())
         throw Error("statistical fit: " + std::to_string(m.mean.size()) + " model points, " +
@@ -194,37 +228,37 @@ StatisticalFit fitStatistical(const ModelPoints& m, const std::vector<Vec3>& y, 
     fit.transform = start;
     fit.transform.scale = Vec3::Constant(meanScale(start));
     fit.weights = Eigen::VectorXd::Zero(K);
-    const Eigen::MatrixXd G = K > 0 ? isotropicGram(m, W) : Eigen::MatrixXd();
+    Eigen::MatrixXd G;
     double radius = 0.0;  // the model's extent, for the step's size in mm
     for (const Vec3& p : m.mean) radius = std::max(radius, p.norm());
-    double current = objective(m, y, W, fit.weights, fit.transform, o.priorWeight);
-    Eigen::MatrixXd H;
-    Eigen::VectorXd grad;
-    for (fit.iterations = 1; fit.iterations <= o.iterations; ++fit.iterations) {
-        gaussNewtonSystem(m, y, W, fit.weights, fit.transform, o.priorWeight, G, H, grad);
-        const Eigen::VectorXd delta = -H.ldlt().solve(grad);
-        double step = 1.0;
-        bool improved = false;
-        for (int halving = 0; halving < 8 && !improved; ++halving, step *= 0.5) {
-            const Eigen::VectorXd d = step * delta;
-            const Eigen::VectorXd w = fit.weights + d.head(K);
-            const Similarity t = stepped(fit.transform, d, K);
-            const double next = objective(m, y, W, w, t, o.priorWeight);
-            if (next <= current) {
-                improved = true;
-                current = next;
-                fit.weights = w;
-                fit.transform = t;
+    std::vector<Weight> robust = W;
+    int iterations = 0;
+    for (int round = 0; round <= std::max(0, o.robustRounds); ++round) {
+        if (round > 0) {
+            if (o.huberSigmas <= 0.0) break;
+            fit.downWeighted = 0;
+            const std::vector<Vec3> p = modelAt(m, fit.weights);
+            for (std::size_t i = 0; i < y.size(); ++i) {
+                const Vec3 r = fit.transform.apply(p[i]) - y[i];
+                const double z = std::sqrt(r.dot(W[i].apply(r)));
+                const double scale = z > o.huberSigmas ? o.huberSigmas / z : 1.0;
+                fit.downWeighted += scale < 1.0;
+                robust[i] = W[i];
+                robust[i].a *= scale;
+                robust[i].b *= scale;
             }
         }
-        const double moveMm = stepSizeMm(m, delta, fit.transform, radius);
-        if (!improved || moveMm < o.convergenceMm) {
-            fit.converged = improved || moveMm < 10.0 * o.convergenceMm;
-            break;
-        }
+        G = K > 0 ? isotropicGram(m, robust) : Eigen::MatrixXd();
+        gaussNewton(m, y, robust, radius, o, G, fit);
+        iterations += fit.iterations;
     }
-    fit.iterations = std::min(fit.iterations, o.iterations);
-    if (o.covariance) fit.covariance = posteriorCovariance(m, fit, noise, o.priorWeight);
+    fit.iterations = iterations;
+    if (o.covariance && K > 0) {
+        Eigen::MatrixXd H;
+        Eigen::VectorXd grad;
+        gaussNewtonSystem(m, y, robust, fit.weights, fit.transform, o.priorWeight, isotropicGram(m, robust), H, grad);
+        fit.covariance = H.ldlt().solve(Eigen::MatrixXd::Identity(K + 7, K + 7));
+    }
     const std::vector<Vec3> points = modelAt(m, fit.weights);
     double sq = 0.0;
     for (std::size_t i = 0; i < y.size(); ++i) {

@@ -32,6 +32,11 @@ struct StatisticalFitOptions {
     int iterations = 50;
     double convergenceMm = 1e-5;  // stop when a step moves no model point more than this
     bool covariance = true;       // also the posterior covariance (posteriorCovariance)
+    // Robustness: a tip whose misfit exceeds this many of its SDs (sqrt(r^T W r)) is down-weighted by
+    // huber / z (Huber's weight), in `robustRounds` refits; a dowel on a mis-segmented bone or a depth
+    // measured to the wrong surface then pulls no harder than a tip this far off. 0: plain least squares.
+    double huberSigmas = 3.0;
+    int robustRounds = 3;
 };
 
 // A tip's uncertainty: one standard deviation along `direction` (unit, skull frame) and across it, mm. A
@@ -58,6 +63,7 @@ struct StatisticalFit {
     double rmsMm = 0.0;            // tips to their model points
     double chi2 = 0.0;             // sum of r^T W r
     std::vector<double> misfitMm;  // per tip, |T(A + B w) - y|
+    int downWeighted = 0;          // tips beyond huberSigmas at the end
     // The weights' block of the covariance.
     Eigen::MatrixXd weightCovariance() const;
     // The standard deviation along `normal` (skull frame, unit) of the point with template-frame

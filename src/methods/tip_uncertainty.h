@@ -23,6 +23,11 @@ struct TipUncertainty {
     double placementMm = 1.5;
     double landmarkAcrossMm = 10.0;
     double freeAcrossMm = 1e3;
+    // The face's SD adds, in quadrature to the posterior's, what the model cannot explain (a face beyond
+    // its modes, the template's own error). 5.3 mm is the mean, over the two depth sources, of the SD that
+    // mean-skull-skin's faces miss (likeness_bench_prior, 10 modes: 4.4 mm with oracle depths, 6.1 mm with
+    // Rhine's); chosen there and validated on cthead.
+    double unexplainedSdMm = 5.3;
 
     double sigma(double depthMm, std::optional<double> tableSdMm = std::nullopt) const;
 };

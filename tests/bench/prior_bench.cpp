@@ -8,11 +8,12 @@
 // prior's rms misfit at the tips and |w|, and the calibration of the predicted SD (share of face vertices
 // whose true skin lies within 1 and 2 SDs, against 68.3 % and 95.4 %), the time of set-up + first face.
 //
-// Honesty: the number of modes is chosen on mean-skull-skin with oracle depths (the tuning case); cthead is
-// the validation case. The table labels each row "tuning" or "validation".
+// Honesty: the number of modes (and the SD the prediction misses, "missing SD": what added in quadrature
+// would put 68.3 % within one SD) are chosen on mean-skull-skin, both depth sources (the tuning case: its
+// rows are fits); cthead is the validation case. The table labels each row.
 //
 // Usage: likeness_bench_prior [--data DIR] [--template T.json] [--modes 5,10,...] [--landmark-mm D]
-//        [--show-head]
+//        [--show-head] [--no-vault]
 // (--landmark-mm: ReconstructionOptions::maxLandmarkDistanceMm, 0 associates every dowel along its line;
 // --show-head: also a row for the head the exact fit starts from, the aligned template or the model head)
 #include <cstdio>
@@ -50,10 +51,11 @@ int main(int argc, char** argv) {
     std::string templatePath = std::string(LIKENESS_BENCH_SOURCE_DIR) + "/assets/templates/ict-head.json";
     std::vector<int> counts = {5, 10, 20, 30, 50, 75, 100};
     double landmarkMm = methods::ReconstructionOptions{}.maxLandmarkDistanceMm;
-    bool showHead = false;
+    bool showHead = false, vault = true;
     for (int i = 1; i < argc; ++i)
         if (!std::strcmp(argv[i], "--show-head")) showHead = true;
-    for (int i = 1; i + 1 < argc; i += std::strcmp(argv[i], "--show-head") ? 2 : 1) {
+        else if (!std::strcmp(argv[i], "--no-vault")) vault = false;
+    for (int i = 1; i + 1 < argc; i += std::strncmp(argv[i], "--show-head", 11) && std::strcmp(argv[i], "--no-vault") ? 2 : 1) {
         if (!std::strcmp(argv[i], "--data")) data = argv[i + 1];
         else if (!std::strcmp(argv[i], "--template")) templatePath = argv[i + 1];
         else if (!std::strcmp(argv[i], "--modes")) counts = parseCounts(argv[i + 1]);
@@ -69,8 +71,8 @@ int main(int argc, char** argv) {
         std::printf("# likeness_bench_prior — template %s (%d modes)\n\n", templatePath.c_str(), available);
         std::printf("| case | depths | role | prior | symmetric mean (mm) | within 2.5 mm truth→recon | within 2.5 mm "
                     "recon→truth | signed mean (mm) | prior rms at tips (mm) | \\|w\\| | within 1 SD | within 2 SD | "
-                    "mean SD (mm) | set-up + face (ms) |\n");
-        std::printf("|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+                    "mean SD (mm) | missing SD (mm) | set-up + face (ms) |\n");
+        std::printf("|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
         for (bench::AccuracyCase& c : cases) {
             bench::prepareCase(c, library, catalogue);
             reconstruction::Case rc;
@@ -78,8 +80,9 @@ int main(int argc, char** argv) {
             rc.dowels = c.dowels;
             rc.templateHead = std::shared_ptr<const methods::TemplateHead>(std::shared_ptr<void>(), &head);
             rc.hspline.maxLandmarkDistanceMm = landmarkMm;
+            rc.hspline.vaultDowels = vault;
             for (const auto& [source, depths] : c.depthSources) {
-                const char* role = c.name == "mean-skull-skin" && source == "oracle" ? "tuning" : "validation";
+                const char* role = c.name == "mean-skull-skin" ? "tuning (fit)" : "validation";
                 std::vector<int> runs = {-1};
                 for (int k : counts)
                     if (k <= available) runs.push_back(k);
@@ -95,15 +98,15 @@ int main(int argc, char** argv) {
                     const evaluation::Evaluation e = evaluation::evaluateReconstruction(face.mesh, c.skin, c.region.get());
                     const evaluation::RegionEvaluation& f = e.regions[0];
                     std::string prior = k < 0 ? "none" : std::to_string(k) + " modes";
-                    std::string fitFigures = "– | – | – | – | –";
+                    std::string fitFigures = "– | – | – | – | – | –";
                     if (!face.sdMm.empty()) {
                         const evaluation::Calibration cal =
                             evaluation::calibrate(face.mesh, face.sdMm, *c.skinScene, c.region.get());
                         const Json& p = face.figures["prior"];
                         char buf[160];
-                        std::snprintf(buf, sizeof buf, "%.2f | %.2f | %.1f %% | %.1f %% | %.2f", p.value("rms_mm", 0.0),
-                                      p.value("weights_norm", 0.0), 100 * cal.within1Sd, 100 * cal.within2Sd,
-                                      cal.meanSdMm);
+                        std::snprintf(buf, sizeof buf, "%.2f | %.2f | %.1f %% | %.1f %% | %.2f | %.2f",
+                                      p.value("rms_mm", 0.0), p.value("weights_norm", 0.0), 100 * cal.within1Sd,
+                                      100 * cal.within2Sd, cal.meanSdMm, cal.missingSdMm);
                         fitFigures = buf;
                     }
                     if (const auto* r = dynamic_cast<const methods::Reconstructor*>(method.get()); r && showHead) {
