@@ -16,11 +16,11 @@ add_executable(likeness_bench_segment segment_bench.cpp)
 target_link_libraries(likeness_bench_segment PRIVATE likeness::volume likeness::mesh likeness::core likeness::options
                                                      TBB::tbb)
 
-# A reconstruction's speed with the sample template (build/sample/template.json from tools/setup.sh):
+# A reconstruction's speed with the default template (assets/templates/ict-head.json), with and without its prior:
 #   cmake --build build --target likeness_bench_reconstruct && build/bin/likeness_bench_reconstruct
 add_executable(likeness_bench_reconstruct reconstruct_bench.cpp)
 target_link_libraries(likeness_bench_reconstruct PRIVATE likeness::reconstruction likeness::options TBB::tbb)
-target_compile_definitions(likeness_bench_reconstruct PRIVATE LIKENESS_BENCH_SAMPLE_DIR="${CMAKE_BINARY_DIR}/sample")
+target_compile_definitions(likeness_bench_reconstruct PRIVATE LIKENESS_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Reconstruction accuracy against the true skin on mean-skull-skin and cthead (../shared/data):
 #   cmake --build build --target likeness_bench_accuracy && build/bin/likeness_bench_accuracy

@@ -1,12 +1,13 @@
-// likeness_bench_reconstruct: the speed of a reconstruction with the sample template.
+// likeness_bench_reconstruct: the speed of a reconstruction with the default template.
 //
-// Case: the default template head (build/sample/template.json, from `tools/setup.sh`) moved by a known
+// Case: the default template head (assets/templates/ict-head.json, or the one given) moved by a known
 // similarity; a synthetic "skull" is the template surface moved inwards along its normal by a smooth
 // tissue-depth field (4–12 mm), tessellated at 192 x 192; the 32 Rhine dowels stand on it under the
 // template's landmarks with the field's depths. Timed: set-up (alignment, extra dowels, association,
 // fitter caches), the first fit + 128 x 128 tessellation, and a variant after the first (new depths:
-// fit + tessellation). Targets (issue: the reconstruction): set-up + first variant <= 50 ms with extras;
-// a variant after the first <= 5 ms.
+// fit + tessellation), with the template's statistical prior (its identity modes fitted first, then the
+// exact fit) and without. Targets: set-up + first variant <= 50 ms; a variant after the first <= 10 ms with
+// the prior, <= 5 ms without.
 //
 // Usage: likeness_bench_reconstruct [TEMPLATE.json] [--repeat N] [--show-fit]  (--show-fit: the per-level
 // fit report of the variant refit)
@@ -19,6 +20,7 @@
 #include <vector>
 
 #include "core/stopwatch.h"
+#include "forensic/skin_landmarks.h"
 #include "methods/reconstructor.h"
 #include "methods/template_head.h"
 #include "reconstruction/make_method.h"
@@ -40,7 +42,7 @@ struct Timing {
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::string templatePath = LIKENESS_BENCH_SAMPLE_DIR "/template.json";
+    std::string templatePath = LIKENESS_BENCH_SOURCE_DIR "/assets/templates/ict-head.json";
     int repeat = 5;
     bool showFit = false;
     for (int i = 1; i < argc; ++i) {
@@ -71,7 +73,9 @@ int main(int argc, char** argv) {
     const forensic::SkullModel skull(skullMesh);
     std::vector<forensic::Dowel> dowels;
     std::vector<double> depths, fuller;
+    const std::vector<std::string>& rhine = forensic::requiredSkinLandmarks();  // Rhine's 32
     for (const auto& l : head.landmarks) {
+        if (std::find(rhine.begin(), rhine.end(), l.name) == rhine.end()) continue;
         const spline::SurfacePoint sp = head.surface.evaluate(l.uv.x(), l.uv.y());
         const double d = depthField(sp.position);
         forensic::Dowel dowel;
@@ -87,15 +91,18 @@ int main(int argc, char** argv) {
     std::printf("# likeness_bench_reconstruct — template %s, %zu dowels, skull %zu faces, best of %d\n\n",
                 templatePath.c_str(), dowels.size(), skull.mesh().faceCount(), repeat);
     std::printf(
-        "| extra dowels | count | set-up (ms) | first fit + tess (ms) | total (ms) | target | variant (ms) | target | "
-        "tips max (mm) | normals max (°) |\n");
-    std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+        "| prior | extra dowels | count | set-up (ms) | first fit + tess (ms) | total (ms) | target | variant (ms) | "
+        "target | tips max (mm) | normals max (°) |\n");
+    std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+    const int modes = head.modes ? head.modes->count() : 0;
+    for (int prior = modes > 0 ? 1 : 0; prior >= 0; --prior)
     for (bool extras : {false, true}) {
         Timing best;
         best.setup = best.first = best.variant = 1e300;
         for (int r = 0; r < repeat; ++r) {
             methods::ReconstructionOptions options;
             options.extraDowels = extras;
+            if (prior) options.modes = head.modes;
             Stopwatch clock;
             methods::Reconstructor recon(head.surface, landmarkUv, skull, dowels, depths, options);
             const double setup = clock.elapsedMs();
@@ -119,10 +126,13 @@ int main(int argc, char** argv) {
                     {best.maxAngle, first.fit.residuals[i].normalAngleDeg, second.fit.residuals[i].normalAngleDeg});
             }
         }
-        std::printf("| %s | %zu | %.1f | %.1f | %.1f | %s | %.2f | %s | %.4f | %.2f |\n", extras ? "on" : "off",
-                    best.extras, best.setup, best.first, best.setup + best.first,
-                    best.setup + best.first <= 50 ? "≤ 50 met" : "≤ 50 MISSED", best.variant,
-                    best.variant <= 5 ? "≤ 5 met" : "≤ 5 MISSED", best.maxTip, best.maxAngle);
+        // Targets: a first reconstruction <= 50 ms; a variant <= 10 ms with the prior, <= 5 ms without.
+        const double variantTarget = prior ? 10.0 : 5.0;
+        const std::string priorName = prior ? std::to_string(modes) + " modes" : "none";
+        std::printf("| %s | %s | %zu | %.1f | %.1f | %.1f | %s | %.2f | %s %.0f %s | %.4f | %.2f |\n", priorName.c_str(),
+                    extras ? "on" : "off", best.extras, best.setup, best.first, best.setup + best.first,
+                    best.setup + best.first <= 50 ? "≤ 50 met" : "≤ 50 MISSED", best.variant, "≤", variantTarget,
+                    best.variant <= variantTarget ? "met" : "MISSED", best.maxTip, best.maxAngle);
     }
     return 0;
 }

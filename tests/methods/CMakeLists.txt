@@ -1,10 +1,11 @@
-likeness_add_test_suite(likeness_methods_tests
+likeness_add_test_suite(likeness_methods_tests SHARED
   SOURCES
     cgal_template_test.cpp
     cylinder_method_test.cpp
     extra_dowels_test.cpp
     head_mesh_fit_test.cpp
     head_modes_test.cpp
+    statistical_prior_test.cpp
     inverse_square_interpolation_test.cpp
     network_subdivision_test.cpp
     reconstructor_test.cpp
