@@ -16,6 +16,7 @@
 #include "forensic/dowel_mesh.h"
 #include "mesh/gltf_writer.h"
 #include "mesh/mesh_writer.h"
+#include "reconstruction/face_uncertainty.h"
 #include "reconstruction/load_case.h"
 #include "reconstruction/make_method.h"
 #include "reconstruction/reconstruction_report.h"
@@ -111,6 +112,7 @@ int runReconstruct(const ReconstructArgs& a) {
         std::printf("  %-12s %-42s %s%s\n", v.name.c_str(), v.tableId.c_str(),
                     method->faceSummary(faces.back()).c_str(), fills.c_str());
     }
+    reconstruction::attachUncertainty(faces);
     const std::vector<std::string> written = writeFaces(out, c, faces);
 
     Json report = reconstruction::reconstructionReport(c, *method, faces);

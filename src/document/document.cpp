@@ -434,7 +434,7 @@ reconstruction::Case Document::reconstructionCase() const {
     for (const project::VariantChoice& v : project_.variants.variants) c.variants.push_back(depthVariant(v.name));
     if (c.method == methods::Method::HSpline) {
         const methods::TemplateHead& head = templateHead();
-        c.templatePath = project_.templateHead;
+        c.templatePath = reconstruction::resolveTemplate(project_.templateHead);
         c.templateHead = std::shared_ptr<const methods::TemplateHead>(std::shared_ptr<void>(), &head);  // not owned
         c.hspline = project::hsplineOptions(project_.plan, head.surface.levelCount(), c.dowels.dowels);
         c.prior = project_.plan.prior;

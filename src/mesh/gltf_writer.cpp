@@ -1,6 +1,7 @@
 #include "mesh/gltf_writer.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstring>
 #include <filesystem>
 #include <ostream>
@@ -70,6 +71,20 @@ void writeGltfScene(std::ostream& out, const std::vector<NamedMesh>& scene, bool
             prim.attributes["POSITION"] = appendVec3Accessor(model, m.positions, true);
             if (!m.normals.empty() && m.normals.size() == m.positions.size())
                 prim.attributes["NORMAL"] = appendVec3Accessor(model, m.normals, false);
+            for (const VertexScalar& sc : m.scalars)
+                if (sc.values.size() == m.positions.size()) {
+                    // Application-specific attributes start with '_' (glTF 2.0, 3.7.2.1).
+                    std::string name = "_" + sc.name;
+                    for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+                    tinygltf::Accessor a;
+                    a.bufferView = appendView(model, sc.values.data(), sc.values.size() * sizeof(float),
+                                              TINYGLTF_TARGET_ARRAY_BUFFER);
+                    a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+                    a.type = TINYGLTF_TYPE_SCALAR;
+                    a.count = sc.values.size();
+                    model.accessors.push_back(a);
+                    prim.attributes[name] = static_cast<int>(model.accessors.size()) - 1;
+                }
             std::vector<std::uint32_t> indices;
             indices.reserve(3 * m.faces.size());
             for (const auto& f : m.faces)

@@ -28,6 +28,12 @@ void writePly(std::ostream& out, const TriangleMesh& mesh, const PlyWriteOptions
     if (normals) out << "property float nx\nproperty float ny\nproperty float nz\n";
     if (uvs) out << "property float u\nproperty float v\n";
     if (colors) out << "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+    std::vector<const VertexScalar*> scalars;
+    for (const VertexScalar& s : mesh.scalars)
+        if (s.values.size() == mesh.positions.size()) {
+            scalars.push_back(&s);
+            out << "property float " << s.name << "\n";
+        }
     out << "element face " << mesh.faces.size() << "\n";
     out << "property list uchar int vertex_indices\nend_header\n";
     if (options.binary) {
@@ -39,6 +45,7 @@ void writePly(std::ostream& out, const TriangleMesh& mesh, const PlyWriteOptions
                 for (int k = 0; k < 2; ++k) put(out, static_cast<float>(mesh.uvs[i][k]));
             if (colors)
                 for (int k = 0; k < 3; ++k) put(out, static_cast<unsigned char>(mesh.colors[i][k]));
+            for (const VertexScalar* s : scalars) put(out, s->values[i]);
         }
         for (const auto& f : mesh.faces) {
             put(out, static_cast<unsigned char>(3));
@@ -53,6 +60,7 @@ void writePly(std::ostream& out, const TriangleMesh& mesh, const PlyWriteOptions
             if (uvs) out << ' ' << mesh.uvs[i].x() << ' ' << mesh.uvs[i].y();
             if (colors)
                 for (int k = 0; k < 3; ++k) out << ' ' << static_cast<int>(mesh.colors[i][k]);
+            for (const VertexScalar* s : scalars) out << ' ' << s->values[i];
             out << '\n';
         }
         for (const auto& f : mesh.faces) out << "3 " << f[0] << ' ' << f[1] << ' ' << f[2] << '\n';

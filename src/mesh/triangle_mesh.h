@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/types.h"
@@ -25,11 +26,18 @@ struct AxisBox {
 // An 8-bit (red, green, blue) colour.
 using Rgb8 = std::array<std::uint8_t, 3>;
 
+// A named value per vertex (a face's predicted SD, mm): a PLY float property, a glTF "_NAME" attribute.
+struct VertexScalar {
+    std::string name;  // lower-case letters, digits and '_'
+    std::vector<float> values;
+};
+
 struct TriangleMesh {
     std::vector<Vec3> positions;          // #V, mm
     std::vector<Vec3> normals;            // #V unit normals, or empty
     std::vector<Vec2> uvs;                // #V surface parameters (u,v), or empty
     std::vector<Rgb8> colors;             // #V vertex colours (e.g. a heat map), or empty
+    std::vector<VertexScalar> scalars;    // each #V values
     std::vector<Eigen::Vector3i> faces;   // #F, counter-clockwise seen from outside
 
     std::size_t vertexCount() const { return positions.size(); }

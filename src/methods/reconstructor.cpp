@@ -6,6 +6,7 @@
 #include "core/printf_string.h"
 #include "core/stopwatch.h"
 #include "methods/dowel_association.h"
+#include "spline/closest_parameter.h"
 
 namespace likeness::methods {
 
@@ -150,17 +151,17 @@ Reconstructor::Reconstructor(const spline::HierarchicalSurface& head, std::map<s
         }
         lastPrior_.transform = alignment_.transform;
         lastPrior_ = fitPrior(tipsAll, firstDepths, aligned_);
+        firstPrior_ = lastPrior_;
         // The statistical fit has placed the head's skin beside each tip, across it within the template
-        // landmark's uncertainty; the exact fit pulls the point the dowel's line meets on that head, so it
-        // corrects along the dowels and does not drag a misplaced landmark across the skin.
-        spline::TessellationOptions tess;
-        tess.samplesU = tess.samplesV = 128;
-        tess.normals = false;
-        std::vector<Vec3> directions;
-        for (const forensic::Dowel& d : standard_) directions.push_back(d.direction);
-        for (const ExtraDowel& x : extras_) directions.push_back(x.dowel.direction);
-        for (const forensic::Dowel& d : vault_) directions.push_back(d.direction);
-        uvs_ = associateDowels(spline::tessellate(aligned_, tess), tipsAll, directions);
+        // landmark's uncertainty; the exact fit pulls the head's point nearest the tip (found from the
+        // landmark's own (u,v), so it stays on that part of the face), so it corrects along the dowels and
+        // does not drag a misplaced landmark across the skin.
+        const spline::ClosestParameterFinder finder(aligned_);
+        for (std::size_t i = 0; i < total; ++i) {
+            Vec2 start = uvs_[i];
+            start.x() -= std::floor(start.x());
+            uvs_[i] = finder.polish(tipsAll[i], start).uv;
+        }
     }
 
     std::vector<fitting::Constraint> constraints(total);
@@ -229,7 +230,10 @@ StatisticalFit Reconstructor::fitPrior(const std::vector<Vec3>& tips, const std:
     StatisticalFitOptions o = options_.statistical;
     o.covariance = false;  // faceSd computes it when asked
     Stopwatch clock;
-    StatisticalFit fit = fitStatistical(model_, tips, tipNoise(depths), lastPrior_.transform, o);
+    // Every depth set starts from the first one's similarity, so a face depends on its depths alone (not
+    // on the order the variants were fitted in).
+    const Similarity& start = firstPrior_.weights.size() ? firstPrior_.transform : lastPrior_.transform;
+    StatisticalFit fit = fitStatistical(model_, tips, tipNoise(depths), start, o);
     priorFitMs_ = clock.elapsedMs();
     clock.restart();
     placed = modelHead(template_, modes_, fit.weights);

@@ -167,7 +167,7 @@ class Reconstructor : public ReconstructionMethod {
     spline::HierarchicalSurface template_;  // unaligned, for the model heads
     HeadModes modes_;
     ModelPoints model_;
-    StatisticalFit lastPrior_;
+    StatisticalFit lastPrior_, firstPrior_;
     double priorFitMs_ = 0, priorHeadMs_ = 0;  // the last statistical fit's two parts
     std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> vertexBasis_;  // faceSd's cache
 };

@@ -3,6 +3,7 @@
 # the studio's document, `likeness project` and the benchmarks build on it.
 add_library(likeness_reconstruction
   case_inputs.cpp
+  face_uncertainty.cpp
   load_case.cpp
   make_method.cpp
   reconstruction_report.cpp
@@ -10,5 +11,5 @@ add_library(likeness_reconstruction
 )
 add_library(likeness::reconstruction ALIAS likeness_reconstruction)
 likeness_module(likeness_reconstruction reconstruction)
-target_link_libraries(likeness_reconstruction PUBLIC likeness::methods likeness::forensic likeness::mesh
+target_link_libraries(likeness_reconstruction PUBLIC likeness::methods likeness::evaluation likeness::forensic likeness::mesh
                                                      likeness::core)

@@ -6,6 +6,7 @@
 #include "forensic/reference_network.h"
 #include "methods/reconstructor.h"
 #include "methods/template_free.h"
+#include "reconstruction/face_uncertainty.h"
 
 namespace likeness::reconstruction {
 
@@ -63,6 +64,7 @@ std::unique_ptr<methods::ReconstructionMethod> makeMethod(const Case& c) {
 std::vector<methods::MethodFace> reconstructVariants(const Case& c, methods::ReconstructionMethod& method) {
     std::vector<methods::MethodFace> faces;
     for (const DepthVariant& v : c.variants) faces.push_back(method.face(v.depths));
+    attachUncertainty(faces);
     return faces;
 }
 

@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "core/sha256.h"
+#include "reconstruction/face_uncertainty.h"
 
 namespace likeness::reconstruction {
 namespace {
@@ -59,6 +60,7 @@ Json variantJson(const Case& c, const DepthVariant& v, const methods::MethodFace
            {"vertices", face.mesh.vertexCount()},
            {"ms", face.ms}};
     e.update(face.figures);
+    if (!face.mesh.scalars.empty()) e["uncertainty"] = uncertaintySummary(face, c.dowels.dowels);
     return e;
 }
 

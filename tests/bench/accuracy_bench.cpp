@@ -5,8 +5,9 @@
 // placed by the automatic placement (placeRhineDowels; cthead first turned into the anatomical frame by
 // the rotation below), directions the stable skull normal. Depths: (a) "oracle", measured on the true
 // skin along each dowel (first hit of the ray from the base); (b) Rhine American Caucasian male normal.
-// Each is reconstructed with the default template (build/sample/template.json) with and without extra
-// dowels, and compared with the naive baseline (the skull offset along its normals by the inverse-distance
+// Each is reconstructed with the default template (assets/templates/ict-head.json, its identity modes fitted
+// first: the statistical prior) with and without extra dowels, with the ICT mean alone (no prior) and with
+// CGAL's head (build/sample/template.json), and compared with the naive baseline (the skull offset along its normals by the inverse-distance
 // interpolated depths), with the template-free method of seed 000 (assets/networks/rhine.json, default
 // options) and with the cylinder method of seed 001 (default options). Figures: `likeness eval` on the face
 // region of the dowels (outer surfaces only), then a second table of every method's symmetric mean by
@@ -14,12 +15,13 @@
 // Targets: oracle on mean-skull-skin — symmetric mean <= 1.5 mm and >= 85 % of the face within 2.5 mm in
 // both directions; the H-spline better than the baseline in both cases.
 //
-// Usage: likeness_bench_accuracy [--data DIR] [--template T.json] [--meshes OUTDIR]  (--meshes: also write each reconstruction as PLY)
+// Usage: likeness_bench_accuracy [--data DIR] [--template T.json] [--cgal T.json] [--meshes OUTDIR]  (--meshes: also write each reconstruction as PLY)
 #include <cstdio>
 #include <cstring>
 #include <functional>
 #include <filesystem>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "core/error.h"
@@ -89,15 +91,18 @@ void printRow(const Row& r) {
 
 int main(int argc, char** argv) {
     std::string data = std::string(LIKENESS_BENCH_SOURCE_DIR) + "/../shared/data";
-    std::string templatePath = LIKENESS_BENCH_SAMPLE_DIR "/template.json";
+    std::string templatePath = std::string(LIKENESS_BENCH_SOURCE_DIR) + "/assets/templates/ict-head.json";
+    std::string cgalPath = LIKENESS_BENCH_SAMPLE_DIR "/template.json";
     std::string meshDir;
     for (int i = 1; i + 1 < argc; i += 2) {
         if (!std::strcmp(argv[i], "--data")) data = argv[i + 1];
         else if (!std::strcmp(argv[i], "--template")) templatePath = argv[i + 1];
+        else if (!std::strcmp(argv[i], "--cgal")) cgalPath = argv[i + 1];
         else if (!std::strcmp(argv[i], "--meshes")) meshDir = argv[i + 1];
     }
     try {
         const TemplateHead head = readTemplate(templatePath);
+        const TemplateHead cgal = readTemplate(cgalPath);
         const std::string assets = assetsDirectory();
         const TissueDepthLibrary library = TissueDepthLibrary::loadDirectory(assets + "/tissue-depth");
         const LandmarkCatalogue catalogue = loadLandmarkCatalogue(assets, "rhine");
@@ -123,8 +128,9 @@ int main(int argc, char** argv) {
             cases.push_back(std::move(c));
         }
 
-        std::printf("# likeness_bench_accuracy — face region of the dowels, 1 mm sampling; template %s\n\n",
-                    templatePath.c_str());
+        std::printf("# likeness_bench_accuracy — face region of the dowels, 1 mm sampling; template %s (%d modes), "
+                    "cgal %s\n\n",
+                    templatePath.c_str(), head.modes ? head.modes->count() : 0, cgalPath.c_str());
         std::printf("| case | depths | method | symmetric mean (mm) | truth→recon mean (mm) | within 2.5 mm | "
                     "recon→truth mean (mm) | within 2.5 mm | signed mean (mm) | time (ms) |\n");
         std::printf("|---|---|---|---:|---:|---:|---:|---:|---:|---:|\n");
@@ -152,8 +158,12 @@ int main(int argc, char** argv) {
             methodCase.dowels = dowels;
             methodCase.templateHead = std::shared_ptr<const TemplateHead>(std::shared_ptr<void>(), &head);
             methodCase.networkPath = network.file;
-            const auto reconstructWith = [&](Method method, bool extras, const std::vector<double>& depths) {
+            const auto reconstructWith = [&](Method method, bool extras, const std::vector<double>& depths,
+                                             const TemplateHead* with = nullptr, const char* prior = "modes") {
                 methodCase.method = method;
+                methodCase.templateHead =
+                    std::shared_ptr<const TemplateHead>(std::shared_ptr<void>(), with ? with : &head);
+                methodCase.prior = prior;
                 methodCase.hspline.extraDowels = extras;
                 methodCase.variants = {reconstruction::DepthVariant{}};
                 methodCase.variants[0].depths = depths;
@@ -168,6 +178,16 @@ int main(int argc, char** argv) {
                     row.eval = evaluateReconstruction(v.mesh, c.skin, &region);
                     printRow(row);
                     if (!meshDir.empty()) mesh::writeMesh(stem + (extras ? "-extras" : "") + ".ply", v.mesh);
+                }
+                // The template library: the ICT mean alone (no prior) and CGAL's head.
+                for (const auto& [label, with, prior] :
+                     {std::tuple{"H-spline, ICT mean, no prior", &head, "none"},
+                      std::tuple{"H-spline, CGAL head", &cgal, "none"}}) {
+                    Stopwatch clock;
+                    const MethodFace v = reconstructWith(Method::HSpline, false, depths, with, prior);
+                    Row row{c.name, sourceName, label, {}, clock.elapsedMs()};
+                    row.eval = evaluateReconstruction(v.mesh, c.skin, &region);
+                    printRow(row);
                 }
                 std::vector<OffsetDowel> offset;
                 for (std::size_t i = 0; i < dowels.dowels.size(); ++i)

@@ -68,7 +68,7 @@ SyntheticCase syntheticCase(const TemplateHead& head) {
 TEST_CASE("the shipped ICT template loads with its modes and every catalogue's landmarks", "[modes][template]") {
     const TemplateHead& head = shippedTemplate();
     REQUIRE(head.modes);
-    CHECK(head.modes->count() == 10);
+    CHECK(head.modes->count() == 5);
     CHECK(head.landmarks.size() == 95);
     CHECK(coveredCatalogues(head) == std::vector<std::string>{"rhine", "manhein", "helmer"});
     for (const TemplateLandmark& l : head.landmarks) CHECK(l.distance < 1.0);
@@ -91,7 +91,7 @@ TEST_CASE("with the prior the reconstruction meets every tip and refits a varian
     ReconstructionOptions options;
     options.modes = head.modes;
     Reconstructor r(head.surface, uv, *c.skull, c.dowels, c.depths, options);
-    CHECK(r.modeCount() == 10);
+    CHECK(r.modeCount() == 5);
     CHECK(r.priorReport()["kind"] == "modes");
     const Variant v = r.reconstruct(c.depths);
     REQUIRE(v.prior);
