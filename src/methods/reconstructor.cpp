@@ -156,12 +156,24 @@ Reconstructor::Reconstructor(const spline::HierarchicalSurface& head, std::map<s
         // landmark's uncertainty; the exact fit pulls the head's point nearest the tip (found from the
         // landmark's own (u,v), so it stays on that part of the face), so it corrects along the dowels and
         // does not drag a misplaced landmark across the skin.
+        // Two tips whose nearest points crowd together, closer than 80 % of the tips' own distance (a fold such
+        // as the lower lip over the chin-lip fold, where the skin turns away from both), keep their own (u,v):
+        // pulling one stretch of skin two ways folds it.
         const spline::ClosestParameterFinder finder(aligned_);
+        const std::vector<Vec2> own = uvs_;
         for (std::size_t i = 0; i < total; ++i) {
             Vec2 start = uvs_[i];
             start.x() -= std::floor(start.x());
             uvs_[i] = finder.polish(tipsAll[i], start).uv;
         }
+        std::vector<Vec3> at(total);
+        for (std::size_t i = 0; i < total; ++i) at[i] = aligned_.evaluate(uvs_[i].x(), uvs_[i].y()).position;
+        std::vector<bool> crowded(total, false);
+        for (std::size_t i = 0; i < total; ++i)
+            for (std::size_t j = i + 1; j < total; ++j)
+                if ((at[i] - at[j]).norm() < 0.8 * (tipsAll[i] - tipsAll[j]).norm()) crowded[i] = crowded[j] = true;
+        for (std::size_t i = 0; i < total; ++i)
+            if (crowded[i]) uvs_[i] = own[i];
     }
 
     std::vector<fitting::Constraint> constraints(total);
