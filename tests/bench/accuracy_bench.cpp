@@ -24,6 +24,7 @@
 #include <tuple>
 #include <vector>
 
+#include "accuracy_cases.h"
 #include "core/error.h"
 #include "core/stopwatch.h"
 #include "forensic/assets_directory.h"
@@ -63,18 +64,6 @@ struct Row {
     Evaluation eval;
     double ms = 0;
 };
-
-std::vector<double> oracleDepths(const raycast::RayScene& skin, const DowelSet& dowels) {
-    std::vector<double> depths;
-    for (const Dowel& d : dowels.dowels) {
-        raycast::Ray ray;
-        ray.origin = d.position;
-        ray.direction = d.direction;
-        const raycast::Hit h = skin.intersect(ray);
-        depths.push_back(h.hit ? h.distance : 0.0);
-    }
-    return depths;
-}
 
 std::vector<Row> printed;  // every row, for the sub-region table
 
@@ -151,7 +140,7 @@ int main(int argc, char** argv) {
             std::vector<double> rhineDepths;
             for (const LandmarkDepth& ld : rhine.depths) rhineDepths.push_back(ld.depthMm);
             const std::vector<std::pair<std::string, std::vector<double>>> sources{
-                {"oracle", oracleDepths(skinScene, dowels)}, {"rhine male normal", rhineDepths}};
+                {"oracle", bench::oracleDepths(skinScene, dowels)}, {"rhine male normal", rhineDepths}};
             // Every method through the case layer (reconstruction::makeMethod), as the CLI and the studio run it.
             reconstruction::Case methodCase;
             methodCase.skull = std::shared_ptr<const SkullModel>(std::shared_ptr<void>(), &skull);  // not owned
