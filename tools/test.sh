@@ -10,10 +10,10 @@ cd "$here"
 cmake --build build
 stand_ins=$(ctest --test-dir build -N -L left-out)
 if ! grep -q "Total Tests: [1-9]" <<<"$stand_ins"; then
-  ctest --test-dir build --output-on-failure "$@"
+  ctest --test-dir build --output-on-failure -j "$(nproc)" "$@"
   exit 0
 fi
-ctest --test-dir build --output-on-failure -LE left-out "$@"
+ctest --test-dir build --output-on-failure -j "$(nproc)" -LE left-out "$@"
 echo "== not run: these test cases need the development data (../shared/data), which is not beside this checkout"
 listing=$(ctest --test-dir build -L left-out -V 2>/dev/null | sed -n 's/^[0-9]*: \(left out\|  - \)/\1/p')
 echo "$listing"

@@ -7,6 +7,7 @@
 
 #include "cli/commands.h"
 #include "core/error.h"
+#include "core/output_set.h"
 #include "core/json_file.h"
 #include "evaluation/evaluation.h"
 #include "evaluation/face_measures.h"
@@ -65,6 +66,9 @@ int runEval(const EvalOptions& o) {
     if (!o.skull.empty() && o.dowels.empty()) throw Error("--skull needs --dowels with depths for the naive baseline");
     if (!o.baselineOut.empty() && o.skull.empty()) throw Error("--baseline-out needs --skull");
 
+    OutputSet outputs({o.truth, o.recon, o.skull, o.dowels});
+    const std::string stagedBaseline = o.baselineOut.empty() ? std::string() : outputs.stage(o.baselineOut);
+    const std::string stagedHeatmap = o.heatmap.empty() ? std::string() : outputs.stage(o.heatmap);
     const mesh::TriangleMesh truth = mesh::readMesh(o.truth);
     const mesh::TriangleMesh recon = mesh::readMesh(o.recon);
     std::vector<forensic::Dowel> dowels;
@@ -98,7 +102,7 @@ int runEval(const EvalOptions& o) {
         }
         const evaluation::NaiveOffsetResult naive = evaluation::naiveOffsetReconstruction(skull, depths);
         baselineDropped = naive.droppedVertices;
-        if (!o.baselineOut.empty()) mesh::writeMesh(o.baselineOut, naive.mesh);
+        if (!o.baselineOut.empty()) mesh::writeMesh(stagedBaseline, naive.mesh);
         evaluation::EvaluationOptions bo = eo;
         bo.reconstructionName = "naive baseline from " + o.skull;
         baseline = evaluation::evaluateReconstruction(naive.mesh, truth, regionPtr, bo);
@@ -106,8 +110,9 @@ int runEval(const EvalOptions& o) {
     if (!o.heatmap.empty()) {
         const raycast::RayScene reconScene(o.allSurfaces ? recon : evaluation::outerSurface(recon, eo.outer));
         const mesh::TriangleMesh skin = o.allSurfaces ? truth : evaluation::outerSurface(truth, eo.outer);
-        mesh::writeMesh(o.heatmap, evaluation::heatmapMesh(skin, reconScene, regionPtr));
+        mesh::writeMesh(stagedHeatmap, evaluation::heatmapMesh(skin, reconScene, regionPtr));
     }
+    outputs.commit();
 
     // Seed 000's Table I measures on the skull, the reconstruction and the truth.
     std::vector<evaluation::MeasureLandmark> measureLandmarks;

@@ -11,6 +11,7 @@
 #include "cli/commands.h"
 #include "cli/progress.h"
 #include "core/error.h"
+#include "core/output_set.h"
 #include "core/log.h"
 #include "core/stopwatch.h"
 #include "forensic/assets_directory.h"
@@ -73,7 +74,14 @@ void printInterpenetration(const char* what, const growth::InterpenetrationRepor
 int runGrow(const GrowArgs& a) {
     Stopwatch total;
     if (a.weights.empty() == !(a.autoRadius > 0.0)) throw Error("give either --weights W or --auto-weights RADIUS_MM");
-    if (!(std::isfinite(a.fromAge) && std::isfinite(a.toAge))) throw Error("--from-age and --to-age must be numbers");
+    for (const auto& [flag, age] : {std::pair{"--from-age", a.fromAge}, std::pair{"--to-age", a.toAge}})
+        if (!(age >= 0.0 && age <= growth::kMaxAgeYears))
+            throw Error(std::string(flag) + " must be an age from 0 to " + std::to_string(int(growth::kMaxAgeYears)) +
+                        " years (got " + std::to_string(age) + ")");
+    OutputSet outputs({a.mesh, a.landmarks, a.weights});
+    const std::string stagedMesh = outputs.stage(a.out);
+    const std::string stagedWeights = a.weightsOut.empty() ? std::string() : outputs.stage(a.weightsOut);
+    const std::string stagedLandmarks = a.landmarksOut.empty() ? std::string() : outputs.stage(a.landmarksOut);
     std::optional<growth::AtlasTargetOptions> atlasOptions;
     std::string atlasPath;
     if (!a.atlas.empty()) {
@@ -173,9 +181,9 @@ int runGrow(const GrowArgs& a) {
         printProgress("grow", ++step, steps, "checking for interpenetration");
         check = growth::checkInterpenetration(m, grown.mesh);
     }
-    mesh::writeMesh(a.out, grown.mesh);
+    mesh::writeMesh(stagedMesh, grown.mesh);
     if (!a.weightsOut.empty())
-        growth::writeGrowthWeights(a.weightsOut, weights, std::filesystem::path(a.mesh).filename().string());
+        growth::writeGrowthWeights(stagedWeights, weights, std::filesystem::path(a.mesh).filename().string());
     if (!a.landmarksOut.empty()) {
         // The landmarks with their positions at both ages as grown, for adjusting and growing again: a
         // missing keyframe at the start age is the landmark's mesh vertex, at the target age that plus Δl.
@@ -196,8 +204,9 @@ int runGrow(const GrowArgs& a) {
             if (start == keys.end()) insert(keys, a.fromAge, base);
             if (keyAt(keys, a.toAge) == keys.end()) insert(keys, a.toAge, base + deltas[i]);
         }
-        growth::writeGrowthLandmarks(a.landmarksOut, out);
+        growth::writeGrowthLandmarks(stagedLandmarks, out);
     }
+    outputs.commit();
     printProgress("grow", steps, steps, "done");
 
     std::printf("mesh: %s, %zu vertices, %zu triangles\n", a.mesh.c_str(), m.vertexCount(), m.faceCount());

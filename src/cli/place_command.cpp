@@ -13,6 +13,7 @@
 #include "cli/commands.h"
 #include "cli/frame_option.h"
 #include "core/error.h"
+#include "core/output_set.h"
 #include "core/png_file.h"
 #include "forensic/dowel_file.h"
 #include "forensic/landmark_picks.h"
@@ -91,11 +92,14 @@ int runPlace(const PlaceOptions& o) {
         const std::string view = c.substr(0, c.find(':'));
         if (view != "midline") forensic::parseProjectionView(view);  // throws for an unknown view
     }
+    OutputSet outputs({o.skull, o.picks});
+    const std::string stagedDowels = outputs.stage(o.out);
     const forensic::SkullModel skull(mesh::readMesh(o.skull));
     if (!o.picks.empty()) {
         const forensic::LandmarkPicks picks = forensic::readLandmarkPicks(o.picks);
         const forensic::DowelSet set = forensic::backProjectPicks(skull, picks, o.picks);
-        forensic::writeDowelFile(o.out, set);
+        forensic::writeDowelFile(stagedDowels, set);
+        outputs.commit();
         std::printf("back-projected %zu picks of %s onto %s\nwrote %s\n", set.dowels.size(), o.picks.c_str(),
                     o.skull.c_str(), o.out.c_str());
         return 0;
@@ -106,7 +110,8 @@ int runPlace(const PlaceOptions& o) {
     options.frankfurtTiltDeg = o.tilt;
     forensic::RhinePlacementReport report;
     const forensic::DowelSet set = forensic::placeRhineDowels(skull, options, &report);
-    forensic::writeDowelFile(o.out, set);
+    forensic::writeDowelFile(stagedDowels, set);
+    outputs.commit();
     std::printf("mid-sagittal plane: normal (%.4f %.4f %.4f), offset %.2f mm, symmetry RMS %.2f mm\n",
                 report.planeNormal.x(), report.planeNormal.y(), report.planeNormal.z(), report.planeOffset,
                 report.symmetryRmsMm);

@@ -11,6 +11,7 @@
 #include "cli/sample_directory.h"
 #include "core/error.h"
 #include "core/json_file.h"
+#include "core/output_set.h"
 #include "core/stopwatch.h"
 #include "forensic/assets_directory.h"
 #include "forensic/dowel_mesh.h"
@@ -40,35 +41,45 @@ struct ReconstructArgs {
     bool anisotropic = false;
 };
 
-// Writes the faces by the extension of `out`: a glTF scene (skull, a face per variant, the first variant's
-// dowels), one mesh, or one mesh per variant named <out>-<variant>. Returns the paths written.
-std::vector<std::string> writeFaces(const std::string& out, const reconstruction::Case& c,
-                                    const std::vector<methods::MethodFace>& faces) {
+bool isScene(const std::string& out) {
     const std::string ext = fs::path(out).extension().string();
-    std::vector<std::string> written;
-    if (ext == ".glb" || ext == ".gltf") {
-        std::vector<mesh::NamedMesh> scene;
-        scene.push_back({"skull", c.skull->mesh()});
-        for (std::size_t k = 0; k < faces.size(); ++k) scene.push_back({"face-" + c.variants[k].name, faces[k].mesh});
-        std::vector<Vec3> bases;
-        for (const forensic::Dowel& d : c.dowels.dowels) bases.push_back(d.position);
-        const std::vector<Vec3> tips(faces[0].tips.begin(),
-                                     faces[0].tips.begin() + static_cast<std::ptrdiff_t>(bases.size()));
-        scene.push_back({"dowels", forensic::dowelMesh(bases, tips)});
-        mesh::writeGltfScene(out, scene);
-        written.push_back(out);
-    } else if (faces.size() == 1) {
-        mesh::writeMesh(out, faces[0].mesh);
-        written.push_back(out);
-    } else {
-        const fs::path p(out);
-        for (std::size_t k = 0; k < faces.size(); ++k) {
-            const std::string path = (p.parent_path() / (p.stem().string() + "-" + c.variants[k].name + ext)).string();
-            mesh::writeMesh(path, faces[k].mesh);
-            written.push_back(path);
-        }
+    return ext == ".glb" || ext == ".gltf";
+}
+
+// Where the faces go, by the extension of `out`: a glTF scene (skull, a face per variant, the first variant's
+// dowels), one mesh, or one mesh per variant named <out>-<variant>.
+std::vector<std::string> facePaths(const std::string& out, const std::vector<reconstruction::VariantChoice>& variants) {
+    if (isScene(out) || variants.size() == 1) return {out};
+    const fs::path p(out);
+    std::vector<std::string> paths;
+    for (const reconstruction::VariantChoice& v : variants)
+        paths.push_back((p.parent_path() / (p.stem().string() + "-" + v.name + p.extension().string())).string());
+    return paths;
+}
+
+// Writes the faces to `paths` (staged names of facePaths(out, ...), same extensions).
+void writeFaces(const std::string& out, const std::vector<std::string>& paths, const reconstruction::Case& c,
+                const std::vector<methods::MethodFace>& faces) {
+    if (!isScene(out)) {
+        for (std::size_t k = 0; k < faces.size(); ++k) mesh::writeMesh(paths[k], faces[k].mesh);
+        return;
     }
-    return written;
+    std::vector<mesh::NamedMesh> scene;
+    scene.push_back({"skull", c.skull->mesh()});
+    for (std::size_t k = 0; k < faces.size(); ++k) scene.push_back({"face-" + c.variants[k].name, faces[k].mesh});
+    std::vector<Vec3> bases;
+    for (const forensic::Dowel& d : c.dowels.dowels) bases.push_back(d.position);
+    const std::vector<Vec3> tips(faces[0].tips.begin(), faces[0].tips.begin() + static_cast<std::ptrdiff_t>(bases.size()));
+    scene.push_back({"dowels", forensic::dowelMesh(bases, tips)});
+    mesh::writeGltfScene(paths[0], scene);
+}
+
+// The files the case reads (an output may not name one of them).
+std::vector<std::string> inputFiles(const reconstruction::CaseInputs& in) {
+    std::vector<std::string> files{in.skull, in.dowels, in.network};
+    if (in.method == methods::Method::HSpline) files.push_back(reconstruction::resolveTemplate(in.templateHead, in.sampleDir));
+    files.insert(files.end(), in.tableFiles.begin(), in.tableFiles.end());
+    return files;
 }
 
 // The case's inputs from the options, the sample case filling what is not given.
@@ -102,6 +113,15 @@ int runReconstruct(const ReconstructArgs& a) {
             throw Error(path +
                         ": not found (the sample case is prepared by tools/setup.sh; or pass --skull/--template)");
 
+    // Every output is named before any work; all are put in place together at the end.
+    OutputSet outputs(inputFiles(in));
+    const std::vector<std::string> written = facePaths(out, in.variants);
+    std::vector<std::string> staged;
+    for (const std::string& path : written) staged.push_back(outputs.stage(path));
+    const std::string reportPath =
+        a.report.empty() ? (fs::path(out).replace_extension("").string() + "-report.json") : a.report;
+    const std::string stagedReport = outputs.stage(reportPath);
+
     const reconstruction::Case c = reconstruction::loadCase(in);
     const std::unique_ptr<methods::ReconstructionMethod> method = reconstruction::makeMethod(c);
     std::printf("%s\n", method->setupSummary().c_str());
@@ -113,14 +133,13 @@ int runReconstruct(const ReconstructArgs& a) {
                     method->faceSummary(faces.back()).c_str(), fills.c_str());
     }
     reconstruction::attachUncertainty(faces);
-    const std::vector<std::string> written = writeFaces(out, c, faces);
+    writeFaces(out, staged, c, faces);
 
     Json report = reconstruction::reconstructionReport(c, *method, faces);
     report["total_ms"] = total.elapsedMs();
     report["outputs"] = written;
-    const std::string reportPath =
-        a.report.empty() ? (fs::path(out).replace_extension("").string() + "-report.json") : a.report;
-    writeJsonFile(reportPath, report);
+    writeJsonFile(stagedReport, report);
+    outputs.commit();
     for (const std::string& w : written) std::printf("wrote %s\n", w.c_str());
     std::printf("wrote %s (%.0f ms in all)\n", reportPath.c_str(), total.elapsedMs());
     return 0;

@@ -11,6 +11,7 @@
 #include "cli/commands.h"
 #include "cli/progress.h"
 #include "core/error.h"
+#include "core/output_set.h"
 #include "core/stopwatch.h"
 #include "mesh/mesh_writer.h"
 #include "volume/read_volume.h"
@@ -53,6 +54,9 @@ void report(const char* what, const std::string& path, const mesh::TriangleMesh&
 int runSegment(const SegmentOptions& o) {
     Stopwatch total;
     const int steps = o.skinOut.empty() ? 3 : 5;
+    OutputSet outputs({o.ct});
+    const std::string stagedSkull = outputs.stage(o.skull);
+    const std::string stagedSkin = o.skinOut.empty() ? std::string() : outputs.stage(o.skinOut);
     int step = 0;
     progress(step, steps, "reading the volume");
     const volume::Volume ct = volume::readVolume(o.ct);
@@ -68,7 +72,7 @@ int runSegment(const SegmentOptions& o) {
     if (boneSurface.mesh.faces.empty()) throw Error(o.ct + ": no bone at the threshold " + std::to_string(bone));
     const mesh::TriangleMesh& skull = boneSurface.mesh;
     progress(++step, steps, "writing the skull");
-    mesh::writeMesh(o.skull, skull);
+    mesh::writeMesh(stagedSkull, skull);
     std::optional<mesh::TriangleMesh> skin;
     if (!o.skinOut.empty()) {
         double level;
@@ -84,8 +88,9 @@ int runSegment(const SegmentOptions& o) {
         skin = volume::extractSkinSurface(ct, surfaceOptions(o, level), cleanup).mesh;
         if (skin->faces.empty()) throw Error(o.ct + ": no soft tissue at the threshold " + std::to_string(level));
         progress(++step, steps, "writing the skin");
-        mesh::writeMesh(o.skinOut, *skin);
+        mesh::writeMesh(stagedSkin, *skin);
     }
+    outputs.commit();
     progress(steps, steps, "done");
     const auto& d = ct.dims();
     const Vec3 sp = ct.spacing();

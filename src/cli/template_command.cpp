@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "core/output_set.h"
 #include "core/stopwatch.h"
 #include "mesh/mesh_reader.h"
 #include "mesh/mesh_writer.h"
@@ -51,6 +52,9 @@ void addModes(const TemplateBuildArgs& a, const forensic::SkinLandmarks& landmar
 
 int runTemplateBuild(const TemplateBuildArgs& a) {
     Stopwatch total;
+    OutputSet outputs({a.mesh, a.landmarks, a.modes});
+    const std::string stagedTemplate = outputs.stage(a.out);
+    const std::string stagedSurface = a.surfaceMesh.empty() ? std::string() : outputs.stage(a.surfaceMesh);
     // The landmarks first: a small file whose errors should not wait for a large mesh.
     forensic::SkinLandmarks landmarks = forensic::readSkinLandmarks(a.landmarks);
     const mesh::TriangleMesh m = mesh::readMesh(a.mesh);
@@ -67,8 +71,11 @@ int runTemplateBuild(const TemplateBuildArgs& a) {
     options.cropTiltDeg = a.cropTilt;
     methods::TemplateBuild build = methods::buildTemplate(m, landmarks, options);
     if (!a.modes.empty()) addModes(a, landmarks, build);
-    const methods::TemplateHead& t = build.head;
-    methods::writeTemplate(a.out, t);
+    methods::TemplateHead& t = build.head;
+    if (t.modes) t.modesFile = std::filesystem::path(a.out).stem().string() + ".modes.f32";
+    const std::string stagedModes =
+        t.modes ? outputs.stage((std::filesystem::path(a.out).parent_path() / t.modesFile).string()) : std::string();
+    methods::writeTemplate(stagedTemplate, t, stagedModes);
 
     std::printf("mesh: %s, %zu triangles; scale %.4g mm per unit\n", a.mesh.c_str(), m.faceCount(), t.transform.scale);
     std::printf("template: %d levels, %dx%d cells at level 0\n", t.surface.levelCount(), t.surface.domain(0).cellsU,
@@ -86,9 +93,10 @@ int runTemplateBuild(const TemplateBuildArgs& a) {
     for (const std::string& c : methods::coveredCatalogues(t)) covered += (covered.empty() ? "" : ", ") + c;
     std::printf("catalogues covered: %s\n", covered.c_str());
     if (!a.surfaceMesh.empty()) {
-        mesh::writeMesh(a.surfaceMesh, spline::tessellate(t.surface, {256, 256, true}));
+        mesh::writeMesh(stagedSurface, spline::tessellate(t.surface, {256, 256, true}));
         std::printf("wrote %s\n", a.surfaceMesh.c_str());
     }
+    outputs.commit();
     std::printf("wrote %s (total %.2f s)\n", a.out.c_str(), total.elapsedMs() / 1000.0);
     return 0;
 }

@@ -2,6 +2,8 @@ add_library(likeness_core
   error.cpp
   anatomical_frame.cpp
   atomic_file.cpp
+  output_set.cpp
+  temporary_file.cpp
   base64.cpp
   json_file.cpp
   log.cpp

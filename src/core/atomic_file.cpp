@@ -5,21 +5,16 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <sstream>
 
 #include <fcntl.h>
 #include <unistd.h>
 
 #include "core/error.h"
+#include "core/temporary_file.h"
 
 namespace likeness {
 namespace {
-
-std::string temporaryNameFor(const std::string& path) {
-    std::random_device rd;
-    return path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(rd());
-}
 
 void syncFile(const std::string& path) {
     int fd = ::open(path.c_str(), O_RDONLY);
@@ -32,31 +27,20 @@ void syncFile(const std::string& path) {
 }  // namespace
 
 void writeFileAtomic(const std::string& path, const std::function<void(std::ostream&)>& write) {
-    const std::string tmp = temporaryNameFor(path);
+    removeStaleTemporaries(path);
+    TemporaryFile tmp(path);
     {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        std::ofstream out(tmp.path(), std::ios::binary | std::ios::trunc);
         if (!out) throwFileError(path, std::string("cannot create a temporary file for saving: ") + std::strerror(errno));
-        try {
-            write(out);
-        } catch (...) {
-            out.close();
-            std::remove(tmp.c_str());
-            throw;
-        }
+        write(out);
         out.flush();
-        if (!out) {
-            out.close();
-            std::remove(tmp.c_str());
-            throwFileError(path, "writing failed (disk full or not writable); the previous file is unchanged");
-        }
+        if (!out) throwFileError(path, "writing failed (disk full or not writable); the previous file is unchanged");
     }
-    syncFile(tmp);
+    syncFile(tmp.path());
     std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) {
-        std::remove(tmp.c_str());
-        throwFileError(path, "cannot replace the file: " + ec.message() + "; the previous file is unchanged");
-    }
+    std::filesystem::rename(tmp.path(), path, ec);
+    if (ec) throwFileError(path, "cannot replace the file: " + ec.message() + "; the previous file is unchanged");
+    tmp.release();
 }
 
 void writeFileAtomic(const std::string& path, const std::string& bytes) {

@@ -232,8 +232,12 @@ std::unique_ptr<Command> setGroundTruth(const std::optional<project::MeshSource>
 std::unique_ptr<Command> setExportSettings(const project::ExportSettings& settings) {
     return replacePart("Change export settings", &project::Project::exports, [=](const Document&) {
         project::ExportSettings s = settings;
-        if (s.turntableAngles < 1) throw Error("export: a turntable needs at least one angle");
-        if (s.imageWidth < 1 || s.imageHeight < 1) throw Error("export: the image size must be positive");
+        if (s.turntableAngles < 1 || s.turntableAngles > project::kMaxTurntableAngles)
+            throw Error("export: a turntable takes 1 to " + std::to_string(project::kMaxTurntableAngles) + " angles");
+        for (int side : {s.imageWidth, s.imageHeight})
+            if (side < 16 || side > project::kMaxImageSide)
+                throw Error("export: each side of the image must be 16 to " + std::to_string(project::kMaxImageSide) +
+                            " pixels");
         if (!s.mesh.empty()) {
             const std::string ext = fs::path(s.mesh).extension().string();
             if (ext != ".glb" && ext != ".gltf" && ext != ".obj" && ext != ".ply" && ext != ".stl")

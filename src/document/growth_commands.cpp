@@ -343,7 +343,9 @@ std::unique_ptr<Command> setGrowthAges(const project::GrowthAges& ages, std::uin
     return std::make_unique<GrowthFieldCommand<project::GrowthAges>>(
         "Age " + ageText(ages.from) + " to " + ageText(ages.to) + " years", &project::GrowthPart::ages,
         [=](const Document&, const project::GrowthPart&) {
-            if (!std::isfinite(ages.from) || !std::isfinite(ages.to)) throw Error("growth ages must be finite");
+            for (double age : {ages.from, ages.to})
+                if (!(age >= 0.0 && age <= growth::kMaxAgeYears))
+                    throw Error("growth ages must be from 0 to " + std::to_string(int(growth::kMaxAgeYears)) + " years");
             return ages;
         },
         drag ? "ages:" + std::to_string(drag) : "");
@@ -374,6 +376,8 @@ std::unique_ptr<Command> useGrownSkull() {
             const double u = c.barycentric.x(), v = c.barycentric.y();
             const auto at = [&](int k) { return grown.mesh.positions[static_cast<std::size_t>(f[k])]; };
             d.position += (1 - u - v) * at(0) + u * at(1) + v * at(2) - c.point;
+            if (!d.position.allFinite())
+                throw Error("use the grown skull: dowel '" + d.name + "' would move to a non-finite position");
         }
         if (!p.growth->originalSkull && p.skull) p.growth->originalSkull = p.skull;
         p.growth->mesh = grownFrom;

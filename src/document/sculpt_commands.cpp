@@ -42,11 +42,16 @@ class MoveControlPointsCommand final : public Command {
     using Entries = std::map<project::ControlIndex, std::optional<Vec3>>;
 
     void compute(const Document& document) {
-        if (!delta_.allFinite() || !(radius_ >= 0)) throw Error("sculpt: the move and the radius must be finite");
+        if (!(delta_.norm() <= project::kMaxSculptOffsetMm) || !(radius_ >= 0 && radius_ <= project::kMaxSculptOffsetMm))
+            throw Error("sculpt: the move and the radius must be finite and at most " +
+                        std::to_string(int(project::kMaxSculptOffsetMm)) + " mm");
         if (document.project().plan.method != methods::Method::HSpline)
             throw Error(std::string("sculpt: the ") + methods::methodName(document.project().plan.method) +
                         " method's face has no control points; choose the H-spline method in step 3, Fit");
         const spline::HierarchicalSurface& surface = document.activeFace().surface;
+        if (level_ < 0 || level_ >= surface.levelCount())
+            throw Error("sculpt: the face has no level " + std::to_string(level_) + " (it has 0 to " +
+                        std::to_string(surface.levelCount() - 1) + ")");
         const SoftSelection selection = softSelection(surface, level_, centre_, radius_);
         centre_ = selection.points.front();
         const auto levelEdits = document.project().sculpt.offsets.find(level_);
@@ -63,6 +68,9 @@ class MoveControlPointsCommand final : public Command {
             }
             before[p] = old;
             after[p] = old.value_or(Vec3::Zero()) + added;
+            if (after[p]->norm() > project::kMaxSculptOffsetMm)  // the project file would refuse it
+                throw Error("sculpt: a control point would move more than " +
+                            std::to_string(int(project::kMaxSculptOffsetMm)) + " mm in all");
         }
         before_ = std::move(before);
         after_ = std::move(after);

@@ -10,6 +10,13 @@
 
 namespace likeness::forensic {
 
+// Plausibility bounds where dowels enter (files, the studio): the deepest soft tissue in the depth tables
+// is about 40 mm (obese submental), so 100 mm leaves room for any real case and refuses typing mistakes;
+// a skull is a few hundred mm across; a case has tens of dowels, with the extra and vault ones hundreds.
+constexpr double kMaxDepthMm = 100.0;
+constexpr double kMaxCoordinateMm = 1e5;
+constexpr std::size_t kMaxDowels = 10000;
+
 struct Dowel {
     std::string name;                // landmark name from the catalogue, or empty for an extra dowel
     Vec3 position = Vec3::Zero();    // base on the skull, mm, skull coordinates

@@ -36,16 +36,26 @@ Dowel dowelFromJson(const Json& e, const std::string& context) {
         if (!d.name.empty()) where += " ('" + d.name + "')";
     }
     d.position = finiteVec3(requireField(e, "position", where), where + " position");
+    if (d.position.cwiseAbs().maxCoeff() > kMaxCoordinateMm)
+        throw Error(where + ": position is " + std::to_string(d.position.cwiseAbs().maxCoeff()) +
+                    " mm from the origin, past the " + std::to_string(int(kMaxCoordinateMm)) + " mm a skull can lie");
     if (e.contains("direction") && !e["direction"].is_null()) {
         const Vec3 dir = finiteVec3(e["direction"], where + " direction");
-        if (dir.norm() < 1e-9) throw Error(where + ": direction has zero length");
+        // Scaled to its largest component first: the length of [1e308, 1e308, 0] overflows.
+        const double largest = dir.cwiseAbs().maxCoeff();
+        if (!(largest > 0.0) || (dir / largest).norm() * largest < 1e-9)
+            throw Error(where + ": direction has zero length");
         // A direction that is unit already is kept bit for bit, so files written from dowels read back equal.
-        d.direction = std::abs(dir.norm() - 1.0) > 1e-12 ? dir.normalized() : dir;
+        const Vec3 scaled = dir / largest;
+        d.direction = std::abs(dir.norm() - 1.0) > 1e-12 ? Vec3(scaled.normalized()) : dir;
         d.hasDirection = true;
     }
     if (e.contains("depth_mm") && !e["depth_mm"].is_null()) {
         const double depth = finiteNumber(e["depth_mm"], where + " depth_mm");
         if (depth < 0) throw Error(where + ": depth_mm is negative");
+        if (depth > kMaxDepthMm)
+            throw Error(where + ": depth_mm " + std::to_string(depth) + " is past the " +
+                        std::to_string(int(kMaxDepthMm)) + " mm any soft tissue reaches");
         d.depthMm = depth;
     }
     if (e.contains("uv") && !e["uv"].is_null()) {
@@ -85,6 +95,9 @@ DowelSet readDowelFile(const std::string& path) {
     }
     const Json& list = requireField(doc, "dowels", path);
     if (!list.is_array() || list.empty()) throw Error(path + ": 'dowels' must be a non-empty array");
+    if (list.size() > kMaxDowels)
+        throw Error(path + ": " + std::to_string(list.size()) + " dowels, more than the " +
+                    std::to_string(kMaxDowels) + " a case may have");
     std::set<std::string> names;
     for (std::size_t i = 0; i < list.size(); ++i) {
         const std::string where = path + ": dowel " + std::to_string(i);

@@ -12,6 +12,10 @@
 namespace likeness::growth {
 
 // A landmark's position (mm, mesh coordinates) at an age (years).
+// The oldest age growth takes or gives, years: past a human life an age is a typing mistake (an age of
+// 1e308 made infinite vertices).
+constexpr double kMaxAgeYears = 120.0;
+
 struct Keyframe {
     double age = 0.0;
     Vec3 position = Vec3::Zero();

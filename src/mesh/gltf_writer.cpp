@@ -118,6 +118,7 @@ void writeGltfScene(const std::string& path, const std::vector<NamedMesh>& scene
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
     if (ext != ".glb" && ext != ".gltf")
         throwFileError(path, "unknown glTF extension '" + ext + "' (expected .glb or .gltf)");
+    for (const NamedMesh& m : scene) m.mesh.requireFiniteForWriting(path + " (" + m.name + ")");
     writeFileAtomic(path, [&](std::ostream& out) {
         try {
             writeGltfScene(out, scene, ext == ".glb");

@@ -16,6 +16,7 @@ namespace likeness::mesh {
 void writeMesh(const std::string& path, const TriangleMesh& mesh) {
     std::string ext = std::filesystem::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    mesh.requireFiniteForWriting(path);
     if (ext == ".ply")
         writeFileAtomic(path, [&](std::ostream& out) { writePly(out, mesh); });
     else if (ext == ".obj")

@@ -55,4 +55,11 @@ void TriangleMesh::validate(const std::string& context) const {
                             std::to_string(faces[i][k]) + " of " + std::to_string(n));
 }
 
+void TriangleMesh::requireFiniteForWriting(const std::string& path) const {
+    for (std::size_t i = 0; i < positions.size(); ++i)
+        if (!positions[i].allFinite())
+            throwFileError(path, "vertex " + std::to_string(i) + " of " + std::to_string(positions.size()) +
+                                     " is not finite; nothing was written (the computation that made it failed)");
+}
+
 }  // namespace likeness::mesh

@@ -52,6 +52,9 @@ struct TriangleMesh {
     void computeVertexNormals();
     // Checks indices are in range and arrays have matching sizes; throws Error with `context` otherwise.
     void validate(const std::string& context) const;
+    // Throws Error("<path>: vertex N is not finite ...; nothing was written") unless every position is
+    // finite: what each writer checks first, so no file holds an infinite or NaN coordinate.
+    void requireFiniteForWriting(const std::string& path) const;
 };
 
 }  // namespace likeness::mesh

@@ -171,14 +171,15 @@ TemplateHead templateFromJson(const Json& doc, const std::string& context) {
     return t;
 }
 
-void writeTemplate(const std::string& path, const TemplateHead& head) {
+void writeTemplate(const std::string& path, const TemplateHead& head, const std::string& modesPath) {
     if (!head.modes) {
         writeJsonFile(path, templateToJson(head));
         return;
     }
     TemplateHead named = head;
     if (named.modesFile.empty()) named.modesFile = std::filesystem::path(path).stem().string() + ".modes.f32";
-    writeModes((std::filesystem::path(path).parent_path() / named.modesFile).string(), *named.modes);
+    writeModes(modesPath.empty() ? (std::filesystem::path(path).parent_path() / named.modesFile).string() : modesPath,
+               *named.modes);
     writeJsonFile(path, templateToJson(named));
 }
 

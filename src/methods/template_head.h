@@ -86,8 +86,8 @@ Json templateToJson(const TemplateHead& head);
 // of range. Landmarks come back in catalogue order.
 TemplateHead templateFromJson(const Json& doc, const std::string& context);
 // Saved atomically; the modes, if any, to their file beside it (named after the template when
-// modesFile is empty).
-void writeTemplate(const std::string& path, const TemplateHead& head);
+// modesFile is empty), or to `modesPath` when given (a staged name; the template still names modesFile).
+void writeTemplate(const std::string& path, const TemplateHead& head, const std::string& modesPath = {});
 TemplateHead readTemplate(const std::string& path);
 
 }  // namespace likeness::methods

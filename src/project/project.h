@@ -117,6 +117,13 @@ struct StepState {
     bool operator==(const StepState&) const = default;
 };
 
+// The largest sculpt offset of one control point, mm: a head is about 200 mm across, so more is a mistake.
+constexpr double kMaxSculptOffsetMm = 200.0;
+// The largest render or sheet side, pixels (a 8192 x 8192 RGB image is 192 MB; the studio's --size agrees).
+constexpr int kMaxImageSide = 8192;
+// The most images in a turntable.
+constexpr int kMaxTurntableAngles = 360;
+
 struct ExportSettings {
     std::string mesh;         // output path; its extension picks glTF/GLB, OBJ, PLY or STL; empty: not chosen
     int turntableAngles = 8;  // images in a turntable

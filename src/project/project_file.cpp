@@ -12,6 +12,7 @@
 #include "growth/growth_landmark_file.h"
 #include "growth/growth_weights_file.h"
 #include "reconstruction/template_library.h"
+#include "spline/hierarchical_surface.h"
 
 namespace likeness::project {
 namespace {
@@ -157,6 +158,9 @@ GrowthPart growthFromJson(const Reader& r, const std::string& folder) {
     const Reader age = r.object("age");
     g.ages.from = age.number("from");
     g.ages.to = age.number("to");
+    for (const char* field : {"from", "to"})
+        if (!(age.number(field) >= 0.0 && age.number(field) <= growth::kMaxAgeYears))
+            age.failField(field, "must be an age from 0 to " + std::to_string(int(growth::kMaxAgeYears)) + " years");
     if (r.has("original_skull"))
         g.originalSkull = skullFromJson(r.object("original_skull"), folder);
     else
@@ -352,7 +356,8 @@ Project projectFromJson(const Json& doc, const std::string& folder, const std::s
         for (std::size_t k = 0; k < steps.size(); ++k) {
             const Reader s(steps[k], context, "plan.steps[" + std::to_string(k) + "]");
             fitting::FitStep step{s.integer("level"), s.number("df")};
-            if (step.level < 0) s.failField("level", "must be 0 or more");
+            if (step.level < 0 || step.level >= spline::kMaxLevels)
+                s.failField("level", "must be 0 to " + std::to_string(spline::kMaxLevels - 1));
             if (!(step.displacementFraction > 0 && step.displacementFraction <= 1))
                 s.failField("df", "must lie in (0, 1]");
             p.plan.steps.push_back(step);
@@ -409,7 +414,8 @@ Project projectFromJson(const Json& doc, const std::string& folder, const std::s
         for (std::size_t k = 0; k < refined.size(); ++k) {
             const Reader e(refined[k], context, "sculpt.refined[" + std::to_string(k) + "]");
             const int level = e.integer("level");
-            if (level < 0) e.failField("level", "must be 0 or more");
+            if (level < 0 || level >= spline::kMaxLevels)
+                e.failField("level", "must be 0 to " + std::to_string(spline::kMaxLevels - 1));
             const Json& cells = e.array("cells");
             for (const Json& c : cells) p.sculpt.refined[level].insert(index2From(r, c, e.field("cells")));
         }
@@ -417,14 +423,17 @@ Project projectFromJson(const Json& doc, const std::string& folder, const std::s
         for (std::size_t k = 0; k < offsets.size(); ++k) {
             const Reader e(offsets[k], context, "sculpt.offsets[" + std::to_string(k) + "]");
             const int level = e.integer("level");
-            if (level < 0) e.failField("level", "must be 0 or more");
+            if (level < 0 || level >= spline::kMaxLevels)
+                e.failField("level", "must be 0 to " + std::to_string(spline::kMaxLevels - 1));
             const Json& points = e.array("points");
             for (const Json& q : points) {
                 const std::string where = e.field("points");
                 if (!q.is_array() || q.size() != 5) e.failField("points", "expected [i, j, x, y, z]");
                 const ControlIndex ij{r.integerOf(q[0], where), r.integerOf(q[1], where)};
-                p.sculpt.offsets[level][ij] =
-                    Vec3(r.numberOf(q[2], where), r.numberOf(q[3], where), r.numberOf(q[4], where));
+                const Vec3 offset(r.numberOf(q[2], where), r.numberOf(q[3], where), r.numberOf(q[4], where));
+                if (!(offset.norm() <= kMaxSculptOffsetMm))
+                    e.failField("points", "an offset is longer than " + std::to_string(int(kMaxSculptOffsetMm)) + " mm");
+                p.sculpt.offsets[level][ij] = offset;
             }
         }
     }
@@ -447,12 +456,15 @@ Project projectFromJson(const Json& doc, const std::string& folder, const std::s
         const Reader e = r.object("export");
         p.exports.mesh = e.pathIn("mesh", folder);
         p.exports.turntableAngles = e.integer("turntable_angles");
-        if (p.exports.turntableAngles < 1) e.failField("turntable_angles", "must be 1 or more");
+        if (p.exports.turntableAngles < 1 || p.exports.turntableAngles > kMaxTurntableAngles)
+            e.failField("turntable_angles", "must be 1 to " + std::to_string(kMaxTurntableAngles));
         const Json& size = e.array("image_size");
         if (size.size() != 2) e.failField("image_size", "expected [width, height]");
         p.exports.imageWidth = r.integerOf(size[0], e.field("image_size"));
         p.exports.imageHeight = r.integerOf(size[1], e.field("image_size"));
-        if (p.exports.imageWidth < 1 || p.exports.imageHeight < 1) e.failField("image_size", "must be positive");
+        for (int side : {p.exports.imageWidth, p.exports.imageHeight})
+            if (side < 16 || side > kMaxImageSide)
+                e.failField("image_size", "each side must be 16 to " + std::to_string(kMaxImageSide) + " pixels");
     }
     if (r.has("growth")) p.growth = growthFromJson(r.object("growth"), folder);
     return p;

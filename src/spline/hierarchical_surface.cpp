@@ -552,9 +552,12 @@ void HierarchicalSurface::refine(int parentLevel, const std::vector<std::array<i
     if (parentLevel < 0 || parentLevel >= levelCount())
         throw Error("refine: level " + std::to_string(parentLevel) + " does not exist (the surface has " +
                     std::to_string(levelCount()) + " levels)");
+    const int level = parentLevel + 1;
+    if (level >= kMaxLevels)
+        throw Error("refine: level " + std::to_string(level) + " is past the finest a surface may have (" +
+                    std::to_string(kMaxLevels - 1) + ")");
     refresh();
     const SurfaceDomain pd = domain(parentLevel);  // a copy: adding a level reallocates
-    const int level = parentLevel + 1;
     if (level == levelCount()) {
         cumulative_.push_back(cumulative_.back().subdivided());
         overlays_.emplace_back();
@@ -592,8 +595,8 @@ std::vector<std::array<int, 2>> HierarchicalSurface::refinedCells(int level) con
 
 int HierarchicalSurface::slot(int level, int i, int j) const {
     const SurfaceDomain& d = domain(level);
-    if (j < -1 || j > d.cellsV + 1) return -1;
-    if (!d.periodicU && (i < -1 || i > d.cellsU + 1)) return -1;
+    // A periodic index wraps, but only from the row's own range: (1e9, j) is a mistake, not a point.
+    if (j < -1 || j > d.cellsV + 1 || i < -1 || i > d.cellsU + 1) return -1;
     if (d.closedCrown && j == d.cellsV + 1) return -1;  // mirrored row is locked
     return overlays_[level].slotOf[d.storageIndex(i, j)];
 }

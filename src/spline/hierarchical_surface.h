@@ -37,6 +37,11 @@ struct DofStencil {
     std::array<double, 16> w{}, wu{}, wv{};
 };
 
+// The most levels a surface may have (0 to kMaxLevels - 1). Each level is held densely with 4 times the
+// control points of the one before: level 7 of a 16 x 12 head is 3.1 M points, about 150 MB in all. A file
+// or command asking for more is refused.
+constexpr int kMaxLevels = 8;
+
 class HierarchicalSurface {
   public:
     HierarchicalSurface() = default;

@@ -51,6 +51,9 @@ HierarchicalSurface surfaceFromJson(const Json& doc, const std::string& context)
         HierarchicalSurface s{TensorSurface(d)};
         s.setLevel0Unknowns(values);
         const Json& levels = requireField(doc, "levels", context);
+        if (!levels.is_array() || levels.size() + 1 > static_cast<std::size_t>(kMaxLevels))
+            throw Error(context + ": levels: expected a list of at most " + std::to_string(kMaxLevels - 1) +
+                        " refined levels");
         for (std::size_t l = 0; l < levels.size(); ++l) {
             const std::string where = context + ": levels[" + std::to_string(l) + "]";
             std::vector<std::array<int, 2>> cells;

@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <new>
 #include <sstream>
 
 #include <epoxy/gl.h>
@@ -83,9 +84,13 @@ bool StudioApp::execute(std::unique_ptr<document::Command> command) {
         showMessage("Busy: " + job_.title() + " (wait for it to finish)", true);
         return false;
     }
+    const std::string name = command->name();
     try {
         stack_->execute(std::move(command));
-    } catch (const Error& e) {
+    } catch (const std::bad_alloc&) {
+        showMessage("Not enough memory for " + name + "; nothing was changed", true);
+        return false;
+    } catch (const std::exception& e) {
         showMessage(e.what(), true);
         return false;
     }
@@ -158,14 +163,19 @@ void StudioApp::open(const std::string& path) {
     }
 }
 
-void StudioApp::save(const std::string& path) {
-    if (job_.running()) return;
+bool StudioApp::save(const std::string& path) {
+    if (job_.running()) {
+        showMessage("Busy: " + job_.title() + " (wait for it to finish, then save)", true);
+        return false;
+    }
     try {
         stack_->save(path);
         rememberRecent(path);
         showMessage("Saved " + path, false);
-    } catch (const Error& e) {
+        return true;
+    } catch (const std::exception& e) {
         showMessage(e.what(), true);
+        return false;
     }
 }
 

@@ -56,7 +56,8 @@ class StudioApp {
     // Goes to `step`, completing the current one when `complete` (steps unlock in order); autosaves.
     bool goToStep(int step, bool complete);
     void open(const std::string& path);
-    void save(const std::string& path);
+    // Saves to `path`; false (the reason in the status line) when the save failed or waits for a job.
+    bool save(const std::string& path);
     document::Document& document() { return *document_; }
     document::CommandStack& history() { return *stack_; }
     // Makes sure the active face is fitted, on a background thread unless `wait`; true when it is ready.

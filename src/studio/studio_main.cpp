@@ -1,6 +1,7 @@
 // likeness-studio: the interactive editor, and its headless uses (renders of the window, benchmarks,
 // scripted sessions). With no project it opens the sample case (LIKENESS_SAMPLE_DIR, tools/setup.sh).
 #include <cstdio>
+#include <new>
 #include <cstdlib>
 #include <filesystem>
 
@@ -121,5 +122,11 @@ int main(int argc, char** argv) {
     } catch (const likeness::Error& e) {
         std::fprintf(stderr, "likeness-studio: %s\n", e.what());
         return 1;
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr, "likeness-studio: not enough memory\n");
+        return 1;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "likeness-studio: internal error: %s\n", e.what());
+        return 2;
     }
 }

@@ -1,6 +1,7 @@
 #include "studio/studio_script.h"
 
 #include <cstdio>
+#include <new>
 #include <filesystem>
 #include <limits>
 
@@ -58,13 +59,17 @@ void runScript(StudioWindow& window, StudioApp& app, const std::string& path, co
     const Json script = readJsonFile(path);
     requireFormat(script, "likeness-studio-script/1", path);
     const Json& commands = requireField(script, "commands", path);
+    if (!commands.is_array()) throw Error(path + ": commands: expected a list of commands");
     const fs::path folder = fs::absolute(path).parent_path();
     const auto resolve = [&](const std::string& p) { return fs::path(p).is_absolute() ? p : (folder / p).string(); };
     document::Document& document = app.document();
     for (std::size_t k = 0; k < commands.size(); ++k) {
         const Json& c = commands[k];
-        const std::string op = c.value("op", "");
-        const std::string context = path + ": commands[" + std::to_string(k) + "] (" + op + ")";
+        const std::string entry = path + ": commands[" + std::to_string(k) + "]";
+        if (!c.is_object() || !c.contains("op") || !c["op"].is_string())
+            throw Error(entry + ": expected an object with an \"op\" name, like {\"op\": \"fit\"}");
+        const std::string op = c["op"].get<std::string>();
+        const std::string context = entry + " (" + op + ")";
         const auto run = [&](std::unique_ptr<document::Command> command) {
             if (!app.execute(std::move(command))) throw Error(context + ": " + app.message());
         };
@@ -113,6 +118,9 @@ void runScript(StudioWindow& window, StudioApp& app, const std::string& path, co
                 const document::Face& face = document.activeFace();
                 int level = c.value("level", -1);
                 if (level < 0) level += face.surface.levelCount();
+                if (level < 0 || level >= face.surface.levelCount())
+                    throw Error(context + ": level " + std::to_string(c.value("level", -1)) + ": the face has levels 0 to " +
+                                std::to_string(face.surface.levelCount() - 1) + " (or -1 for the finest)");
                 const Json& at = c.at("at");
                 const Vec3 where =
                     at.is_string() && at == "nose-tip" ? noseTip(document) : vec3Of(at, context + ": at");
@@ -137,9 +145,11 @@ void runScript(StudioWindow& window, StudioApp& app, const std::string& path, co
                 const project::ExportSettings& e = document.project().exports;
                 if (c.contains("mesh")) exportMesh(document, resolve(c["mesh"]));
                 if (c.contains("report")) writeJsonFile(resolve(c["report"]), studioReport(document));
+                const int angles = c.value("angles", e.turntableAngles);
+                if (angles < 1 || angles > project::kMaxTurntableAngles)
+                    throw Error(context + ": angles must be 1 to " + std::to_string(project::kMaxTurntableAngles));
                 if (c.contains("turntable"))
-                    writeTurntable(app, resolve(c["turntable"]), c.value("angles", e.turntableAngles), e.imageWidth,
-                                   e.imageHeight);
+                    writeTurntable(app, resolve(c["turntable"]), angles, e.imageWidth, e.imageHeight);
                 if (c.contains("sheet"))
                     writePng(resolve(c["sheet"]), variantSheet(app, e.imageWidth / 2, e.imageHeight / 2));
             } else if (op == "growth") {
@@ -227,8 +237,7 @@ void runScript(StudioWindow& window, StudioApp& app, const std::string& path, co
                 }
                 if (c.contains("step")) app.setGrowthWorkspace(wasGrowth);
             } else if (op == "save") {
-                app.save(resolve(c.at("path").get<std::string>()));
-                if (app.history().dirty()) throw Error(context + ": " + app.message());
+                if (!app.save(resolve(c.at("path").get<std::string>()))) throw Error(context + ": " + app.message());
             } else {
                 throw Error(context +
                             ": unknown op (clear_dowels, place_from_case, place_automatically, place, step, fit, sculpt, variant, "
@@ -238,6 +247,8 @@ void runScript(StudioWindow& window, StudioApp& app, const std::string& path, co
             }
         } catch (const Json::exception& e) {
             throw Error(context + ": " + e.what());
+        } catch (const std::bad_alloc&) {
+            throw Error(context + ": not enough memory");
         } catch (const Error& e) {
             const std::string what = e.what();
             throw Error(what.rfind(path, 0) == 0 ? what : context + ": " + what);

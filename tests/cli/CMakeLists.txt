@@ -96,6 +96,10 @@ if(LIKENESS_CLI)
   set_tests_properties(likeness_cli_reconstruct_cylinder PROPERTIES LABELS cli
                        PASS_REGULAR_EXPRESSION "reconstruct \\(cylinder\\): 32 dowels \\(11 left, 11 right, 10 midline\\).*obese.*wrote [^\n]*cylinder-obese.ply"
                        SKIP_REGULAR_EXPRESSION "sample case is prepared by")
+  # Outputs as one transaction: refusals before any work, nothing replaced on failure, no temporaries left.
+  add_test(NAME likeness_cli_outputs COMMAND ${CMAKE_COMMAND} -DLIKENESS=$<TARGET_FILE:likeness>
+           -DSAMPLE=${sample} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/outputs -P ${CMAKE_CURRENT_SOURCE_DIR}/run_outputs.cmake)
+  set_tests_properties(likeness_cli_outputs PROPERTIES LABELS cli SKIP_REGULAR_EXPRESSION "sample case not found")
   add_test(NAME likeness_cli_reconstruct_unknown_method COMMAND likeness reconstruct --method sphere)
   set_tests_properties(likeness_cli_reconstruct_unknown_method PROPERTIES LABELS cli
                        PASS_REGULAR_EXPRESSION "--method: sphere not in")

@@ -265,6 +265,15 @@ TEST_CASE("Corrupt project files give errors naming the file and the field", "[s
                Contains(path) && Contains("dowels[1]") && Contains("depth_mm"));
     CHECK_THAT(errorFor("\"turntable_angles\": 12", "\"turntable_angles\": 0"),
                Contains(path) && Contains("export.turntable_angles"));
+    CHECK_THAT(errorFor("\"turntable_angles\": 12", "\"turntable_angles\": 100000"),
+               Contains(path) && Contains("export.turntable_angles: must be 1 to 360"));
+    CHECK_THAT(errorFor("\"image_size\": [\n   1280", "\"image_size\": [\n   100000"),
+               Contains(path) && Contains("export.image_size: each side must be 16 to 8192 pixels"));
+    // Levels past the finest a surface may have: each would hold 4 times the points of the one before.
+    CHECK_THAT(errorFor("\"level\": 2", "\"level\": 13"),
+               Contains(path) && Contains("plan.steps[2].level: must be 0 to 7"));
+    CHECK_THAT(errorFor("\"refined\": [", "\"refined\": [{\"cells\": [[0, 0]], \"level\": 9}, "),
+               Contains(path) && Contains("sculpt.refined[0].level: must be 0 to 7"));
     CHECK_THAT(errorFor("\"up\": [\n   0.0,\n   0.0,\n   1.0", "\"up\": [\n   0.0,\n   0.0,\n   2.0"),
                Contains(path) && Contains("orientation.up"));
 }

@@ -43,5 +43,14 @@ TEST_CASE("malformed surface files give errors naming the file and field", "[spl
     bad = good;
     bad["levels"] = Json::array({{{"refined_cells", {{0, 0}}}, {"offsets", {{0, 0, 1.0}}}}});
     CHECK_THROWS_WITH(surfaceFromJson(bad, "head.json"), Catch::Contains("[i, j, x, y, z]"));
+    // More levels than a surface may have: refused before any is built (each holds 4 times the last's points).
+    bad = good;
+    bad["levels"] = Json::array();
+    for (int l = 1; l < 13; ++l) bad["levels"].push_back({{"refined_cells", Json::array()}, {"offsets", Json::array()}});
+    CHECK_THROWS_WITH(surfaceFromJson(bad, "head.json"), Catch::Contains("head.json: levels: expected a list of at most 7"));
+    // An index far outside a periodic row is not wrapped into it.
+    bad = good;
+    bad["levels"] = Json::array({{{"refined_cells", {{0, 0}}}, {"offsets", {{1000000005, 0, 1.0, 0.0, 0.0}}}}});
+    CHECK_THROWS_WITH(surfaceFromJson(bad, "head.json"), Catch::Contains("(1000000005, 0) of level 1 is not active"));
     CHECK_THROWS_WITH(loadSurface("/nonexistent/head.json"), Catch::Contains("/nonexistent/head.json"));
 }

@@ -72,3 +72,29 @@ TEST_CASE("the whole sample reconstruction runs as a studio script", "[studio][s
     CHECK(reopened.project().dowels.size() == 32);
     fs::remove_all(folder);
 }
+
+TEST_CASE("a bad script is an error naming the command, and the document is unchanged", "[studio][script]") {
+    const std::string sample = sampleFolderOrSkip();
+    if (sample.empty()) return;
+    window();
+    const fs::path folder = scratchFolder("bad-script");
+    StudioApp app(documentFromCase(sampleCase(sample)), false);
+    app.ensureFace(true);
+    const std::string before = app.document().savedForm();
+    const auto runOne = [&](const Json& commands) {
+        const std::string scriptPath = (folder / "bad.json").string();
+        writeJsonFile(scriptPath, {{"format", "likeness-studio-script/1"}, {"commands", commands}});
+        runScript(window(), app, scriptPath, ScriptOptions{});
+    };
+    using Catch::Contains;
+    CHECK_THROWS_WITH(runOne({{"op", "fit"}}), Contains("commands: expected a list of commands"));
+    CHECK_THROWS_WITH(runOne(Json::array({{{"op", 7}}})), Contains("commands[0]: expected an object with an \"op\""));
+    CHECK_THROWS_WITH(runOne(Json::array({"fit"})), Contains("commands[0]: expected an object"));
+    CHECK_THROWS_WITH(runOne(Json::array({{{"op", "sculpt"}, {"level", 100}, {"at", "nose-tip"}}})),
+                      Contains("level 100: the face has levels 0 to"));
+    CHECK_THROWS_WITH(runOne(Json::array({{{"op", "save"}, {"path", "/nonexistent/p.likeness.json"}}})),
+                      Contains("commands[0] (save)") && Contains("/nonexistent/p.likeness.json"));
+    CHECK(!fs::exists("/nonexistent/p.likeness.json"));
+    CHECK(app.document().savedForm() == before);
+    fs::remove_all(folder);
+}
