@@ -1,5 +1,6 @@
 #include "volume/slice_file_pattern.h"
 
+#include <algorithm>
 #include <cctype>
 
 #include "core/error.h"
@@ -46,15 +47,36 @@ Pattern parsePattern(const std::string& pattern, const std::string& file) {
 
 }  // namespace
 
-std::vector<std::string> expandSliceFilePattern(const std::string& pattern, long long min, long long max,
-                                                long long step, const std::string& file) {
-    const Pattern p = parsePattern(pattern, file);
+std::size_t sliceFileCount(long long min, long long max, long long step, const std::string& file) {
     if (step == 0 || (step > 0 && max < min) || (step < 0 && max > min))
         throwFileError(file, "data file numbers " + std::to_string(min) + " to " + std::to_string(max) + " by " +
                                  std::to_string(step) + " do not form a range");
+    // |max - min| / |step| + 1 in unsigned arithmetic: exact for every pair of long longs.
+    const auto lo = static_cast<unsigned long long>(std::min(min, max)),
+               hi = static_cast<unsigned long long>(std::max(min, max));
+    const unsigned long long span = hi - lo;
+    const unsigned long long stride =
+        step > 0 ? static_cast<unsigned long long>(step) : 0ull - static_cast<unsigned long long>(step);
+    const unsigned long long steps = span / stride;  // count - 1: `count` itself may not fit in 64 bits
+    const std::string count = steps == ~0ull ? "18446744073709551616" : std::to_string(steps + 1);
+    if (steps >= kMaxSliceFiles)
+        throwFileError(file, "data file numbers " + std::to_string(min) + " to " + std::to_string(max) + " by " +
+                                 std::to_string(step) + " name " + count + " files, more than " +
+                                 std::to_string(kMaxSliceFiles));
+    return static_cast<std::size_t>(steps + 1);
+}
+
+std::vector<std::string> expandSliceFilePattern(const std::string& pattern, long long min, long long max,
+                                                long long step, const std::string& file) {
+    const Pattern p = parsePattern(pattern, file);
+    const std::size_t count = sliceFileCount(min, max, step, file);
     std::vector<std::string> names;
-    for (long long n = min; step > 0 ? n <= max : n >= max; n += step) {
-        std::string digits = std::to_string(n < 0 ? -n : n);
+    names.reserve(count);
+    for (std::size_t q = 0; q < count; ++q) {
+        // min + q step in wrapping unsigned arithmetic: no overflow even between extreme numbers.
+        const auto u = static_cast<unsigned long long>(min) + q * static_cast<unsigned long long>(step);
+        const auto n = static_cast<long long>(u);
+        std::string digits = std::to_string(n < 0 ? 0ull - u : u);
         const std::size_t width = static_cast<std::size_t>(p.width) - (n < 0 ? 1 : 0);
         if (p.width > 0 && digits.size() < width) digits.insert(0, width - digits.size(), p.zeroPad ? '0' : ' ');
         if (n < 0) digits.insert(0, 1, '-');
