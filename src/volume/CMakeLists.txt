@@ -3,7 +3,9 @@ add_library(likeness_volume
   voxel_type.cpp
   header_fields.cpp
   slice_file_pattern.cpp
+  volume_limits.cpp
   gzip_decompress.cpp
+  voxel_data_file.cpp
   raw_reader.cpp
   nrrd_reader.cpp
   metaimage_reader.cpp

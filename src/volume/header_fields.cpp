@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <charconv>
 #include <cstdlib>
+#include <cstring>
+#include <fstream>
 
 #include "core/error.h"
 
@@ -85,6 +88,21 @@ std::string folderOf(const std::string& path) {
 std::string resolvePath(const std::string& folder, const std::string& name) {
     if (!name.empty() && name[0] == '/') return name;
     return folder + name;
+}
+
+std::string readHeaderText(const std::string& file) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throwFileError(file, std::string("cannot open for reading: ") + std::strerror(errno));
+    std::string text;
+    char chunk[1 << 16];
+    while (text.size() < kMaxHeaderBytes && in.read(chunk, sizeof chunk).gcount() > 0)
+        text.append(chunk, std::min(static_cast<std::size_t>(in.gcount()), kMaxHeaderBytes - text.size()));
+    return text;
+}
+
+void checkHeaderComplete(const std::string& text, const std::string& file) {
+    if (text.size() >= kMaxHeaderBytes)
+        throwFileError(file, "header is longer than " + std::to_string(kMaxHeaderBytes) + " bytes");
 }
 
 }  // namespace likeness::volume::detail

@@ -2,6 +2,7 @@
 // Text helpers shared by the NRRD, MetaImage and INR header parsers (internal to the readers).
 // Every parse function throws Error("<file>: <field> ...") on malformed input.
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -24,5 +25,13 @@ bool parseBool(const std::string& word, const std::string& file, const std::stri
 std::string folderOf(const std::string& path);
 // `name` relative to `folder` unless it is absolute.
 std::string resolvePath(const std::string& folder, const std::string& name);
+
+// Longest header text a reader parses (16 MiB; a LIST of 100000 slice names fits).
+inline constexpr std::size_t kMaxHeaderBytes = std::size_t(1) << 24;
+// The first bytes of `file`, at most kMaxHeaderBytes: a header to parse, whatever follows it. Throws
+// Error naming the file when it cannot be opened.
+std::string readHeaderText(const std::string& file);
+// Throws Error naming `file` when `text` (from readHeaderText) was cut at kMaxHeaderBytes.
+void checkHeaderComplete(const std::string& text, const std::string& file);
 
 }  // namespace likeness::volume::detail

@@ -1,12 +1,17 @@
 #include "volume/inr_reader.h"
 
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
 #include <map>
 
-#include "core/atomic_file.h"
 #include "core/error.h"
 #include "volume/gzip_decompress.h"
 #include "volume/header_fields.h"
 #include "volume/raw_reader.h"
+#include "volume/volume_limits.h"
+#include "volume/voxel_data_file.h"
 
 namespace likeness::volume {
 namespace {
@@ -32,13 +37,46 @@ VoxelType inrType(const std::string& type, long long bits, const std::string& pa
     throwFileError(path, "unsupported PIXSIZE " + std::to_string(bits) + " bits for TYPE '" + type + "'");
 }
 
+bool isGzip(std::istream& in) {
+    unsigned char magic[2] = {};
+    in.read(reinterpret_cast<char*>(magic), 2);
+    const bool gzip = in.gcount() == 2 && magic[0] == 0x1f && magic[1] == 0x8b;
+    in.clear();
+    in.seekg(0);
+    return gzip;
+}
+
+// The header's 256-byte blocks up to the one holding "##}\n" (or the end of the data), at most
+// kMaxHeaderBytes; `read(buffer, n)` returns the bytes it read.
+template <typename Read>
+std::string readHeaderBlocks(Read read) {
+    std::string header;
+    char block[256];
+    while (header.size() < kMaxHeaderBytes) {
+        const std::size_t got = read(block, sizeof block);
+        const std::size_t from = header.size() > 3 ? header.size() - 3 : 0;  // the end mark may straddle blocks
+        header.append(block, got);
+        if (got < sizeof block || header.find("##}\n", from) != std::string::npos) break;
+    }
+    return header;
+}
+
 }  // namespace
 
 Volume readInr(const std::string& path) {
-    std::string bytes = readFile(path);
-    if (bytes.size() >= 2 && static_cast<unsigned char>(bytes[0]) == 0x1f &&
-        static_cast<unsigned char>(bytes[1]) == 0x8b)
-        bytes = decompressGzip(bytes, path);
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throwFileError(path, std::string("cannot open for reading: ") + std::strerror(errno));
+    const bool gzip = isGzip(in);
+    std::string bytes;  // the header only; the voxels are read once its layout is known
+    if (gzip) {
+        GzipInflater inflater(in, path);
+        bytes = readHeaderBlocks([&](char* out, std::size_t n) { return inflater.read(out, n); });
+    } else {
+        bytes = readHeaderBlocks([&](char* out, std::size_t n) {
+            in.read(out, static_cast<std::streamsize>(n));
+            return static_cast<std::size_t>(in.gcount());
+        });
+    }
     static const std::string kMagic = "#INRIMAGE-4#{";
     if (bytes.compare(0, kMagic.size(), kMagic) != 0) throwFileError(path, "not an Inrimage file (no '#INRIMAGE-4#{')");
     const std::size_t close = bytes.find("##}\n");
@@ -77,6 +115,7 @@ Volume readInr(const std::string& path) {
             throwFileError(path, std::string(dimNames[a]) + " " + std::to_string(n) + " is invalid");
         layout.dims[a] = static_cast<int>(n);
     }
+    const std::size_t total = checkedVoxelCount(layout.dims, path);
     if (const std::string* v = get("VDIM"))
         if (parseInteger(*v, path, "VDIM") != 1) throwFileError(path, "VDIM " + *v + " is not supported (1 expected)");
     const std::string& pixsize = require("PIXSIZE");
@@ -88,9 +127,12 @@ Volume readInr(const std::string& path) {
     for (int a = 0; a < 3; ++a) {
         if (const std::string* v = get(spacingNames[a])) {
             layout.spacing[a] = parseNumber(*v, path, spacingNames[a]);
-            if (!(layout.spacing[a] > 0.0)) throwFileError(path, std::string(spacingNames[a]) + " must be positive");
+            checkSpacing(layout.spacing[a], path, spacingNames[a]);
         }
-        if (const std::string* v = get(originNames[a])) layout.origin[a] = parseNumber(*v, path, originNames[a]);
+        if (const std::string* v = get(originNames[a])) {
+            layout.origin[a] = parseNumber(*v, path, originNames[a]);
+            checkOrigin(Vec3(layout.origin[a], 0, 0), path, originNames[a]);
+        }
     }
     if (const std::string* cpu = get("CPU")) {
         const std::string c = toLower(*cpu);
@@ -103,7 +145,14 @@ Volume readInr(const std::string& path) {
     } else if (voxelSize(layout.type) > 1) {
         throwFileError(path, "missing field 'CPU' (byte order) for multi-byte voxels");
     }
-    return volumeFromBytes(bytes, dataOffset, layout, path);
+    VoxelDataLayout data;
+    data.offset = gzip ? 0 : dataOffset;
+    data.byteSkip = gzip ? static_cast<long long>(dataOffset) : 0;  // decompressed bytes for .inr.gz
+    data.encoding = gzip ? DataEncoding::Gzip : DataEncoding::Raw;
+    data.values = total;
+    data.valueBytes = voxelSize(layout.type);
+    in.close();
+    return volumeFromBytes(readVoxelData(path, data), 0, layout, path);
 }
 
 }  // namespace likeness::volume

@@ -11,7 +11,8 @@
 
 namespace likeness::volume {
 
-// Throws Error naming the file for bad headers, unsupported types and truncated data.
+// Throws Error naming the file for bad headers, unsupported types, sizes or geometry beyond
+// volume_limits.h and truncated data; a .inr.gz is inflated only as far as the header needs.
 Volume readInr(const std::string& path);
 
 }  // namespace likeness::volume

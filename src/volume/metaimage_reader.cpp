@@ -1,16 +1,18 @@
 #include "volume/metaimage_reader.h"
 
+#include <algorithm>
 #include <map>
 #include <optional>
 #include <vector>
 
-#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/text_lines.h"
 #include "volume/gzip_decompress.h"
 #include "volume/header_fields.h"
 #include "volume/raw_reader.h"
 #include "volume/slice_file_pattern.h"
+#include "volume/volume_limits.h"
+#include "volume/voxel_data_file.h"
 
 namespace likeness::volume {
 namespace {
@@ -32,7 +34,7 @@ std::optional<VoxelType> elementType(const std::string& name) {
 }  // namespace
 
 Volume readMetaImage(const std::string& path) {
-    const std::string text = readFile(path);
+    const std::string text = readHeaderText(path);
     std::map<std::string, std::string> fields;
     std::vector<std::string> listed;
     std::size_t dataOffset = std::string::npos;
@@ -60,6 +62,7 @@ Volume readMetaImage(const std::string& path) {
             }
         }
     }
+    if (dataOffset == std::string::npos) checkHeaderComplete(text, path);
     auto get = [&](std::initializer_list<const char*> names) -> const std::string* {
         for (const char* n : names) {
             const auto it = fields.find(n);
@@ -85,22 +88,25 @@ Volume readMetaImage(const std::string& path) {
             throwFileError(path, "DimSize: axis " + std::to_string(a) + " has invalid size");
         layout.dims[static_cast<int>(a)] = static_cast<int>(sizes[a]);
     }
+    const std::size_t total = checkedVoxelCount(layout.dims, path);
     if (const std::string* s = get({"ElementSpacing", "ElementSize"})) {
         const std::vector<double> v = parseNumbers(*s, dim, path, "ElementSpacing");
         for (std::size_t a = 0; a < dim; ++a) {
-            if (!(v[a] > 0.0)) throwFileError(path, "ElementSpacing must be positive");
+            checkSpacing(v[a], path, "ElementSpacing");
             layout.spacing[static_cast<int>(a)] = v[a];
         }
     }
     if (const std::string* s = get({"Offset", "Origin", "Position"})) {
         const std::vector<double> v = parseNumbers(*s, dim, path, "Offset");
         for (std::size_t a = 0; a < dim; ++a) layout.origin[static_cast<int>(a)] = v[a];
+        checkOrigin(layout.origin, path, "Offset");
     }
     if (const std::string* s = get({"TransformMatrix", "Rotation", "Orientation"})) {
         const std::vector<double> v = parseNumbers(*s, dim * dim, path, "TransformMatrix");
         for (std::size_t a = 0; a < dim; ++a)
             for (std::size_t b = 0; b < dim; ++b)
                 layout.direction(static_cast<int>(b), static_cast<int>(a)) = v[a * dim + b];
+        checkDirections(layout.direction, path, "TransformMatrix");
     }
     const std::string& typeName = require("ElementType");
     const std::optional<VoxelType> type = elementType(typeName);
@@ -116,62 +122,55 @@ Volume readMetaImage(const std::string& path) {
     const long long headerSize = get({"HeaderSize"}) ? parseInteger(*get({"HeaderSize"}), path, "HeaderSize") : 0;
     if (headerSize < -1) throwFileError(path, "HeaderSize must be -1 or more");
 
-    const std::size_t total = static_cast<std::size_t>(layout.dims.x()) * layout.dims.y() * layout.dims.z();
     const std::size_t totalBytes = total * voxelSize(layout.type);
     const std::string& dataFile = require("ElementDataFile");
     const std::string folder = folderOf(path);
-    // One file's data after HeaderSize, decompressed; `bytes` the whole file.
-    auto dataOf = [&](const std::string& bytes, std::size_t begin, std::size_t expected, const std::string& file) {
-        if (headerSize == -1) {
-            if (compressed) throwFileError(file, "HeaderSize -1 cannot be used with compressed data");
-            if (bytes.size() - begin < expected)
-                throwFileError(file, "truncated voxel data: " + std::to_string(expected) + " bytes needed, " +
-                                         std::to_string(bytes.size() - begin) + " present");
-            begin = bytes.size() - expected;
-        } else {
-            begin += static_cast<std::size_t>(headerSize);
-            if (begin > bytes.size()) throwFileError(file, "HeaderSize runs past the end of the file");
-        }
-        std::string data = bytes.substr(begin);
-        if (compressed) data = decompressGzip(data, file);
-        if (data.size() < expected)
-            throwFileError(file, "truncated voxel data: " + std::to_string(expected) + " bytes needed, " +
-                                     std::to_string(data.size()) + " present");
-        data.resize(expected);
-        return data;
-    };
-    auto readData = [&](const std::string& file) {
-        try {
-            return readFile(file);
-        } catch (const Error& e) {
-            throwFileError(path, std::string("ElementDataFile cannot be read: ") + e.what());
-        }
+    // One file's data after HeaderSize (counted in the stored, possibly compressed, bytes).
+    VoxelDataLayout data;
+    data.byteSkip = headerSize == -1 ? -1 : 0;
+    data.encoding = compressed ? DataEncoding::Gzip : DataEncoding::Raw;
+    if (compressed && headerSize == -1) throwFileError(path, "HeaderSize -1 cannot be used with compressed data");
+    auto dataOf = [&](const std::string& file, std::size_t offset, std::size_t bytes) {
+        data.offset = offset + static_cast<std::size_t>(std::max(headerSize, 0ll));
+        data.values = bytes / voxelSize(layout.type);
+        data.valueBytes = voxelSize(layout.type);
+        return readVoxelData(file, data);
     };
 
     std::vector<std::string> files;
     const std::vector<std::string> words = splitWords(dataFile);
     if (dataFile == "LOCAL") {
         if (dataOffset == std::string::npos) throwFileError(path, "no data after 'ElementDataFile = LOCAL'");
-        return volumeFromBytes(dataOf(text, dataOffset, totalBytes, path), 0, layout, path);
+        return volumeFromBytes(dataOf(path, dataOffset, totalBytes), 0, layout, path);
     }
+    // A file count must divide the voxels evenly, checked before any list of names is built.
+    auto checkFileCount = [&](std::size_t count) {
+        if (count == 0 || total % count != 0)
+            throwFileError(path, "ElementDataFile: " + std::to_string(count) + " files cannot hold " +
+                                     std::to_string(total) + " voxels evenly");
+    };
     if (!words.empty() && words[0] == "LIST") {
         for (const std::string& name : listed) files.push_back(resolvePath(folder, name));
     } else if (words.size() >= 4 && words[0].find('%') != std::string::npos) {
-        for (const std::string& name :
-             expandSliceFilePattern(words[0], parseInteger(words[1], path, "ElementDataFile min"),
-                                    parseInteger(words[2], path, "ElementDataFile max"),
-                                    parseInteger(words[3], path, "ElementDataFile step"), path))
+        const long long lo = parseInteger(words[1], path, "ElementDataFile min");
+        const long long hi = parseInteger(words[2], path, "ElementDataFile max");
+        const long long step = parseInteger(words[3], path, "ElementDataFile step");
+        checkFileCount(sliceFileCount(lo, hi, step, path));
+        for (const std::string& name : expandSliceFilePattern(words[0], lo, hi, step, path))
             files.push_back(resolvePath(folder, name));
     } else {
         files.push_back(resolvePath(folder, dataFile));
     }
-    if (files.empty() || totalBytes % files.size() != 0)
-        throwFileError(path, "ElementDataFile: " + std::to_string(files.size()) + " files cannot hold " +
-                                 std::to_string(total) + " voxels evenly");
+    checkFileCount(files.size());
     const std::size_t perFile = totalBytes / files.size();
     std::string payload;
-    payload.reserve(totalBytes);
-    for (const std::string& file : files) payload += dataOf(readData(file), 0, perFile, file);
+    for (const std::string& file : files) {
+        try {
+            payload += dataOf(file, 0, perFile);
+        } catch (const Error& e) {
+            throwFileError(path, std::string("ElementDataFile: ") + e.what());
+        }
+    }
     return volumeFromBytes(payload, 0, layout, path);
 }
 

@@ -12,8 +12,9 @@
 
 namespace likeness::volume {
 
-// Throws Error naming the header or data file for bad headers, unsupported element types, and
-// missing or truncated data.
+// Throws Error naming the header or data file for bad headers, unsupported element types, sizes or
+// geometry beyond volume_limits.h, and missing or truncated data; reads no more data than DimSize
+// declares (a longer raw file's trailing bytes are ignored with a warning).
 Volume readMetaImage(const std::string& path);
 
 }  // namespace likeness::volume

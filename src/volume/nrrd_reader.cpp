@@ -1,28 +1,25 @@
 #include "volume/nrrd_reader.h"
 
-#include <algorithm>
-#include <cctype>
 #include <cmath>
-#include <cstdlib>
-#include <cstring>
 #include <map>
 #include <optional>
 #include <vector>
 
-#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/text_lines.h"
 #include "volume/gzip_decompress.h"
 #include "volume/header_fields.h"
 #include "volume/raw_reader.h"
 #include "volume/slice_file_pattern.h"
+#include "volume/volume_limits.h"
+#include "volume/voxel_data_file.h"
 
 namespace likeness::volume {
 namespace {
 
 using namespace detail;
 
-enum class Encoding { Raw, Ascii, Gzip };
+using Encoding = DataEncoding;
 
 struct Header {
     std::map<std::string, std::string> fields;  // lower-case field name -> value
@@ -39,9 +36,13 @@ Header parseHeader(const std::string& text, const std::string& path) {
     bool inList = false;
     TextLines lines(text, pos);
     std::string_view row;
+    bool ended = false;
     while (lines.next(row)) {
         const std::string line(row);
-        if (line.empty()) break;  // the blank line ending an attached header
+        if (line.empty()) {  // the blank line ending an attached header
+            ended = true;
+            break;
+        }
         if (inList) {
             h.listedFiles.push_back(trim(line));
             continue;
@@ -61,6 +62,7 @@ Header parseHeader(const std::string& text, const std::string& path) {
             inList = !words.empty() && words[0] == "LIST";
         }
     }
+    if (!ended) checkHeaderComplete(text, path);
     h.dataOffset = lines.offset();
     return h;
 }
@@ -125,56 +127,10 @@ Vec3 parseVector(const std::string& text, const std::string& path, const std::st
     return Vec3(v[0], v[1], v[2]);
 }
 
-// The data of one file after line skip and byte skip, decompressed; `elementBytes` is what the file
-// should hold (for byte skip -1).
-std::string payloadOf(std::string bytes, std::size_t begin, long long lineSkip, long long byteSkip, Encoding encoding,
-                      std::size_t elementBytes, const std::string& file) {
-    for (long long l = 0; l < lineSkip; ++l) {
-        const std::size_t nl = bytes.find('\n', begin);
-        if (nl == std::string::npos)
-            throwFileError(file, "fewer lines than 'line skip: " + std::to_string(lineSkip) + "'");
-        begin = nl + 1;
-    }
-    if (byteSkip == -1) {
-        if (encoding != Encoding::Raw) throwFileError(file, "'byte skip: -1' is only allowed with raw encoding");
-        if (bytes.size() - begin < elementBytes)
-            throwFileError(file, "truncated voxel data: " + std::to_string(elementBytes) + " bytes needed, " +
-                                     std::to_string(bytes.size() - begin) + " present");
-        begin = bytes.size() - elementBytes;
-    } else if (encoding != Encoding::Gzip) {
-        begin += static_cast<std::size_t>(byteSkip);
-        if (begin > bytes.size()) throwFileError(file, "byte skip runs past the end of the file");
-    }
-    std::string data = bytes.substr(std::min(begin, bytes.size()));
-    if (encoding == Encoding::Gzip) {
-        data = decompressGzip(data, file);
-        if (static_cast<std::size_t>(byteSkip) > data.size()) throwFileError(file, "byte skip runs past the data");
-        data.erase(0, static_cast<std::size_t>(byteSkip));  // for compressed data byte skip counts decompressed bytes
-    }
-    return data;
-}
-
-// ASCII numbers to native float32 bytes.
-std::string asciiToFloats(const std::string& text, std::size_t count, const std::string& file) {
-    std::string out(count * sizeof(float), '\0');
-    const char* p = text.c_str();
-    for (std::size_t i = 0; i < count; ++i) {
-        char* end = nullptr;
-        while (*p == ',' || std::isspace(static_cast<unsigned char>(*p))) ++p;
-        const float v = std::strtof(p, &end);
-        if (end == p)
-            throwFileError(file, "truncated ascii data: " + std::to_string(count) + " values needed, " +
-                                     std::to_string(i) + " present");
-        std::memcpy(out.data() + i * sizeof(float), &v, sizeof(float));
-        p = end;
-    }
-    return out;
-}
-
 }  // namespace
 
 Volume readNrrd(const std::string& path) {
-    const std::string text = readFile(path);
+    const std::string text = readHeaderText(path);
     const Header h = parseHeader(text, path);
     auto require = [&](const std::string& name) -> const std::string& {
         const std::string* v = field(h, name);
@@ -198,6 +154,7 @@ Volume readNrrd(const std::string& path) {
             throwFileError(path, "sizes: axis " + std::to_string(a) + " has invalid size " + std::to_string(sizes[a]));
         layout.dims[static_cast<int>(a)] = static_cast<int>(sizes[a]);
     }
+    const std::size_t total = checkedVoxelCount(layout.dims, path);
 
     if (const std::string* directions = field(h, "space directions")) {
         const std::vector<std::string> vectors = splitWords(*directions);
@@ -215,21 +172,22 @@ Volume readNrrd(const std::string& path) {
             if (joined[a] == "none") throwFileError(path, "space directions: non-spatial axis 'none' is not supported");
             const Vec3 d = parseVector(joined[a], path, "space directions");
             const double len = d.norm();
-            if (!(len > 0.0) || !std::isfinite(len))
-                throwFileError(path, "space directions: axis " + std::to_string(a) + " has zero length");
+            checkSpacing(len, path, "space directions: axis " + std::to_string(a));
             layout.spacing[static_cast<int>(a)] = len;
             layout.direction.col(static_cast<int>(a)) = d / len;
         }
     } else if (const std::string* spacings = field(h, "spacings")) {
         const std::vector<double> s = parseNumbers(*spacings, dim, path, "spacings");
         for (std::size_t a = 0; a < dim; ++a) {
-            if (!(s[a] > 0.0) || !std::isfinite(s[a]))
-                throwFileError(path, "spacings: axis " + std::to_string(a) + " spacing must be positive and finite");
+            checkSpacing(s[a], path, "spacings: axis " + std::to_string(a));
             layout.spacing[static_cast<int>(a)] = s[a];
         }
     }
-    if (const std::string* origin = field(h, "space origin"))
+    checkDirections(layout.direction, path, "space directions");
+    if (const std::string* origin = field(h, "space origin")) {
         layout.origin = parseVector(*origin, path, "space origin");
+        checkOrigin(layout.origin, path, "space origin");
+    }
 
     const Encoding encoding = encodingFromName(require("encoding"), path);
     if (voxelSize(*type) > 1 && encoding != Encoding::Ascii) {
@@ -246,10 +204,23 @@ Volume readNrrd(const std::string& path) {
     if (lineSkip < 0) throwFileError(path, "line skip must not be negative");
     if (byteSkip < -1) throwFileError(path, "byte skip must be -1 or more");
 
-    // Which files hold the data, and how many voxels each.
-    const std::size_t total = static_cast<std::size_t>(layout.dims.x()) * layout.dims.y() * layout.dims.z();
+    // Which files hold the data, and how many voxels each: a file count is checked against 'sizes'
+    // before any list of names is built.
     std::vector<std::string> files;
     long long subdim = -1;
+    auto voxelsPerFile = [&](std::size_t fileCount) {
+        if (subdim == -1) subdim = fileCount == 1 ? dimension : dimension - 1;
+        if (subdim < 1 || subdim > dimension)
+            throwFileError(
+                path, "data file: subdim " + std::to_string(subdim) + " is outside 1.." + std::to_string(dimension));
+        std::size_t perFile = 1;
+        for (long long a = 0; a < subdim; ++a) perFile *= static_cast<std::size_t>(layout.dims[static_cast<int>(a)]);
+        if (perFile * fileCount != total)
+            throwFileError(path, "data file: " + std::to_string(fileCount) + " files of " + std::to_string(perFile) +
+                                     " voxels do not make the " + std::to_string(total) + " voxels of 'sizes'");
+        return perFile;
+    };
+    std::size_t perFile = total;
     const std::string folder = folderOf(path);
     if (const std::string* dataFile = field(h, "data file")) {
         const std::vector<std::string> words = splitWords(*dataFile);
@@ -264,46 +235,32 @@ Volume readNrrd(const std::string& path) {
             const long long step = parseInteger(words[3], path, "data file step");
             if (words.size() > 4) subdim = parseInteger(words[4], path, "data file subdim");
             if (words.size() > 5) throwFileError(path, "data file: too many words in '" + *dataFile + "'");
+            perFile = voxelsPerFile(sliceFileCount(lo, hi, step, path));
             for (const std::string& name : expandSliceFilePattern(words[0], lo, hi, step, path))
                 files.push_back(resolvePath(folder, name));
         } else {
             files.push_back(resolvePath(folder, trim(*dataFile)));
         }
+        perFile = voxelsPerFile(files.size());
     }
-    std::size_t perFile = total;
-    if (!files.empty()) {
-        if (subdim == -1) subdim = files.size() == 1 ? dimension : dimension - 1;
-        if (subdim < 1 || subdim > dimension)
-            throwFileError(
-                path, "data file: subdim " + std::to_string(subdim) + " is outside 1.." + std::to_string(dimension));
-        perFile = 1;
-        for (long long a = 0; a < subdim; ++a) perFile *= static_cast<std::size_t>(layout.dims[static_cast<int>(a)]);
-        if (perFile * files.size() != total)
-            throwFileError(path, "data file: " + std::to_string(files.size()) + " files of " + std::to_string(perFile) +
-                                     " voxels do not make the " + std::to_string(total) + " voxels of 'sizes'");
-    }
-    const std::size_t storedSize = encoding == Encoding::Ascii ? 0 : voxelSize(*type);
 
+    VoxelDataLayout data;
+    data.lineSkip = lineSkip;
+    data.byteSkip = byteSkip;
+    data.encoding = encoding;
+    data.values = perFile;
+    data.valueBytes = encoding == Encoding::Ascii ? sizeof(float) : voxelSize(*type);
     std::string payload;
     if (files.empty()) {
-        payload = payloadOf(text, h.dataOffset, lineSkip, byteSkip, encoding, perFile * storedSize, path);
-        if (encoding == Encoding::Ascii) payload = asciiToFloats(payload, total, path);
+        data.offset = h.dataOffset;
+        payload = readVoxelData(path, data);
     } else {
-        payload.reserve(total * (storedSize ? storedSize : sizeof(float)));
         for (const std::string& file : files) {
-            std::string bytes;
             try {
-                bytes = readFile(file);
+                payload += readVoxelData(file, data);
             } catch (const Error& e) {
-                throwFileError(path, std::string("data file cannot be read: ") + e.what());
+                throwFileError(path, std::string("data file: ") + e.what());
             }
-            std::string part = payloadOf(std::move(bytes), 0, lineSkip, byteSkip, encoding, perFile * storedSize, file);
-            if (encoding == Encoding::Ascii)
-                part = asciiToFloats(part, perFile, file);
-            else if (part.size() < perFile * storedSize)
-                throwFileError(file, "truncated voxel data: " + std::to_string(perFile * storedSize) +
-                                         " bytes needed, " + std::to_string(part.size()) + " present");
-            payload.append(part, 0, perFile * (storedSize ? storedSize : sizeof(float)));
         }
     }
     if (encoding == Encoding::Ascii) {

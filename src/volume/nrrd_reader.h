@@ -14,8 +14,9 @@
 
 namespace likeness::volume {
 
-// Throws Error naming the header or data file for bad headers, unsupported types or encodings, and
-// missing or truncated data.
+// Throws Error naming the header or data file for bad headers, unsupported types or encodings, sizes
+// or geometry beyond volume_limits.h, and missing or truncated data; reads no more data than the
+// header declares (trailing bytes are ignored with a warning).
 Volume readNrrd(const std::string& path);
 
 }  // namespace likeness::volume

@@ -22,11 +22,13 @@ struct RawOptions {
 };
 
 // Reads dims.prod() voxels after `headerBytes`. Throws Error naming the file when it cannot be read,
-// the options are invalid, or the file is shorter than headerBytes + the voxel data (longer is fine).
+// the options are invalid or beyond the limits of volume_limits.h, or the file is shorter than
+// headerBytes + the voxel data; a longer file is read with a warning (its trailing bytes are ignored).
 Volume readRaw(const std::string& path, const RawOptions& options);
 
 // Decodes the voxels stored at bytes[offset...] into a Volume laid out by `options` (headerBytes is
-// ignored). Throws Error naming `file` when fewer bytes than needed remain.
+// ignored). Throws Error naming `file`, before allocating the volume, when the layout is invalid or
+// fewer bytes than needed remain.
 Volume volumeFromBytes(const std::string& bytes, std::size_t offset, const RawOptions& options,
                        const std::string& file);
 

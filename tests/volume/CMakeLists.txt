@@ -18,7 +18,9 @@ likeness_add_test_suite(likeness_volume_tests SHARED
     voxel_mask_test.cpp
     dicom_series_reader_test.cpp
     mask_cleanup_test.cpp
-  LIBS likeness::volume likeness_test_dicom
+    volume_limits_test.cpp
+    voxel_data_file_test.cpp
+  LIBS likeness::volume likeness_test_dicom ZLIB::ZLIB
   LABELS volume)
 
 # Segmentation of the real CT heads (shared data, and the CGAL skull when LIKENESS_CGAL_SKULL is set):

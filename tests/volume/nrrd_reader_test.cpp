@@ -144,3 +144,15 @@ TEST_CASE("the shared CThead and headsq NRRD headers read in place", "[volume][n
     CHECK(*hqMin == 0.0f);  // README: values 0..3926
     CHECK(*hqMax == 3926.0f);
 }
+
+TEST_CASE("a NRRD slice pattern's file count is checked against sizes before the list is built", "[volume][nrrd]") {
+    const ScratchDir dir("nrrd_pattern_count");
+    const std::string head = "NRRD0004\ntype: short\ndimension: 3\nsizes: 4 3 2\nendian: little\nencoding: raw\n";
+    // 150000 names fit in memory: this count shows that the limit is checked at all.
+    REQUIRE_THROWS_WITH(readNrrd(dir.write("many.nhdr", head + "data file: quarter.%d 1 150000 1\n")),
+                        Contains("many.nhdr") && Contains("150000 files, more than 100000"));
+    CHECK_THROWS_WITH(readNrrd(dir.write("huge.nhdr", head + "data file: quarter.%d 1 2000000000 1\n")),
+                      Contains("huge.nhdr") && Contains("2000000000 files"));
+    CHECK_THROWS_WITH(readNrrd(dir.write("three.nhdr", head + "data file: quarter.%d 1 3 1\n")),
+                      Contains("3 files of 12 voxels do not make the 24 voxels"));
+}

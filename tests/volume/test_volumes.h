@@ -1,7 +1,10 @@
 #pragma once
 // Analytic volumes, scratch files and a mesh component count shared by the volume tests.
 
+#include <sys/resource.h>
 #include <unistd.h>
+#include <zlib.h>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -61,6 +64,49 @@ struct ScratchDir {
         return file(name);
     }
 };
+
+// Caps this process's address space at its current size + `extraBytes` while alive: a reader that
+// would allocate gigabytes then fails fast with std::bad_alloc instead of eating the machine's memory.
+struct AddressSpaceLimit {
+    rlimit saved{};
+    explicit AddressSpaceLimit(std::size_t extraBytes) {
+        getrlimit(RLIMIT_AS, &saved);
+        std::size_t pages = 0;
+        std::ifstream("/proc/self/statm") >> pages;
+        rlimit capped = saved;
+        capped.rlim_cur = static_cast<rlim_t>(pages * static_cast<std::size_t>(sysconf(_SC_PAGESIZE)) + extraBytes);
+        if (saved.rlim_max != RLIM_INFINITY && capped.rlim_cur > saved.rlim_max) capped.rlim_cur = saved.rlim_max;
+        setrlimit(RLIMIT_AS, &capped);
+    }
+    ~AddressSpaceLimit() { setrlimit(RLIMIT_AS, &saved); }
+    AddressSpaceLimit(const AddressSpaceLimit&) = delete;
+    AddressSpaceLimit& operator=(const AddressSpaceLimit&) = delete;
+};
+
+// A gzip stream of `zeros` zero bytes followed by `tail`, compressed chunk by chunk (a gigabyte of
+// zeros costs about 4.5 MB and never sits in memory; level 1 keeps it fast).
+inline std::string gzipZeros(std::size_t zeros, const std::string& tail = {}) {
+    z_stream zs{};
+    deflateInit2(&zs, 1, Z_DEFLATED, 15 + 16, 9, Z_DEFAULT_STRATEGY);  // 16: gzip header
+    const std::string chunk(1 << 20, '\0');
+    std::string out;
+    char buffer[1 << 16];
+    auto pump = [&](const char* data, std::size_t n, int flush) {
+        zs.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data));
+        zs.avail_in = static_cast<uInt>(n);
+        do {
+            zs.next_out = reinterpret_cast<Bytef*>(buffer);
+            zs.avail_out = sizeof buffer;
+            deflate(&zs, flush);
+            out.append(buffer, sizeof buffer - zs.avail_out);
+        } while (zs.avail_out == 0 || (flush == Z_FINISH && zs.avail_in > 0));
+    };
+    for (std::size_t done = 0; done < zeros; done += chunk.size())
+        pump(chunk.data(), std::min(chunk.size(), zeros - done), Z_NO_FLUSH);
+    pump(tail.data(), tail.size(), Z_FINISH);
+    deflateEnd(&zs);
+    return out;
+}
 
 // Big- or little-endian bytes of 16-bit values.
 inline std::string int16Bytes(const std::vector<int>& values, bool bigEndian) {
