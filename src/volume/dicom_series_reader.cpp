@@ -11,6 +11,7 @@
 
 #include <gdcmImage.h>
 #include <gdcmImageReader.h>
+#include <gdcmReader.h>
 #include <gdcmScanner.h>
 #include <gdcmTrace.h>
 
@@ -19,12 +20,14 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <sstream>
 
 #include "core/error.h"
 #include "core/log.h"
 #include "volume/header_fields.h"
+#include "volume/volume_limits.h"
 
 namespace likeness::volume {
 namespace {
@@ -39,6 +42,7 @@ const gdcm::Tag kSamplesPerPixel(0x0028, 0x0002);
 const gdcm::Tag kFrames(0x0028, 0x0008);
 const gdcm::Tag kRows(0x0028, 0x0010);
 const gdcm::Tag kColumns(0x0028, 0x0011);
+const gdcm::Tag kBitsAllocated(0x0028, 0x0100);
 const gdcm::Tag kPixelSpacing(0x0028, 0x0030);
 const gdcm::Tag kIntercept(0x0028, 0x1052);
 const gdcm::Tag kSlope(0x0028, 0x1053);
@@ -49,6 +53,7 @@ struct Slice {
     Vec3 position;
     double along = 0.0;  // position . slice normal, mm
     double slope = 1.0, intercept = 0.0;
+    std::size_t pixelBytes = 0;  // Rows x Columns x Bits Allocated / 8
 };
 
 std::string value(const gdcm::Scanner& scanner, const std::string& file, const gdcm::Tag& tag) {
@@ -74,8 +79,48 @@ bool axisAligned(const Mat3& direction) {
     return true;
 }
 
+std::uint32_t littleOrBig(const unsigned char* b, int bytes, bool big) {
+    std::uint32_t v = 0;
+    for (int q = 0; q < bytes; ++q) v |= static_cast<std::uint32_t>(b[big ? bytes - 1 - q : q]) << (8 * q);
+    return v;
+}
+
+// Refuses a slice whose Pixel Data element declares more bytes than the file holds after it, or (for
+// native, uncompressed encodings) fewer than the `needed` bytes of Rows x Columns x Bits Allocated, before
+// GDCM allocates the element. GDCM parses the header and skips the element's value; its tag and length
+// (the 8 or 12 bytes before the value) are read here.
+void checkPixelDataLength(const std::string& file, std::size_t needed) {
+    gdcm::Reader reader;
+    reader.SetFileName(file.c_str());
+    if (!reader.ReadUpToTag(kPixelData, {kPixelData})) throwFileError(file, "unreadable DICOM header");
+    const gdcm::TransferSyntax& ts = reader.GetFile().GetHeader().GetDataSetTransferSyntax();
+    const std::size_t value = reader.GetStreamCurrentPosition();  // just after the element's header
+    const std::size_t headerBytes = ts.IsExplicit() ? 12 : 8;     // OB/OW: tag, VR, 2 reserved, 4-byte length
+    std::error_code ec;
+    const auto size = static_cast<std::size_t>(fs::file_size(file, ec));
+    if (ec || value < headerBytes || value > size) return;  // no pixel data: GDCM's reader reports it
+    unsigned char head[12] = {};
+    std::ifstream in(file, std::ios::binary);
+    in.seekg(static_cast<std::streamoff>(value - headerBytes));
+    in.read(reinterpret_cast<char*>(head), static_cast<std::streamsize>(headerBytes));
+    const bool big = ts.GetSwapCode() == gdcm::SwapCode::BigEndian;
+    if (!in || littleOrBig(head, 2, big) != 0x7fe0 || littleOrBig(head + 2, 2, big) != 0x0010) return;
+    const std::uint32_t length = littleOrBig(head + headerBytes - 4, 4, big);
+    if (length == 0xffffffffu) return;  // encapsulated (compressed) fragments: GDCM checks each
+    const std::size_t present = size - value;
+    if (length > present)
+        throwFileError(file, "truncated pixel data: Pixel Data declares " + std::to_string(length) +
+                                 " bytes, the file holds " + std::to_string(present) + " (" +
+                                 std::to_string(length - present) + " missing)");
+    if (!ts.IsEncapsulated() && length < needed)
+        throwFileError(file, "truncated pixel data: Rows x Columns x Bits Allocated need " + std::to_string(needed) +
+                                 " bytes, Pixel Data holds " + std::to_string(length) + " (" +
+                                 std::to_string(needed - length) + " missing)");
+}
+
 // Stored pixels of one slice, rescaled into `out` (columns x rows floats).
 void readPixels(const Slice& slice, int columns, int rows, float* out) {
+    checkPixelDataLength(slice.file, slice.pixelBytes);
     gdcm::ImageReader reader;
     reader.SetFileName(slice.file.c_str());
     if (!reader.Read()) {
@@ -147,7 +192,7 @@ Volume readDicomSeries(const std::string& path, const DicomSeriesOptions& option
     gdcm::Trace::WarningOff();  // GDCM's own stderr chatter; our errors name the problem
     gdcm::Scanner scanner;
     for (const gdcm::Tag& t : {kModality, kSeriesUid, kPosition, kOrientation, kSamplesPerPixel, kFrames, kRows,
-                               kColumns, kPixelSpacing, kIntercept, kSlope})
+                               kColumns, kBitsAllocated, kPixelSpacing, kIntercept, kSlope})
         scanner.AddTag(t);
     scanner.Scan(files);
 
@@ -178,7 +223,9 @@ Volume readDicomSeries(const std::string& path, const DicomSeriesOptions& option
     const Vec3 r = Vec3(iop[0], iop[1], iop[2]).normalized(), c = Vec3(iop[3], iop[4], iop[5]).normalized();
     const Vec3 normal = r.cross(c).normalized();
     const std::vector<double> ps = numbers(value(scanner, first, kPixelSpacing), 2, first, "Pixel Spacing");
-    if (!(ps[0] > 0.0 && ps[1] > 0.0)) throwFileError(first, "Pixel Spacing must be positive");
+    checkSpacing(ps[0], first, "Pixel Spacing");
+    checkSpacing(ps[1], first, "Pixel Spacing");
+    checkVolumeSize(Vec3i(columns, rows, static_cast<int>(members.size())), where);
 
     std::vector<Slice> slices;
     for (const std::string& f : members) {
@@ -199,9 +246,13 @@ Volume readDicomSeries(const std::string& path, const DicomSeriesOptions& option
         s.file = f;
         const std::vector<double> p = numbers(value(scanner, f, kPosition), 3, f, "Image Position (Patient)");
         s.position = Vec3(p[0], p[1], p[2]);
+        checkOrigin(s.position, f, "Image Position (Patient)");
         s.along = s.position.dot(normal);
         s.slope = optionalNumber(value(scanner, f, kSlope), 1.0, f, "Rescale Slope");
         s.intercept = optionalNumber(value(scanner, f, kIntercept), 0.0, f, "Rescale Intercept");
+        const double bits = optionalNumber(value(scanner, f, kBitsAllocated), 16.0, f, "Bits Allocated");
+        if (!(bits >= 1 && bits <= 64)) throwFileError(f, "Bits Allocated must be 1 to 64");
+        s.pixelBytes = (static_cast<std::size_t>(columns) * rows * static_cast<std::size_t>(bits) + 7) / 8;
         slices.push_back(std::move(s));
     }
     std::sort(slices.begin(), slices.end(), [](const Slice& a, const Slice& b) { return a.along < b.along; });
@@ -230,6 +281,8 @@ Volume readDicomSeries(const std::string& path, const DicomSeriesOptions& option
     direction.col(0) = r;
     direction.col(1) = c;
     direction.col(2) = slices.size() > 1 ? Vec3(step / gap) : normal;
+    checkDirections(direction, where, "Image Orientation (Patient)");
+    if (slices.size() > 1) checkSpacing(gap, where, "slice step");
     Volume volume(Vec3i(columns, rows, static_cast<int>(slices.size())), Vec3(ps[1], ps[0], gap),
                   slices.front().position, direction);
     if (std::abs(direction.col(2).dot(normal)) < 1.0 - 1e-6) {

@@ -2,6 +2,10 @@
 
 #include <Eigen/Geometry>
 
+#include <fstream>
+#include <functional>
+#include <iterator>
+
 #include "core/error.h"
 #include "dicom_test_series.h"
 #include "test_volumes.h"
@@ -25,6 +29,26 @@ double largestHuError(const Volume& v, const DicomTestSeries& s) {
                 worst = std::max(worst, std::abs(v.at(i, j, k) - s.hu(v.indexToWorld(Vec3(i, j, k)))));
     return worst;
 }
+
+// The bytes of a file, patched by `edit`, written back.
+void patchFile(const std::string& file, const std::function<void(std::string&)>& edit) {
+    std::ifstream in(file, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    in.close();
+    edit(bytes);
+    std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes;
+}
+
+// Where the value of the first little-endian element `tag` (4 bytes) starts, explicit or implicit VR.
+std::size_t valueOffset(const std::string& bytes, const std::string& tag) {
+    const std::size_t at = bytes.find(tag, 132);
+    REQUIRE(at != std::string::npos);
+    const bool explicitVr = std::isupper(static_cast<unsigned char>(bytes[at + 4])) != 0;
+    if (!explicitVr) return at + 8;
+    return bytes[at + 4] == 'O' ? at + 12 : at + 8;
+}
+
+const std::string kPixelDataTag("\xe0\x7f\x10\x00", 4);
 
 }  // namespace
 
@@ -133,4 +157,53 @@ TEST_CASE("DICOM series errors name the folder and the problem", "[volume][dicom
     likeness::testing::writeDicomTestSeries(root + "/twice", s);
     std::filesystem::copy_file(root + "/twice/IM0000", root + "/twice/copy");
     CHECK_THROWS_WITH(readDicomSeries(root + "/twice"), Contains("two slices at one position"));
+}
+
+TEST_CASE("a DICOM slice whose pixel data length lies or is cut short is refused before it is allocated",
+          "[volume][dicom][limits]") {
+    const ScratchDir dir("dicom_lying");
+    DicomTestSeries s;
+    s.dims = Vec3i(8, 8, 3);
+    s.shuffleSeed = 0;
+    s.hu = likeness::testing::headPhantom();
+    const std::string root = dir.path.string();
+    const likeness::testing::AddressSpaceLimit cap(std::size_t(512) << 20);
+
+    std::filesystem::create_directories(root + "/lying");
+    likeness::testing::writeDicomTestSeries(root + "/lying", s);
+    patchFile(root + "/lying/IM0001", [](std::string& b) {
+        const std::size_t length = valueOffset(b, kPixelDataTag) - 4;
+        b.replace(length, 4, std::string("\xf0\xff\xff\xff", 4));
+    });
+    CHECK_THROWS_WITH(readDicomSeries(root + "/lying"),
+                      Contains("IM0001") && Contains("Pixel Data declares 4294967280 bytes"));
+
+    std::filesystem::create_directories(root + "/cut");
+    likeness::testing::writeDicomTestSeries(root + "/cut", s);
+    patchFile(root + "/cut/IM0002", [](std::string& b) { b.resize(b.size() - 100); });
+    CHECK_THROWS_WITH(readDicomSeries(root + "/cut"), Contains("IM0002") && Contains("(100 missing)"));
+
+    std::filesystem::create_directories(root + "/small");
+    likeness::testing::writeDicomTestSeries(root + "/small", s);
+    patchFile(root + "/small/IM0000", [](std::string& b) {  // Pixel Data shorter than Rows x Columns
+        const std::size_t value = valueOffset(b, kPixelDataTag);
+        b.replace(value - 4, 4, std::string("\x40\x00\x00\x00", 4));
+        b.resize(value + 64);
+    });
+    CHECK_THROWS_WITH(readDicomSeries(root + "/small"), Contains("IM0000") && Contains("(64 missing)"));
+}
+
+TEST_CASE("a DICOM series of 65535 x 65535 slices is refused as implausibly large", "[volume][dicom][limits]") {
+    const ScratchDir dir("dicom_huge");
+    DicomTestSeries s;
+    s.dims = Vec3i(8, 8, 2);
+    s.hu = likeness::testing::headPhantom();
+    likeness::testing::writeDicomTestSeries(dir.path.string(), s);
+    for (const char* name : {"IM0000", "IM0001"})
+        patchFile(dir.file(name), [](std::string& b) {
+            for (const char* tag : {"\x28\x00\x10\x00", "\x28\x00\x11\x00"})  // Rows, Columns
+                b.replace(valueOffset(b, std::string(tag, 4)), 2, "\xff\xff");
+        });
+    const likeness::testing::AddressSpaceLimit cap(std::size_t(512) << 20);
+    CHECK_THROWS_WITH(readDicomSeries(dir.path.string()), Contains("implausibly large"));
 }
