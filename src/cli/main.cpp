@@ -1,5 +1,6 @@
 // likeness — the command line: batch reconstruction, variants, growth, CT import, evaluation, rendering.
 #include <cstdio>
+#include <new>
 
 #include <CLI/CLI.hpp>
 
@@ -50,6 +51,10 @@ int main(int argc, char** argv) {
         return run ? run() : 0;
     } catch (const likeness::Error& e) {
         std::fprintf(stderr, "likeness: error: %s\n", e.what());
+        return 1;
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr,
+                     "likeness: error: not enough memory to finish the command (free memory or use a smaller input)\n");
         return 1;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "likeness: internal error: %s\n", e.what());
