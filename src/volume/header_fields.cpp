@@ -6,7 +6,6 @@
 #include <charconv>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 
 #include "core/error.h"
 
@@ -90,9 +89,14 @@ std::string resolvePath(const std::string& folder, const std::string& name) {
     return folder + name;
 }
 
-std::string readHeaderText(const std::string& file) {
+std::ifstream openForReading(const std::string& file) {
     std::ifstream in(file, std::ios::binary);
     if (!in) throwFileError(file, std::string("cannot open for reading: ") + std::strerror(errno));
+    return in;
+}
+
+std::string readHeaderText(const std::string& file) {
+    std::ifstream in = openForReading(file);
     std::string text;
     char chunk[1 << 16];
     while (text.size() < kMaxHeaderBytes && in.read(chunk, sizeof chunk).gcount() > 0)

@@ -3,6 +3,7 @@
 // Every parse function throws Error("<file>: <field> ...") on malformed input.
 
 #include <cstddef>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,8 @@ std::string folderOf(const std::string& path);
 // `name` relative to `folder` unless it is absolute.
 std::string resolvePath(const std::string& folder, const std::string& name);
 
+// `file` opened for binary reading; throws Error naming it (and the system's reason) when it cannot be.
+std::ifstream openForReading(const std::string& file);
 // Longest header text a reader parses (16 MiB; a LIST of 100000 slice names fits).
 inline constexpr std::size_t kMaxHeaderBytes = std::size_t(1) << 24;
 // The first bytes of `file`, at most kMaxHeaderBytes: a header to parse, whatever follows it. Throws

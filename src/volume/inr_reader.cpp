@@ -1,8 +1,6 @@
 #include "volume/inr_reader.h"
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <fstream>
 #include <map>
 
@@ -64,8 +62,7 @@ std::string readHeaderBlocks(Read read) {
 }  // namespace
 
 Volume readInr(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throwFileError(path, std::string("cannot open for reading: ") + std::strerror(errno));
+    std::ifstream in = openForReading(path);
     const bool gzip = isGzip(in);
     std::string bytes;  // the header only; the voxels are read once its layout is known
     if (gzip) {

@@ -2,9 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -12,18 +10,13 @@
 #include "core/error.h"
 #include "core/log.h"
 #include "volume/gzip_decompress.h"
+#include "volume/header_fields.h"
 
 namespace likeness::volume::detail {
 namespace {
 
 constexpr std::size_t kReadChunk = std::size_t(1) << 24;      // bytes read at a time from devices and pipes
 constexpr std::size_t kMaxStreamSkip = std::size_t(1) << 30;  // byte skip allowed on a device or pipe
-
-std::ifstream openData(const std::string& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throwFileError(file, std::string("cannot open for reading: ") + std::strerror(errno));
-    return in;
-}
 
 // The size of a regular file; nothing for devices, pipes and sockets (whose size says nothing).
 std::optional<std::size_t> regularFileSize(const std::string& file) {
@@ -115,7 +108,7 @@ std::string readAscii(std::ifstream& in, std::size_t count, const std::string& f
 }  // namespace
 
 std::string readVoxelData(const std::string& file, const VoxelDataLayout& layout) {
-    std::ifstream in = openData(file);
+    std::ifstream in = openForReading(file);
     const std::optional<std::size_t> size = regularFileSize(file);
     std::size_t pos = 0;
     skipBytes(in, layout.offset, pos, size, file, "header");

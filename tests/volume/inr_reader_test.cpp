@@ -12,18 +12,8 @@
 using namespace likeness;
 using namespace likeness::volume;
 using Catch::Matchers::Contains;
+using likeness::testing::inrHeader;
 using likeness::testing::ScratchDir;
-
-namespace {
-
-// An Inrimage header padded to 256 bytes, as CGAL writes it.
-std::string inrHeader(const std::string& fields) {
-    std::string h = "#INRIMAGE-4#{\n" + fields;
-    h += std::string(256 - 4 - h.size(), '\n');
-    return h + "##}\n";
-}
-
-}  // namespace
 
 TEST_CASE("Inrimage volumes of each type and byte order", "[volume][inr]") {
     const ScratchDir dir("inr");

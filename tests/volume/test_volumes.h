@@ -108,6 +108,13 @@ inline std::string gzipZeros(std::size_t zeros, const std::string& tail = {}) {
     return out;
 }
 
+// An Inrimage header padded to 256 bytes, as CGAL writes it.
+inline std::string inrHeader(const std::string& fields) {
+    std::string h = "#INRIMAGE-4#{\n" + fields;
+    h += std::string(256 - 4 - h.size(), '\n');
+    return h + "##}\n";
+}
+
 // Big- or little-endian bytes of 16-bit values.
 inline std::string int16Bytes(const std::vector<int>& values, bool bigEndian) {
     std::string s;

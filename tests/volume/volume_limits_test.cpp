@@ -12,16 +12,10 @@ using namespace likeness;
 using namespace likeness::volume;
 using Catch::Matchers::Contains;
 using likeness::testing::AddressSpaceLimit;
+using likeness::testing::inrHeader;
 using likeness::testing::ScratchDir;
 
 namespace {
-
-// An INR header padded to 256 bytes.
-std::string inrHeader(const std::string& fields) {
-    std::string h = "#INRIMAGE-4#{\n" + fields;
-    h += std::string(252 - h.size(), '\n');
-    return h + "##}\n";
-}
 
 // Reads `file` with `read` under a 512 MiB address-space cap and expects an Error naming it and `what`.
 template <typename Read>

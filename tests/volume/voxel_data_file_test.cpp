@@ -14,6 +14,7 @@ using namespace likeness::volume;
 using Catch::Matchers::Contains;
 using likeness::testing::AddressSpaceLimit;
 using likeness::testing::gzipZeros;
+using likeness::testing::inrHeader;
 using likeness::testing::ScratchDir;
 
 // Each read runs under a 512 MiB address-space cap: reading a whole device, a sparse file or an
@@ -22,6 +23,7 @@ namespace {
 
 constexpr std::size_t kCap = std::size_t(512) << 20;
 const std::string kHead = "NRRD0004\ntype: short\ndimension: 3\nsizes: 4 3 2\nendian: little\n";
+const std::string kMhdHead = "NDims = 3\nDimSize = 4 3 2\nElementType = MET_SHORT\n";
 
 bool allZero(const Volume& v) {
     for (float x : v.voxels())
@@ -38,9 +40,7 @@ TEST_CASE("a data file that is a device is read only as far as the header needs"
     CHECK(v.dims() == Vec3i(4, 3, 2));
     CHECK(allZero(v));
     CHECK(allZero(readNrrd(dir.write("skip.nhdr", kHead + "encoding: raw\nbyte skip: 1000\ndata file: /dev/zero\n"))));
-    CHECK(allZero(readMetaImage(dir.write("zero.mhd",
-                                          "NDims = 3\nDimSize = 4 3 2\nElementType = MET_SHORT\n"
-                                          "ElementDataFile = /dev/zero\n"))));
+    CHECK(allZero(readMetaImage(dir.write("zero.mhd", kMhdHead + "ElementDataFile = /dev/zero\n"))));
     RawOptions o;
     o.dims = Vec3i(4, 3, 2);
     CHECK(allZero(readRaw("/dev/zero", o)));
@@ -55,9 +55,7 @@ TEST_CASE("a sparse 20 GB data file is checked by size and read only as far as t
     const AddressSpaceLimit cap(kCap);
     CHECK(allZero(readNrrd(dir.write("big.nhdr", kHead + "encoding: raw\ndata file: big.raw\n"))));
     CHECK(allZero(readNrrd(dir.write("tail.nhdr", kHead + "encoding: raw\nbyte skip: -1\ndata file: big.raw\n"))));
-    CHECK(allZero(readMetaImage(dir.write("big.mhd",
-                                          "NDims = 3\nDimSize = 4 3 2\nElementType = MET_SHORT\n"
-                                          "ElementDataFile = big.raw\n"))));
+    CHECK(allZero(readMetaImage(dir.write("big.mhd", kMhdHead + "ElementDataFile = big.raw\n"))));
 }
 
 TEST_CASE("a data file smaller than the header needs is refused naming both sizes", "[volume][data]") {
@@ -67,14 +65,9 @@ TEST_CASE("a data file smaller than the header needs is refused naming both size
                       Contains("a.nhdr") && Contains("short.raw") && Contains("48 bytes needed, 47 present"));
     CHECK_THROWS_WITH(readNrrd(dir.write("b.nhdr", kHead + "encoding: raw\nbyte skip: 2\ndata file: short.raw\n")),
                       Contains("48 bytes needed after 2 skipped, 45 present"));
-    CHECK_THROWS_WITH(readMetaImage(dir.write("c.mhd",
-                                              "NDims = 3\nDimSize = 4 3 2\nElementType = MET_SHORT\n"
-                                              "ElementDataFile = short.raw\n")),
+    CHECK_THROWS_WITH(readMetaImage(dir.write("c.mhd", kMhdHead + "ElementDataFile = short.raw\n")),
                       Contains("c.mhd") && Contains("short.raw") && Contains("48 bytes needed, 47 present"));
-    CHECK_THROWS_WITH(readMetaImage(dir.write("d.mha",
-                                              "NDims = 3\nDimSize = 4 3 2\nElementType = MET_SHORT\n"
-                                              "ElementDataFile = LOCAL\n" +
-                                                  std::string(40, 'x'))),
+    CHECK_THROWS_WITH(readMetaImage(dir.write("d.mha", kMhdHead + "ElementDataFile = LOCAL\n" + std::string(40, 'x'))),
                       Contains("d.mha") && Contains("48 bytes needed") && Contains("40 present"));
 }
 
@@ -82,9 +75,7 @@ TEST_CASE("a data file with trailing bytes is read (with a warning) as far as th
     const ScratchDir dir("data_long");
     dir.write("long.raw", std::string(48, '\0') + "trailing");
     CHECK(allZero(readNrrd(dir.write("a.nhdr", kHead + "encoding: raw\ndata file: long.raw\n"))));
-    CHECK(allZero(readMetaImage(dir.write("b.mhd",
-                                          "NDims = 3\nDimSize = 4 3 2\nElementType = MET_SHORT\n"
-                                          "ElementDataFile = long.raw\n"))));
+    CHECK(allZero(readMetaImage(dir.write("b.mhd", kMhdHead + "ElementDataFile = long.raw\n"))));
 }
 
 TEST_CASE("a gzip stream is inflated only as far as the header needs", "[volume][data][gzip]") {
@@ -95,12 +86,9 @@ TEST_CASE("a gzip stream is inflated only as far as the header needs", "[volume]
     const AddressSpaceLimit cap(std::size_t(1) << 26);
     CHECK(allZero(readNrrd(dir.write("bomb.nrrd", kHead + "encoding: gzip\n\n" + bomb))));
     CHECK(allZero(readNrrd(dir.write("skip.nrrd", kHead + "encoding: gzip\nbyte skip: 100000\n\n" + bomb))));
-    CHECK(allZero(readMetaImage(dir.write("bomb.mha",
-                                          "NDims = 3\nDimSize = 4 3 2\nElementType = MET_SHORT\n"
-                                          "CompressedData = True\nElementDataFile = LOCAL\n" +
-                                              bomb))));
-    std::string inr = "#INRIMAGE-4#{\nXDIM=4\nYDIM=3\nZDIM=2\nTYPE=signed fixed\nPIXSIZE=16 bits\nCPU=pc\n";
-    inr += std::string(252 - inr.size(), '\n') + "##}\n";
+    CHECK(allZero(
+        readMetaImage(dir.write("bomb.mha", kMhdHead + "CompressedData = True\nElementDataFile = LOCAL\n" + bomb))));
+    const std::string inr = inrHeader("XDIM=4\nYDIM=3\nZDIM=2\nTYPE=signed fixed\nPIXSIZE=16 bits\nCPU=pc\n");
     CHECK(allZero(readInr(dir.write("bomb.inr.gz", gzipZeros(0, inr + std::string(std::size_t(1) << 20, '\0'))))));
     CHECK(allZero(readInr(dir.write("exact.inr.gz", gzipZeros(0, inr + std::string(48, '\0'))))));
 }
