@@ -47,6 +47,10 @@ if(LIKENESS_CLI)
   add_test(NAME likeness_cli_segment_no_memory COMMAND ${CMAKE_COMMAND} -DLIKENESS=$<TARGET_FILE:likeness>
            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/segment_no_memory -P ${CMAKE_CURRENT_SOURCE_DIR}/run_segment_no_memory.cmake)
   set_tests_properties(likeness_cli_segment_no_memory PROPERTIES LABELS cli)
+  # A data file longer than its header declares is read with a warning.
+  add_test(NAME likeness_cli_segment_trailing_bytes COMMAND ${CMAKE_COMMAND} -DLIKENESS=$<TARGET_FILE:likeness>
+           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/segment_trailing_bytes -P ${CMAKE_CURRENT_SOURCE_DIR}/run_segment_trailing_bytes.cmake)
+  set_tests_properties(likeness_cli_segment_trailing_bytes PROPERTIES LABELS cli)
 endif()
 if(LIKENESS_CLI)
   # Tissue-depth tables and landmark catalogues from the source tree's assets/.
