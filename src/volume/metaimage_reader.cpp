@@ -132,6 +132,7 @@ Volume readMetaImage(const std::string& path) {
     if (compressed && headerSize == -1) throwFileError(path, "HeaderSize -1 cannot be used with compressed data");
     auto dataOf = [&](const std::string& file, std::size_t offset, std::size_t bytes) {
         data.offset = offset + static_cast<std::size_t>(std::max(headerSize, 0ll));
+        data.offsetName = offset > 0 ? "header + HeaderSize" : "HeaderSize";
         data.values = bytes / voxelSize(layout.type);
         data.valueBytes = voxelSize(layout.type);
         return readVoxelData(file, data);

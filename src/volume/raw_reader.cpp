@@ -36,6 +36,7 @@ Volume volumeFromBytes(const std::string& bytes, std::size_t offset, const RawOp
 Volume readRaw(const std::string& path, const RawOptions& options) {
     detail::VoxelDataLayout data;
     data.offset = options.headerBytes;
+    data.offsetName = "header bytes";
     data.values = checkLayout(options, path);
     data.valueBytes = voxelSize(options.type);
     return volumeFromBytes(detail::readVoxelData(path, data), 0, options, path);

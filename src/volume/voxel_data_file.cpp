@@ -111,7 +111,7 @@ std::string readVoxelData(const std::string& file, const VoxelDataLayout& layout
     std::ifstream in = openForReading(file);
     const std::optional<std::size_t> size = regularFileSize(file);
     std::size_t pos = 0;
-    skipBytes(in, layout.offset, pos, size, file, "header");
+    skipBytes(in, layout.offset, pos, size, file, layout.offsetName.c_str());
     skipLines(in, layout.lineSkip, pos, file);
     const std::size_t needed = layout.values * layout.valueBytes;
     if (layout.byteSkip == -1) {

@@ -12,15 +12,16 @@ enum class DataEncoding { Raw, Ascii, Gzip };
 
 // Where a file's voxel data sits and how it is stored.
 struct VoxelDataLayout {
-    std::size_t offset = 0;  // bytes before everything else (an attached header)
-    long long lineSkip = 0;  // then text lines skipped (NRRD 'line skip')
-    long long byteSkip = 0;  // then bytes skipped, decompressed bytes for gzip; -1: the data ends the file
+    std::size_t offset = 0;             // bytes before everything else (an attached header)
+    std::string offsetName = "header";  // what `offset` is, for messages ("HeaderSize", ...)
+    long long lineSkip = 0;             // then text lines skipped (NRRD 'line skip')
+    long long byteSkip = 0;             // then bytes skipped, decompressed bytes for gzip; -1: the data ends the file
     DataEncoding encoding = DataEncoding::Raw;
     std::size_t values = 0;      // voxel values the header declares for this file
     std::size_t valueBytes = 1;  // bytes per stored value (raw and gzip)
 };
 
-// Longest text line skipped by 'line skip' (1 MiB): skipping never reads a whole device.
+// Most text 'line skip' may skip, all lines together (1 MiB): skipping never reads a whole device.
 inline constexpr std::size_t kMaxSkippedLineBytes = std::size_t(1) << 20;
 
 // The file's `values` stored values (values x valueBytes bytes), or for ascii the values as native

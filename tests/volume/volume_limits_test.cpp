@@ -124,7 +124,7 @@ TEST_CASE("huge byte and line skips are refused without reading past the file", 
             "runs past the end");
     const std::string mha = "NDims = 3\nDimSize = 2 2 2\nElementType = MET_UCHAR\n";
     refused(readMetaImage, dir.write("skip.mhd", mha + "HeaderSize = 9223372036854775807\nElementDataFile = v.raw\n"),
-            "runs past the end");
+            "HeaderSize of 9223372036854775807 bytes runs past the end");
     RawOptions o;
     o.dims = Vec3i(2, 2, 2);
     o.type = VoxelType::UInt8;
