@@ -98,8 +98,12 @@ std::string readAscii(std::ifstream& in, std::size_t count, const std::string& f
                                      std::to_string(i) + " present");
         char* end = nullptr;
         const float v = std::strtof(word.c_str(), &end);
-        if (end != word.c_str() + word.size())
-            throwFileError(file, "ascii data: value " + std::to_string(i) + " '" + word + "' is not a number");
+        if (end != word.c_str() + word.size()) {
+            std::string shown = word.substr(0, 20);  // binary junk shown as '?'
+            for (char& ch : shown)
+                if (!std::isprint(static_cast<unsigned char>(ch))) ch = '?';
+            throwFileError(file, "ascii data: value " + std::to_string(i) + " '" + shown + "' is not a number");
+        }
         out.append(reinterpret_cast<const char*>(&v), sizeof v);
     }
     return out;

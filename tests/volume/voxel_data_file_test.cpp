@@ -44,6 +44,8 @@ TEST_CASE("a data file that is a device is read only as far as the header needs"
     RawOptions o;
     o.dims = Vec3i(4, 3, 2);
     CHECK(allZero(readRaw("/dev/zero", o)));
+    CHECK_THROWS_WITH(readNrrd(dir.write("ascii.nhdr", kHead + "encoding: ascii\ndata file: /dev/zero\n")),
+                      Contains("/dev/zero") && Contains("value 0 '????????????????????' is not a number"));
     CHECK_THROWS_WITH(readNrrd(dir.write("tail.nhdr", kHead + "encoding: raw\nbyte skip: -1\ndata file: /dev/zero\n")),
                       Contains("/dev/zero") && Contains("regular file"));
 }
