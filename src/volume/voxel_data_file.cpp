@@ -15,7 +15,7 @@
 namespace likeness::volume::detail {
 namespace {
 
-constexpr std::size_t kReadChunk = std::size_t(1) << 24;      // bytes read at a time from devices and pipes
+constexpr std::size_t kReadChunk = std::size_t(1) << 24;      // bytes read (and allocated) at a time
 constexpr std::size_t kMaxStreamSkip = std::size_t(1) << 30;  // byte skip allowed on a device or pipe
 
 // The size of a regular file; nothing for devices, pipes and sockets (whose size says nothing).
