@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <charconv>
 #include <cstdlib>
+#include <cstring>
 
 #include "core/error.h"
 
@@ -85,6 +87,26 @@ std::string folderOf(const std::string& path) {
 std::string resolvePath(const std::string& folder, const std::string& name) {
     if (!name.empty() && name[0] == '/') return name;
     return folder + name;
+}
+
+std::ifstream openForReading(const std::string& file) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throwFileError(file, std::string("cannot open for reading: ") + std::strerror(errno));
+    return in;
+}
+
+std::string readHeaderText(const std::string& file) {
+    std::ifstream in = openForReading(file);
+    std::string text;
+    char chunk[1 << 16];
+    while (text.size() < kMaxHeaderBytes && in.read(chunk, sizeof chunk).gcount() > 0)
+        text.append(chunk, std::min(static_cast<std::size_t>(in.gcount()), kMaxHeaderBytes - text.size()));
+    return text;
+}
+
+void checkHeaderComplete(const std::string& text, const std::string& file) {
+    if (text.size() >= kMaxHeaderBytes)
+        throwFileError(file, "header is longer than " + std::to_string(kMaxHeaderBytes) + " bytes");
 }
 
 }  // namespace likeness::volume::detail
