@@ -2,6 +2,8 @@ add_library(likeness_mesh
   triangle_mesh.cpp
   mesh_topology.cpp
   reader_support.cpp
+  triangulate_polygon.cpp
+  polygon_list.cpp
   obj_reader.cpp
   stl_reader.cpp
   ply_reader.cpp

@@ -4,6 +4,7 @@
 
 #include "core/error.h"
 #include "core/text_lines.h"
+#include "mesh/polygon_list.h"
 #include "mesh/reader_support.h"
 
 namespace likeness::mesh {
@@ -40,6 +41,7 @@ TriangleMesh readObj(std::istream& in, const std::string& name) {
     bool everyCornerHasNormal = true;
     std::vector<std::string_view> tokens;
     std::vector<int> corners;
+    detail::PolygonList polygons("line");
     TextLines lines(text);
     std::string_view row;
     while (lines.next(row)) {
@@ -65,6 +67,7 @@ TriangleMesh readObj(std::istream& in, const std::string& name) {
             }
         } else if (key == "f") {
             if (tokens.size() < 4) throwFileError(name, "face with fewer than three corners" + atLine(line));
+            detail::requirePolygonCorners(tokens.size() - 1, name, atLine(line));
             corners.clear();
             for (std::size_t c = 1; c < tokens.size(); ++c) {
                 const std::string_view corner = tokens[c];
@@ -82,12 +85,13 @@ TriangleMesh readObj(std::istream& in, const std::string& name) {
                     normalOf[v] = n;
                 corners.push_back(v);
             }
-            detail::appendFan(corners, mesh.faces);
+            polygons.add(corners, line);
         } else if (!isKeyword(key)) {
             throwFileError(name, "unexpected bytes " + quoted(key) + " (not a text OBJ file?)" + atLine(line));
         }
         // vt, vp, g, o, s, l, p, usemtl, mtllib and other statements do not shape the surface.
     }
+    polygons.triangulate(mesh, name);
     if (!fileNormals.empty() && everyCornerHasNormal && !mesh.faces.empty()) {
         mesh.normals.assign(mesh.positions.size(), Vec3::Zero());
         for (std::size_t v = 0; v < normalOf.size(); ++v)

@@ -1,6 +1,6 @@
 #pragma once
 // Wavefront OBJ input: `v` positions, `vn` normals, `f` faces in the forms i, i/t, i//n and i/t/n
-// with 1-based or negative (relative) indices; polygons are fan-triangulated. Texture
+// with 1-based or negative (relative) indices; polygons are triangulated (triangulatePolygon). Texture
 // coordinates, groups and materials are ignored.
 
 #include <iosfwd>

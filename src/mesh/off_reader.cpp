@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "mesh/polygon_list.h"
 #include "mesh/reader_support.h"
 
 namespace likeness::mesh {
@@ -88,6 +89,7 @@ TriangleMesh readOff(std::istream& in, const std::string& name) {
         }
     }
     std::vector<int> corners;
+    detail::PolygonList polygons("line");
     for (long long i = 0; i < nf; ++i) {
         if (!source.next(tokens, line))
             throwFileError(name, "file ends after " + std::to_string(i) + " of " + std::to_string(nf) +
@@ -95,6 +97,7 @@ TriangleMesh readOff(std::istream& in, const std::string& name) {
         const long long n = detail::parseInteger(tokens[0], name, line, "a face corner count");
         if (n < 3)
             throwFileError(name, "face with " + std::to_string(n) + " corners (at least 3 needed)" + atLine(line));
+        detail::requirePolygonCorners(static_cast<std::size_t>(n), name, atLine(line));
         if (static_cast<long long>(tokens.size()) < n + 1)
             throwFileError(name, "face lists fewer indices than its count " + std::to_string(n) + atLine(line));
         corners.clear();
@@ -105,8 +108,9 @@ TriangleMesh readOff(std::istream& in, const std::string& name) {
                                          " vertices)" + atLine(line));
             corners.push_back(static_cast<int>(v));
         }
-        detail::appendFan(corners, mesh.faces);
+        polygons.add(corners, line);
     }
+    polygons.triangulate(mesh, name);
     detail::finishRead(mesh, name);
     return mesh;
 }

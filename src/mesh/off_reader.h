@@ -1,6 +1,6 @@
 #pragma once
 // OFF input (ASCII; also the COFF / NOFF / CNOFF variants): a header, "#V #F #E" counts, one
-// vertex per line, then faces as "n i1 ... in" (polygons fan-triangulated, trailing colours
+// vertex per line, then faces as "n i1 ... in" (polygons triangulated by triangulatePolygon, trailing colours
 // ignored). '#' starts a comment anywhere. Binary OFF is rejected with a clear error.
 
 #include <iosfwd>

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "mesh/polygon_list.h"
 #include "mesh/reader_support.h"
 
 namespace likeness::mesh {
@@ -244,6 +245,7 @@ TriangleMesh readPly(std::istream& in, const std::string& name) {
     bool sawVertex = false;
     std::vector<double> values;
     std::vector<int> corners;
+    detail::PolygonList polygons("face");
     for (const Element& e : h.elements) {
         if (e.properties.empty()) continue;          // nothing to read, whatever the count says
         const std::size_t cap = cursor.remaining();  // every instance takes at least one byte
@@ -299,7 +301,6 @@ TriangleMesh readPly(std::istream& in, const std::string& name) {
                     list = static_cast<int>(k);
             if (list < 0) throwFileError(name, "face element has no list property 'vertex_indices'");
             if (!isInteger(e.properties[list].type)) throwFileError(name, "face indices are not of an integer type");
-            mesh.faces.reserve(std::min<std::uint64_t>(e.count, cap));
             for (std::uint64_t i = 0; i < e.count; ++i) {
                 for (std::size_t k = 0; k < e.properties.size(); ++k) {
                     const Property& p = e.properties[k];
@@ -317,6 +318,7 @@ TriangleMesh readPly(std::istream& in, const std::string& name) {
                         throwFileError(name, "face " + std::to_string(i) + " has " +
                                                  std::to_string(static_cast<long long>(n)) +
                                                  " vertices (at least 3 needed)" + cursor.where());
+                    detail::requirePolygonCorners(static_cast<std::size_t>(n), name, cursor.where());
                     corners.clear();
                     for (double j = 0; j < n; ++j) {
                         const double v = cursor.value(p.type, "a vertex index");
@@ -326,7 +328,7 @@ TriangleMesh readPly(std::istream& in, const std::string& name) {
                                                      cursor.where());
                         corners.push_back(static_cast<int>(v));
                     }
-                    detail::appendFan(corners, mesh.faces);
+                    polygons.add(corners, i);
                 }
             }
         } else {
@@ -343,12 +345,8 @@ TriangleMesh readPly(std::istream& in, const std::string& name) {
         }
     }
     if (!sawVertex) throwFileError(name, "no vertex element");
-    for (std::size_t i = 0; i < mesh.faces.size(); ++i)
-        for (int k = 0; k < 3; ++k)
-            if (mesh.faces[i][k] >= static_cast<int>(mesh.positions.size()))
-                throwFileError(name, "triangle " + std::to_string(i) + " refers to vertex " +
-                                         std::to_string(mesh.faces[i][k]) + " but there are " +
-                                         std::to_string(mesh.positions.size()));
+    polygons.requireIndicesBelow(mesh.positions.size(), name);
+    polygons.triangulate(mesh, name);
     for (Vec3& n : mesh.normals)
         if (n.norm() > 0.0) n.normalize();
     detail::finishRead(mesh, name);

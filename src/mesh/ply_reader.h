@@ -1,7 +1,7 @@
 #pragma once
 // PLY input: ASCII, binary_little_endian and binary_big_endian. Reads vertex x y z (any scalar
 // type) and optional nx ny nz, and the face list `vertex_indices` (or `vertex_index`) with any
-// integer count and index types; polygons are fan-triangulated. Other properties and elements
+// integer count and index types; polygons are triangulated (triangulatePolygon). Other properties and elements
 // are skipped.
 
 #include <iosfwd>

@@ -73,10 +73,6 @@ void splitTokens(std::string_view line, std::vector<std::string_view>& tokens) {
     }
 }
 
-void appendFan(const std::vector<int>& corners, std::vector<Eigen::Vector3i>& faces) {
-    for (std::size_t k = 1; k + 1 < corners.size(); ++k) faces.emplace_back(corners[0], corners[k], corners[k + 1]);
-}
-
 void requireFinite(const Vec3& p, const std::string& name, const std::string& where) {
     if (!p.allFinite()) throwFileError(name, "coordinate is not finite" + where);
 }

@@ -1,6 +1,6 @@
 #pragma once
-// Internals shared by the mesh readers: whole-stream reading, strict number parsing, fan
-// triangulation and the final checks every reader runs. Not part of the public API.
+// Internals shared by the mesh readers: whole-stream reading, strict number parsing and the final
+// checks every reader runs. Not part of the public API.
 
 #include <istream>
 #include <string>
@@ -28,9 +28,6 @@ long long parseInteger(std::string_view token, const std::string& name, std::siz
 
 // Splits `line` at spaces, tabs and \r into `tokens` (views into `line`).
 void splitTokens(std::string_view line, std::vector<std::string_view>& tokens);
-
-// Appends the fan triangulation (c0,c1,c2), (c0,c2,c3), ... of a polygon with >= 3 corners.
-void appendFan(const std::vector<int>& corners, std::vector<Eigen::Vector3i>& faces);
 
 // Throws unless `p` is finite; `where` is appended to the message (e.g. " (line 7)").
 void requireFinite(const Vec3& p, const std::string& name, const std::string& where);

@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "core/text_lines.h"
+#include "mesh/polygon_list.h"
 #include "mesh/reader_support.h"
 #include "mesh/weld_vertices.h"
 
@@ -43,6 +44,7 @@ void readBinary(const std::string& bytes, std::size_t count, const std::string& 
 void readAscii(const std::string& text, const std::string& name, TriangleMesh& mesh) {
     std::vector<std::string_view> tokens;
     std::vector<int> corners;
+    detail::PolygonList polygons("line");
     bool inLoop = false, sawSolid = false;
     TextLines lines(text);
     std::string_view row;
@@ -69,7 +71,8 @@ void readAscii(const std::string& text, const std::string& name, TriangleMesh& m
         } else if (key == "endloop") {
             if (!inLoop) throwFileError(name, "'endloop' without 'outer loop'" + atLine(line));
             if (corners.size() < 3) throwFileError(name, "facet with fewer than three vertices" + atLine(line));
-            detail::appendFan(corners, mesh.faces);
+            detail::requirePolygonCorners(corners.size(), name, atLine(line));
+            polygons.add(corners, line);
             inLoop = false;
         } else if (key == "facet" || key == "endfacet" || key == "endsolid") {
             if (inLoop) throwFileError(name, "'" + std::string(key) + "' inside an unfinished loop" + atLine(line));
@@ -78,6 +81,7 @@ void readAscii(const std::string& text, const std::string& name, TriangleMesh& m
         }
     }
     if (inLoop) throwFileError(name, "file ends inside a facet (truncated?)" + atLine(lines.lineNumber()));
+    polygons.triangulate(mesh, name);
 }
 
 }  // namespace

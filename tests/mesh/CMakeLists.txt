@@ -17,6 +17,9 @@ likeness_add_test_suite(likeness_mesh_tests SHARED
     taubin_smooth_test.cpp
     vertex_adjacency_test.cpp
     decimate_test.cpp
+    triangulate_polygon_test.cpp
+    polygon_faces_test.cpp
     mesh_topology_test.cpp
   LIBS likeness::mesh
   LABELS mesh)
+
