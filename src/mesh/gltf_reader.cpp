@@ -7,12 +7,57 @@
 #include <tiny_gltf.h>
 
 #include "core/error.h"
+#include "core/json_file.h"
+#include "core/log.h"
 #include "mesh/reader_support.h"
 
 namespace likeness::mesh {
 namespace {
 
 using Mat4 = Eigen::Matrix4d;
+
+constexpr const char* kDraco = "KHR_draco_mesh_compression";
+constexpr const char* kDracoRefused =
+    "Draco-compressed meshes (KHR_draco_mesh_compression) are not supported; export without Draco compression";
+
+std::uint32_t littleUint32(const std::string& bytes, std::size_t at) {
+    std::uint32_t v = 0;
+    for (int k = 3; k >= 0; --k) v = v << 8 | static_cast<unsigned char>(bytes[at + k]);
+    return v;
+}
+
+// The JSON text of a .gltf, or of a .glb's first chunk; throws for a glTF 1.0 binary (header version 1).
+std::string jsonText(const std::string& bytes, const std::string& name) {
+    if (bytes.size() < 12 || bytes.compare(0, 4, "glTF") != 0) return bytes;
+    if (littleUint32(bytes, 4) == 1) throwFileError(name, "glTF 1.0 is not supported; convert to glTF 2.0");
+    if (bytes.size() < 20 || littleUint32(bytes, 16) != 0x4E4F534Au) return {};  // "JSON"; tinygltf says what is wrong
+    return bytes.substr(20, std::min<std::size_t>(littleUint32(bytes, 12), bytes.size() - 20));
+}
+
+bool listsString(const Json& doc, const char* key, const char* value) {
+    const auto it = doc.find(key);
+    if (it == doc.end() || !it->is_array()) return false;
+    for (const Json& v : *it)
+        if (v.is_string() && v.get<std::string>() == value) return true;
+    return false;
+}
+
+// Refuses plainly what tinygltf would refuse obscurely: glTF 1.0 (asset.version 1.x, or its dictionaries
+// where 2.0 has arrays) and required Draco compression. A file that is no JSON is left to tinygltf.
+void refuseUnsupported(const std::string& bytes, const std::string& name) {
+    const Json doc = Json::parse(jsonText(bytes, name), nullptr, false);
+    if (!doc.is_object()) return;
+    bool version1 = false;
+    if (const auto asset = doc.find("asset"); asset != doc.end() && asset->is_object()) {
+        const auto v = asset->find("version");
+        if (v != asset->end() && v->is_string()) version1 = v->get<std::string>().starts_with("1");
+        if (v != asset->end() && v->is_number()) version1 = v->get<double>() < 2.0;
+    }
+    for (const char* key : {"meshes", "accessors", "nodes", "buffers"})
+        if (const auto it = doc.find(key); it != doc.end() && it->is_object() && !it->empty()) version1 = true;
+    if (version1) throwFileError(name, "glTF 1.0 is not supported; convert to glTF 2.0");
+    if (listsString(doc, "extensionsRequired", kDraco)) throwFileError(name, kDracoRefused);
+}
 
 bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
     return true;  // geometry only: never decode untrusted image bytes
@@ -94,10 +139,35 @@ std::uint32_t readIndex(const AccessorView& v, std::size_t i) {
     }
 }
 
+bool isTriangleMode(int mode) {
+    return mode < 0 || mode == TINYGLTF_MODE_TRIANGLES || mode == TINYGLTF_MODE_TRIANGLE_STRIP ||
+           mode == TINYGLTF_MODE_TRIANGLE_FAN;
+}
+
+// Appends the triangles of a TRIANGLES, TRIANGLE_STRIP or TRIANGLE_FAN index list, offset by `base`, as
+// glTF 2.0 (section 3.7.2.1) orders them: strip triangle i is (i, i+1+i%2, i+2-i%2), alternating the
+// winding; fan triangle i is (i+1, i+2, 0). The triangles a strip repeats an index in (to join pieces)
+// are left out.
+void appendTriangles(const std::vector<std::uint32_t>& v, int mode, int base, std::vector<Eigen::Vector3i>& faces) {
+    const auto add = [&](std::size_t a, std::size_t b, std::size_t c) {
+        if (mode != TINYGLTF_MODE_TRIANGLES && (v[a] == v[b] || v[b] == v[c] || v[a] == v[c])) return;
+        faces.emplace_back(base + static_cast<int>(v[a]), base + static_cast<int>(v[b]), base + static_cast<int>(v[c]));
+    };
+    if (mode == TINYGLTF_MODE_TRIANGLES)
+        for (std::size_t i = 0; i + 2 < v.size(); i += 3) add(i, i + 1, i + 2);
+    else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP)
+        for (std::size_t i = 0; i + 2 < v.size(); ++i) add(i, i + 1 + i % 2, i + 2 - i % 2);
+    else
+        for (std::size_t i = 0; i + 2 < v.size(); ++i) add(i + 1, i + 2, 0);
+}
+
 void appendPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& prim, const Mat4& world,
                      const std::string& name, TriangleMesh& out) {
     const auto pos = prim.attributes.find("POSITION");
     if (pos == prim.attributes.end()) throwFileError(name, "a triangle primitive has no POSITION attribute");
+    if (prim.extensions.count(kDraco) && pos->second >= 0 && pos->second < static_cast<int>(model.accessors.size()) &&
+        model.accessors[pos->second].bufferView < 0)
+        throwFileError(name, kDracoRefused);  // no uncompressed fallback
     const AccessorView P = viewOf(model, pos->second, TINYGLTF_TYPE_VEC3, name, "POSITION");
     if (P.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT) throwFileError(name, "POSITION is not of float type");
     AccessorView N;
@@ -136,17 +206,15 @@ void appendPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& pr
         indices.resize(P.count);
         for (std::size_t i = 0; i < P.count; ++i) indices[i] = static_cast<std::uint32_t>(i);
     }
-    if (indices.size() % 3 != 0)
+    const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
+    if (mode == TINYGLTF_MODE_TRIANGLES && indices.size() % 3 != 0)
         throwFileError(name,
                        "triangle primitive has " + std::to_string(indices.size()) + " indices (not a multiple of 3)");
-    for (std::size_t i = 0; i < indices.size(); i += 3) {
-        for (int k = 0; k < 3; ++k)
-            if (indices[i + k] >= P.count)
-                throwFileError(name, "index " + std::to_string(indices[i + k]) + " out of range (" +
-                                         std::to_string(P.count) + " vertices in the primitive)");
-        out.faces.emplace_back(static_cast<int>(base + indices[i]), static_cast<int>(base + indices[i + 1]),
-                               static_cast<int>(base + indices[i + 2]));
-    }
+    for (const std::uint32_t i : indices)
+        if (i >= P.count)
+            throwFileError(name, "index " + std::to_string(i) + " out of range (" + std::to_string(P.count) +
+                                     " vertices in the primitive)");
+    appendTriangles(indices, mode, static_cast<int>(base), out.faces);
 }
 
 }  // namespace
@@ -154,6 +222,7 @@ void appendPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& pr
 std::vector<NamedMesh> readGltfScene(std::istream& in, const std::string& name, const std::string& baseDir) {
     const std::string bytes = detail::readAll(in, name);
     if (bytes.empty()) throwFileError(name, "empty file");
+    refuseUnsupported(bytes, name);
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(&skipImage, nullptr);
     tinygltf::Model model;
@@ -168,6 +237,7 @@ std::vector<NamedMesh> readGltfScene(std::istream& in, const std::string& name, 
     if (!ok) throwFileError(name, "not a valid glTF 2.0 file: " + detail::quoted(err.empty() ? warn : err, 160));
 
     std::vector<NamedMesh> scene;
+    std::size_t pointsAndLines = 0;  // primitives of modes POINTS, LINES, LINE_LOOP, LINE_STRIP
     std::vector<char> visiting(model.nodes.size(), 0);
     std::function<void(int, const Mat4&, int)> visit = [&](int index, const Mat4& parent, int depth) {
         if (index < 0 || index >= static_cast<int>(model.nodes.size()))
@@ -188,8 +258,13 @@ std::vector<NamedMesh> readGltfScene(std::istream& in, const std::string& name, 
                          : !mesh.name.empty() ? mesh.name
                                               : "node" + std::to_string(index);
             for (const auto& prim : mesh.primitives)
-                if (prim.mode == TINYGLTF_MODE_TRIANGLES || prim.mode == -1)
+                if (isTriangleMode(prim.mode))
                     appendPrimitive(model, prim, world, name, named.mesh);
+                else if (prim.mode <= TINYGLTF_MODE_LINE_STRIP)
+                    ++pointsAndLines;
+                else
+                    throwFileError(name, "mesh " + std::to_string(node.mesh) + " has a primitive of unknown mode " +
+                                             std::to_string(prim.mode));
             named.mesh.validate(name);
             if (!named.mesh.faces.empty()) scene.push_back(std::move(named));
         }
@@ -204,6 +279,11 @@ std::vector<NamedMesh> readGltfScene(std::istream& in, const std::string& name, 
     } else {
         for (std::size_t i = 0; i < model.nodes.size(); ++i) visit(static_cast<int>(i), Mat4::Identity(), 0);
     }
+    if (pointsAndLines > 0 && scene.empty())
+        throwFileError(name, "has only point and line primitives, no triangles to read");
+    if (pointsAndLines > 0)
+        logWarning(name + ": skipped " + std::to_string(pointsAndLines) +
+                   " point and line primitives (only triangles, strips and fans are read)");
     return scene;
 }
 

@@ -19,6 +19,7 @@ likeness_add_test_suite(likeness_mesh_tests SHARED
     decimate_test.cpp
     triangulate_polygon_test.cpp
     polygon_faces_test.cpp
+    gltf_reader_test.cpp
     mesh_topology_test.cpp
   LIBS likeness::mesh
   LABELS mesh)
