@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "core/log.h"
 #include "mesh/polygon_list.h"
 #include "mesh/reader_support.h"
 
@@ -162,9 +163,17 @@ class Cursor {
 struct Header {
     Format format = Format::Ascii;
     std::vector<Element> elements;
-    std::size_t bodyStart = 0;  // byte offset after "end_header\n"
-    std::size_t bodyLine = 0;   // line number of the first body line (ASCII)
+    std::size_t bodyStart = 0;                       // byte offset after "end_header\n"
+    std::size_t bodyLine = 0;                        // line number of the first body line (ASCII)
+    std::size_t skippedLines = 0, firstSkipped = 0;  // unknown lines before the first element
 };
+
+// Printable ASCII (and tabs, a trailing \r) only: a header line, not binary junk.
+bool isText(std::string_view row) {
+    for (char c : row)
+        if (!((c >= 0x20 && c < 0x7f) || c == '\t' || c == '\r')) return false;
+    return true;
+}
 
 Header parseHeader(const std::string& bytes, const std::string& name) {
     Header h;
@@ -221,6 +230,10 @@ Header parseHeader(const std::string& bytes, const std::string& name) {
             h.bodyStart = pos;
             h.bodyLine = line + 1;
             return h;
+        } else if (h.elements.empty() && isText(row)) {
+            // A note without 'comment' (Blender 2.4x writes "Created by Blender3D ..."): read past it, as
+            // Turk's ply.c does. After an element it could be a misspelt 'property' that shifts the data.
+            if (h.skippedLines++ == 0) h.firstSkipped = line;
         } else {
             throwFileError(name, "unexpected header line starting with " + quoted(key) + atLine(line));
         }
@@ -240,6 +253,9 @@ TriangleMesh readPly(std::istream& in, const std::string& name) {
     const std::string bytes = detail::readAll(in, name);
     if (bytes.empty()) throwFileError(name, "empty file");
     const Header h = parseHeader(bytes, name);
+    if (h.skippedLines > 0)
+        logWarning(name + ": skipped " + std::to_string(h.skippedLines) +
+                   " header line(s) without a PLY keyword (the first at line " + std::to_string(h.firstSkipped) + ")");
     Cursor cursor(bytes, h.bodyStart, h.bodyLine, h.format, name);
     TriangleMesh mesh;
     bool sawVertex = false;

@@ -55,3 +55,22 @@ TEST_CASE("PLY binary big-endian with int16 counts and uint indices", "[mesh][pl
     std::istringstream cut(s.substr(0, s.size() - 2));
     CHECK_THROWS_WITH(readPly(cut, "cut.ply"), Catch::Contains("cut.ply") && Catch::Contains("byte"));
 }
+
+TEST_CASE("PLY header: a note without 'comment' before the elements is read past, not after", "[mesh][ply]") {
+    const std::string body = "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+    const std::string elements =
+        "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+        "element face 1\nproperty list uchar uint vertex_indices\n";
+    // The third line of Wuson.ply in Debian's assimp-testmodels, as Blender 2.47 wrote it.
+    std::istringstream blender("ply\nformat ascii 1.0\nCreated by Blender3D 247 - www.blender.org, source file: \n" +
+                               elements + body);
+    CHECK(readPly(blender, "wuson.ply").faceCount() == 1);
+    std::istringstream late(
+        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+        "propery float z\nelement face 1\nproperty list uchar uint vertex_indices\n" +
+        body);
+    CHECK_THROWS_WITH(readPly(late, "late.ply"),
+                      Catch::Contains("late.ply") && Catch::Contains("'propery'") && Catch::Contains("line 6"));
+    std::istringstream junk("ply\nformat ascii 1.0\n\x01\x02junk\n" + elements + body);
+    CHECK_THROWS_WITH(readPly(junk, "junk.ply"), Catch::Contains("junk.ply") && Catch::Contains("line 3"));
+}
