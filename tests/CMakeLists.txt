@@ -19,9 +19,14 @@ endif()
 
 # A CTest test that runs nothing and reports `what` as left out for want of the development data (shown as
 # skipped; tools/test.sh prints what was left out). LIST_SUITE: a suite whose [shared] cases it names.
+# DATA and ABOUT: another folder it wants, and what that folder is (default: the development data).
 function(likeness_left_out name what)
-  cmake_parse_arguments(ARG "" "LIST_SUITE" "" ${ARGN})
-  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DWHAT=${what}" "-DDATA=${LIKENESS_SHARED_DATA}"
+  cmake_parse_arguments(ARG "" "LIST_SUITE;DATA;ABOUT" "" ${ARGN})
+  if(NOT ARG_DATA)
+    set(ARG_DATA ${LIKENESS_SHARED_DATA})
+    set(ARG_ABOUT "the development data")
+  endif()
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DWHAT=${what}" "-DDATA=${ARG_DATA}" "-DABOUT=${ARG_ABOUT}"
                                 "-DSUITE=${ARG_LIST_SUITE}" -P ${PROJECT_SOURCE_DIR}/tests/left_out.cmake)
   set_tests_properties(${name} PROPERTIES LABELS left-out SKIP_REGULAR_EXPRESSION "left out for want of")
 endfunction()

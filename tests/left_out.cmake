@@ -1,6 +1,9 @@
 # Reports test cases left out for want of the development data (a CTest test that runs nothing; its output
-# matches the test's SKIP_REGULAR_EXPRESSION). -DWHAT=<what>, -DDATA=<folder>, -DSUITE=<Catch2 executable> (optional:
-# its [shared] cases are listed by name).
+# matches the test's SKIP_REGULAR_EXPRESSION). -DWHAT=<what>, -DDATA=<folder>, -DABOUT=<what the folder is>,
+# -DSUITE=<Catch2 executable> (optional: its [shared] cases are listed by name).
+if(NOT ABOUT)
+  set(ABOUT "the development data")
+endif()
 set(names "")
 if(SUITE)
   execute_process(COMMAND ${SUITE} --list-test-names-only "[shared]" OUTPUT_VARIABLE names OUTPUT_STRIP_TRAILING_WHITESPACE)
@@ -13,7 +16,7 @@ if(names)
   if(count EQUAL 1)
     set(cases "case")
   endif()
-  message("left out for want of ${DATA} (the development data): ${WHAT}, ${count} ${cases}:${names}")
+  message("left out for want of ${DATA} (${ABOUT}): ${WHAT}, ${count} ${cases}:${names}")
 else()
-  message("left out for want of ${DATA} (the development data): ${WHAT}")
+  message("left out for want of ${DATA} (${ABOUT}): ${WHAT}")
 endif()

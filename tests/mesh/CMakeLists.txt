@@ -24,3 +24,15 @@ likeness_add_test_suite(likeness_mesh_tests SHARED
   LIBS likeness::mesh
   LABELS mesh)
 
+# Debian's assimp-testmodels corpus (100 mesh files from many exporters), read where the package is installed.
+set(LIKENESS_ASSIMP_MODELS "/usr/share/assimp/models" CACHE PATH "The assimp-testmodels corpus, for likeness_mesh_corpus")
+add_executable(likeness_mesh_corpus corpus_test.cpp)
+target_link_libraries(likeness_mesh_corpus PRIVATE likeness_test_main likeness::mesh)
+if(IS_DIRECTORY "${LIKENESS_ASSIMP_MODELS}")
+  add_test(NAME likeness_mesh_corpus COMMAND likeness_mesh_corpus)
+  set_tests_properties(likeness_mesh_corpus PROPERTIES LABELS "mesh;corpus"
+                       ENVIRONMENT "LIKENESS_ASSIMP_MODELS=${LIKENESS_ASSIMP_MODELS}")
+else()
+  likeness_left_out(likeness_mesh_corpus "the mesh readers on Debian's assimp-testmodels"
+                    DATA ${LIKENESS_ASSIMP_MODELS} ABOUT "the assimp-testmodels package")
+endif()
