@@ -13,7 +13,7 @@
 namespace likeness::mesh::detail {
 
 // The most corners one polygon may have. Ear clipping a concave polygon of this size takes about
-// 0.1 s at worst (docs/formats.md); larger polygons are refused rather than risk minutes and gigabytes.
+// 0.1 s (docs/formats.md); larger polygons are refused rather than risk minutes and gigabytes.
 inline constexpr std::size_t kMaxPolygonCorners = 65536;
 
 // Throws Error "<name>: polygon with N corners, more than the 65536 allowed<where>" when n exceeds the limit.

@@ -16,6 +16,10 @@ namespace {
 // Below this |cross| / (longest edge)², a triangle of a polygon counts as having no area.
 constexpr double kFlatTriangle = 1e-12;
 
+// Convex polygons of up to this many corners are fanned from their first corner. Larger ones are ear-clipped
+// too: a fan of n slivers as long as the polygon is wide costs whoever samples the mesh dearly.
+constexpr std::size_t kFanCorners = 16;
+
 // The polygon's corners with cyclic consecutive repeats removed; adds the number removed to `dropped`.
 std::vector<int> distinctCorners(std::span<const int> corners, std::size_t& dropped) {
     std::vector<int> ring;
@@ -83,12 +87,15 @@ class CornerGrid {
         ny_ = std::clamp(static_cast<int>(size.y() / cell_) + 1, 1, 4096);
         cells_.resize(static_cast<std::size_t>(nx_) * ny_);
         rowCount_.assign(ny_, 0);
+        blockCount_.assign(static_cast<std::size_t>(ny_) * blocksPerRow(), 0);
     }
 
     void insert(int k) {
         const int y = cellOf(p_[k].y(), lo_.y(), ny_);
-        cells_[cellOf(p_[k].x(), lo_.x(), nx_) + nx_ * y].push_back(k);
+        const int x = cellOf(p_[k].x(), lo_.x(), nx_);
+        cells_[x + nx_ * y].push_back(k);
         ++rowCount_[y];
+        ++blockCount_[y * blocksPerRow() + x / kBlock];
     }
 
     // Calls `visit(corner)` for the corners in the cells that meet triangle ABC, row by row so that a long
@@ -118,6 +125,11 @@ class CornerGrid {
             if (xLo > xHi) continue;
             const int x0 = cellOf(xLo, lo_.x(), nx_), x1 = cellOf(xHi, lo_.x(), nx_);
             for (int x = x0; x <= x1; ++x) {
+                int& block = blockCount_[y * blocksPerRow() + x / kBlock];
+                if (block == 0) {
+                    x = (x / kBlock + 1) * kBlock - 1;
+                    continue;
+                }
                 std::vector<int>& cell = cells_[x + nx_ * y];
                 for (std::size_t i = 0; i < cell.size();) {
                     const Visit v = visit(cell[i]);
@@ -128,6 +140,7 @@ class CornerGrid {
                         cell[i] = cell.back();
                         cell.pop_back();
                         --rowCount_[y];
+                        --block;
                     }
                 }
             }
@@ -136,6 +149,10 @@ class CornerGrid {
     }
 
   private:
+    static constexpr int kBlock = 64;  // cells per block of a row, counted to skip empty stretches at once
+
+    int blocksPerRow() const { return (nx_ + kBlock - 1) / kBlock; }
+
     int cellOf(double v, double lo, int n) const {
         return static_cast<int>(std::clamp((v - lo) / cell_, 0.0, n - 1.0));
     }
@@ -146,7 +163,8 @@ class CornerGrid {
     double cell_ = 1.0;
     int nx_ = 1, ny_ = 1;
     std::vector<std::vector<int>> cells_;
-    std::vector<int> rowCount_;  // corners held per row, to skip empty rows at once
+    std::vector<int> rowCount_;    // corners held per row, to skip empty rows at once
+    std::vector<int> blockCount_;  // corners held per block of kBlock cells of a row
 };
 
 // Ear clipping of the counter-clockwise polygon `p` (corners 0..n-1), reporting triangles as corner triples.
@@ -165,23 +183,41 @@ class EarClipper {
         for (int k = 0; k < n; ++k) track(k);
     }
 
-    // Emits n - 2 triangles through `emit(a, b, c)`. Candidates wait in a first-in first-out queue: every
-    // convex corner at the start, then the two neighbours of each cut, the only corners whose ear test can
-    // change (so about 3n tests in all). When the queue runs dry early (a self-intersecting polygon), a
-    // convex corner is cut regardless, else any corner.
+    // Emits n - 2 triangles through `emit(a, b, c)`. Candidates are taken in rounds: every convex corner
+    // at the start, then the two neighbours of each cut, the only corners whose ear test can change (so
+    // about 3n tests in all). A corner whose neighbour was cut waits for the next round, so each round cuts
+    // every other corner of a convex run and the triangles stay short (a fan of long slivers is what
+    // walking on would give). When no candidate is left early (a self-intersecting polygon), a convex corner
+    // is cut regardless, else any corner.
     template <typename Emit>
     void run(Emit emit) {
         int remaining = static_cast<int>(p_.size());
-        std::vector<int> queue;
+        std::vector<int> current, next, touched(p_.size(), -1), queued(p_.size(), -1);
+        const auto defer = [&](int k, int round) {  // into the next round, once
+            if (queued[k] == round) return;
+            queued[k] = round;
+            next.push_back(k);
+        };
         for (int k = 0; k < remaining; ++k)
-            if (turn(k) > 0.0) queue.push_back(k);
+            if (turn(k) > 0.0) current.push_back(k);
         std::size_t head = 0;
-        int last = 0;  // a corner still in the polygon
+        int round = 0, last = 0;  // `last`: a corner still in the polygon
         while (remaining > 3) {
             int b = -1;
-            while (b < 0 && head < queue.size()) {
-                const int k = queue[head++];
-                if (!isRemoved(k) && turn(k) > 0.0 && isEar(prev_[k], k, next_[k])) b = k;
+            while (b < 0) {
+                if (head == current.size()) {
+                    if (next.empty()) break;
+                    current.swap(next);
+                    next.clear();
+                    head = 0;
+                    ++round;
+                }
+                const int k = current[head++];
+                if (isRemoved(k)) continue;
+                if (touched[k] == round)
+                    defer(k, round);
+                else if (turn(k) > 0.0 && isEar(prev_[k], k, next_[k]))
+                    b = k;
             }
             if (b < 0) b = anyConvexCorner(last);
             const int a = prev_[b], c = next_[b];
@@ -190,8 +226,8 @@ class EarClipper {
             prev_[c] = a;
             track(a);
             track(c);
-            queue.push_back(a);
-            queue.push_back(c);
+            touched[a] = touched[c] = round;
+            for (const int k : {a, c, prev_[a], next_[c]}) defer(k, round);  // the last two: see foldsBack
             last = c;
             --remaining;
         }
@@ -225,7 +261,16 @@ class EarClipper {
         }
     }
 
+    // True when the edge from `from` to `to`'s neighbour `beyond` doubles back along the cut `from`-`to`: the
+    // cut would run along a straight stretch of the boundary, whose corners are not in the grid, and leave it
+    // as a flat sliver. (It depends on `beyond`, so the corners two steps from a cut are re-queued too.)
+    bool foldsBack(int from, int to, int beyond) const {
+        const Vec2 &F = p_[from], &T = p_[to], &N = p_[beyond];
+        return cross(F, T, N) == 0.0 && (F - T).dot(N - T) > 0.0;
+    }
+
     bool isEar(int a, int b, int c) {
+        if (foldsBack(a, c, next_[c]) || foldsBack(c, a, prev_[a])) return false;
         const Vec2 &A = p_[a], &B = p_[b], &C = p_[c];
         return !grid_.any(A, B, C, [&](int r) {
             if (r == a || r == b || r == c) return CornerGrid::Visit::Keep;
@@ -280,7 +325,7 @@ PolygonDrops triangulatePolygon(const std::vector<Vec3>& positions, std::span<co
     };
     const Vec3 n = polygonNormal(positions, ring);
     const std::vector<Vec2> p = n.norm() > 0.0 ? project(positions, ring, n) : std::vector<Vec2>();
-    if (p.empty() || isConvex(p)) {
+    if (p.empty() || (ring.size() <= kFanCorners && isConvex(p))) {
         for (int k = 1; k + 1 < static_cast<int>(ring.size()); ++k) emit(0, k, k + 1);
         return drops;
     }

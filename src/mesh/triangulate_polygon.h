@@ -1,7 +1,7 @@
 #pragma once
-// Triangulation of one planar or nearly planar polygon given as vertex indices: convex polygons are
-// fanned, others ear-clipped in the plane of their Newell normal; repeated corners and triangles without
-// area are dropped and counted.
+// Triangulation of one planar or nearly planar polygon given as vertex indices: small convex polygons
+// (up to 16 corners) are fanned, others ear-clipped in the plane of their Newell normal; repeated corners
+// and triangles without area are dropped and counted.
 
 #include <cstddef>
 #include <span>
@@ -19,8 +19,8 @@ struct PolygonDrops {
 
 // Appends triangles covering the polygon `corners` (indices into `positions`, in the polygon's order,
 // each < positions.size()) to `faces`, wound as the polygon is. A concave polygon keeps its area exactly;
-// a self-intersecting or non-planar one is covered as well as ear clipping can. O(n) for a convex
-// polygon, O(n r) at worst for one with r reflex corners (a grid of them keeps the usual case near O(n)).
+// a self-intersecting or non-planar one is covered as well as ear clipping can. About 3n ear tests, each
+// against the reflex corners near the candidate (a grid): 0.1 s for a 65 536-corner comb, star or spiral.
 PolygonDrops triangulatePolygon(const std::vector<Vec3>& positions, std::span<const int> corners,
                                 std::vector<Eigen::Vector3i>& faces);
 

@@ -117,6 +117,25 @@ TEST_CASE("triangulatePolygon: a convex polygon gives n-2 fan triangles", "[mesh
     CHECK(faces[9] == Eigen::Vector3i(0, 10, 11));
 }
 
+TEST_CASE("triangulatePolygon: a large convex polygon is cut into short triangles, not a fan of slivers",
+          "[mesh][triangulate]") {
+    std::vector<Vec2> xy;
+    for (int k = 0; k < 1000; ++k)
+        xy.emplace_back(std::cos(k * std::numbers::pi / 500), std::sin(k * std::numbers::pi / 500));
+    const Polygon p = planar(xy);
+    checkExactCover(p);
+    std::vector<Eigen::Vector3i> faces;
+    triangulatePolygon(p.positions, p.corners, faces);
+    // A surface sampler spends (longest edge / spacing)² samples on a triangle: about 2700 units for the
+    // fan of a unit circle of 1000 corners, about (2 pi)² for rounds that halve the ring.
+    double cost = 0.0;
+    for (const auto& f : faces) {
+        const Vec3 &a = p.positions[f[0]], &b = p.positions[f[1]], &c = p.positions[f[2]];
+        cost += std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+    }
+    CHECK(cost < 100.0);
+}
+
 TEST_CASE("triangulatePolygon: concave L, comb and star keep their exact area", "[mesh][triangulate]") {
     checkExactCover(planar({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 3}, {0, 3}}));  // L: area 4
     CHECK(shoelace(planar({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 3}, {0, 3}})) == 4.0);
