@@ -52,6 +52,14 @@ double area(const std::vector<Vec3>& positions, const std::vector<Eigen::Vector3
     return a / 2.0;
 }
 
+// A regular polygon of `n` corners on the unit circle, counter-clockwise.
+Polygon regular(int n) {
+    std::vector<Vec2> xy;
+    for (int k = 0; k < n; ++k)
+        xy.emplace_back(std::cos(2 * std::numbers::pi * k / n), std::sin(2 * std::numbers::pi * k / n));
+    return planar(xy);
+}
+
 // A comb of `teeth` unit-wide teeth of height `height` on a unit-high base, counter-clockwise: 4 * teeth corners.
 Polygon comb(int teeth, double height) {
     std::vector<Vec2> xy = {{0, 0}, {2 * teeth - 1, 0}};
@@ -106,10 +114,7 @@ void checkExactCover(const Polygon& p) {
 }  // namespace
 
 TEST_CASE("triangulatePolygon: a convex polygon gives n-2 fan triangles", "[mesh][triangulate]") {
-    std::vector<Vec2> xy;
-    for (int k = 0; k < 12; ++k)
-        xy.emplace_back(std::cos(k * std::numbers::pi / 6), std::sin(k * std::numbers::pi / 6));
-    const Polygon p = planar(xy);
+    const Polygon p = regular(12);
     checkExactCover(p);
     std::vector<Eigen::Vector3i> faces;
     triangulatePolygon(p.positions, p.corners, faces);
@@ -119,10 +124,7 @@ TEST_CASE("triangulatePolygon: a convex polygon gives n-2 fan triangles", "[mesh
 
 TEST_CASE("triangulatePolygon: a large convex polygon is cut into short triangles, not a fan of slivers",
           "[mesh][triangulate]") {
-    std::vector<Vec2> xy;
-    for (int k = 0; k < 1000; ++k)
-        xy.emplace_back(std::cos(k * std::numbers::pi / 500), std::sin(k * std::numbers::pi / 500));
-    const Polygon p = planar(xy);
+    const Polygon p = regular(1000);
     checkExactCover(p);
     std::vector<Eigen::Vector3i> faces;
     triangulatePolygon(p.positions, p.corners, faces);
