@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <numeric>
+#include <random>
 
 #include "mesh/triangulate_polygon.h"
 
@@ -225,5 +226,30 @@ TEST_CASE("triangulatePolygon: a concave polygon at the corner limit stays fast"
         CHECK(seconds < 2.0);
         CHECK(faces.size() == p.corners.size() - 2);
         CHECK(area(p.positions, faces) == Approx(shoelace(p)).epsilon(1e-9));
+    }
+}
+
+TEST_CASE("triangulatePolygon: random star-shaped polygons keep their area; random tangles stay in range",
+          "[mesh][triangulate]") {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> radius(0.1, 1.0), unit(-1.0, 1.0);
+    for (int trial = 0; trial < 200; ++trial) {
+        const int n = 4 + trial % 60;
+        std::vector<Vec2> xy;  // simple: one corner per direction, at a random distance
+        for (int k = 0; k < n; ++k) {
+            const double t = 2 * std::numbers::pi * k / n, r = radius(rng);
+            xy.emplace_back(r * std::cos(t), r * std::sin(t));
+        }
+        INFO("star-shaped, trial " << trial);
+        checkExactCover(planar(xy));
+
+        Polygon tangle;  // corners anywhere, some repeated: self-intersecting
+        for (int k = 0; k < n; ++k) tangle.positions.emplace_back(unit(rng), unit(rng), 0.1 * unit(rng));
+        for (int k = 0; k < n; ++k) tangle.corners.push_back(static_cast<int>(rng() % n));
+        std::vector<Eigen::Vector3i> faces;
+        const PolygonDrops drops = triangulatePolygon(tangle.positions, tangle.corners, faces);
+        CHECK(faces.size() + drops.triangles <= std::max<std::size_t>(n - drops.corners, 3) - 2);
+        for (const auto& f : faces)
+            for (int c = 0; c < 3; ++c) CHECK((f[c] >= 0 && f[c] < n));
     }
 }
