@@ -14,7 +14,7 @@ using namespace likeness::mesh;
 namespace {
 
 // A comb of three unit-wide teeth 3 high on a unit-high base, counter-clockwise in z = 0: 12 corners,
-// area 5 + 3 * 2 = 11. A fan from the first corner covers the gaps too (area 16.9).
+// area 5 + 3 * 2 = 11. A fan from the first corner covers the gaps too (area 23).
 const char* kCombVertices[] = {"0 0 0", "5 0 0", "5 3 0", "4 3 0", "4 1 0", "3 1 0",
                                "3 3 0", "2 3 0", "2 1 0", "1 1 0", "1 3 0", "0 3 0"};
 constexpr double kCombArea = 11.0;
