@@ -34,18 +34,16 @@ std::vector<int> distinctCorners(std::span<const int> corners, std::size_t& drop
 // Twice the area vector of the polygon (Newell); where it vanishes (a figure eight whose lobes cancel),
 // the largest corner-triangle normal about the centroid, so that the lobes still get a plane.
 Vec3 polygonNormal(const std::vector<Vec3>& positions, const std::vector<int>& ring) {
-    Vec3 n = Vec3::Zero(), centroid = Vec3::Zero();
-    for (std::size_t k = 0; k < ring.size(); ++k) {
-        n += positions[ring[k]].cross(positions[ring[(k + 1) % ring.size()]]);
-        centroid += positions[ring[k]];
-    }
+    Vec3 centroid = Vec3::Zero();
+    for (int c : ring) centroid += positions[c];
     centroid /= static_cast<double>(ring.size());
+    Vec3 n = Vec3::Zero(), fallback = Vec3::Zero();  // about the centroid: no cancellation far from the origin
     double scale = 0.0, best = 0.0;
-    Vec3 fallback = Vec3::Zero();
     for (std::size_t k = 0; k < ring.size(); ++k) {
         const Vec3 a = positions[ring[k]] - centroid, b = positions[ring[(k + 1) % ring.size()]] - centroid;
         scale = std::max(scale, a.squaredNorm());
         const Vec3 c = a.cross(b);
+        n += c;
         if (c.norm() > best) {
             best = c.norm();
             fallback = c;

@@ -159,13 +159,16 @@ TEST_CASE("triangulatePolygon: a tilted, slightly non-planar concave polygon use
     const double flat = shoelace(p);
     const Mat3 r = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
     for (std::size_t k = 0; k < p.positions.size(); ++k)
-        p.positions[k] = r * (p.positions[k] + Vec3(0, 0, k % 2 ? 1e-4 : -1e-4));
+        p.positions[k] = r * (p.positions[k] + Vec3(0, 0, k % 2 ? 1e-4 : -1e-4)) + Vec3(1e6, -2e6, 3e6);  // far off
     std::vector<Eigen::Vector3i> faces;
     triangulatePolygon(p.positions, p.corners, faces);
     CHECK(faces.size() == p.corners.size() - 2);
     CHECK(area(p.positions, faces) == Approx(flat).epsilon(1e-4));  // the 0.1 um zig-zag adds a little
-    for (const auto& f : faces)                                     // every triangle faces the polygon's side
-        CHECK((p.positions[f[1]] - p.positions[f[0]]).cross(p.positions[f[2]] - p.positions[f[0]]).dot(r.col(2)) > 0);
+    // Every triangle faces the polygon's side, but for rounding 10⁶ mm from the origin: the comb's straight
+    // stretches are no longer quite straight there, and a sliver along one may come out at -1e-10 mm².
+    for (const auto& f : faces)
+        CHECK((p.positions[f[1]] - p.positions[f[0]]).cross(p.positions[f[2]] - p.positions[f[0]]).dot(r.col(2)) >
+              -1e-8);
 }
 
 TEST_CASE("triangulatePolygon: repeated corners and flat triangles are dropped and counted", "[mesh][triangulate]") {
