@@ -8,6 +8,8 @@
 #include <limits>
 
 #include "core/error.h"
+#include "core/log.h"
+#include "mesh/polygon_list.h"
 #include "mesh/reader_support.h"
 
 namespace likeness::mesh {
@@ -161,9 +163,17 @@ class Cursor {
 struct Header {
     Format format = Format::Ascii;
     std::vector<Element> elements;
-    std::size_t bodyStart = 0;  // byte offset after "end_header\n"
-    std::size_t bodyLine = 0;   // line number of the first body line (ASCII)
+    std::size_t bodyStart = 0;                       // byte offset after "end_header\n"
+    std::size_t bodyLine = 0;                        // line number of the first body line (ASCII)
+    std::size_t skippedLines = 0, firstSkipped = 0;  // unknown lines before the first element
 };
+
+// Printable ASCII (and tabs, a trailing \r) only: a header line, not binary junk.
+bool isText(std::string_view row) {
+    for (char c : row)
+        if (!((c >= 0x20 && c < 0x7f) || c == '\t' || c == '\r')) return false;
+    return true;
+}
 
 Header parseHeader(const std::string& bytes, const std::string& name) {
     Header h;
@@ -220,6 +230,10 @@ Header parseHeader(const std::string& bytes, const std::string& name) {
             h.bodyStart = pos;
             h.bodyLine = line + 1;
             return h;
+        } else if (h.elements.empty() && isText(row)) {
+            // A note without 'comment' (Blender 2.4x writes "Created by Blender3D ..."): read past it, as
+            // Turk's ply.c does. After an element it could be a misspelt 'property' that shifts the data.
+            if (h.skippedLines++ == 0) h.firstSkipped = line;
         } else {
             throwFileError(name, "unexpected header line starting with " + quoted(key) + atLine(line));
         }
@@ -239,11 +253,15 @@ TriangleMesh readPly(std::istream& in, const std::string& name) {
     const std::string bytes = detail::readAll(in, name);
     if (bytes.empty()) throwFileError(name, "empty file");
     const Header h = parseHeader(bytes, name);
+    if (h.skippedLines > 0)
+        logWarning(name + ": skipped " + std::to_string(h.skippedLines) +
+                   " header line(s) without a PLY keyword (the first at line " + std::to_string(h.firstSkipped) + ")");
     Cursor cursor(bytes, h.bodyStart, h.bodyLine, h.format, name);
     TriangleMesh mesh;
     bool sawVertex = false;
     std::vector<double> values;
     std::vector<int> corners;
+    detail::PolygonList polygons("face");
     for (const Element& e : h.elements) {
         if (e.properties.empty()) continue;          // nothing to read, whatever the count says
         const std::size_t cap = cursor.remaining();  // every instance takes at least one byte
@@ -299,7 +317,6 @@ TriangleMesh readPly(std::istream& in, const std::string& name) {
                     list = static_cast<int>(k);
             if (list < 0) throwFileError(name, "face element has no list property 'vertex_indices'");
             if (!isInteger(e.properties[list].type)) throwFileError(name, "face indices are not of an integer type");
-            mesh.faces.reserve(std::min<std::uint64_t>(e.count, cap));
             for (std::uint64_t i = 0; i < e.count; ++i) {
                 for (std::size_t k = 0; k < e.properties.size(); ++k) {
                     const Property& p = e.properties[k];
@@ -317,6 +334,7 @@ TriangleMesh readPly(std::istream& in, const std::string& name) {
                         throwFileError(name, "face " + std::to_string(i) + " has " +
                                                  std::to_string(static_cast<long long>(n)) +
                                                  " vertices (at least 3 needed)" + cursor.where());
+                    detail::requirePolygonCorners(static_cast<std::size_t>(n), name, cursor.where());
                     corners.clear();
                     for (double j = 0; j < n; ++j) {
                         const double v = cursor.value(p.type, "a vertex index");
@@ -326,7 +344,7 @@ TriangleMesh readPly(std::istream& in, const std::string& name) {
                                                      cursor.where());
                         corners.push_back(static_cast<int>(v));
                     }
-                    detail::appendFan(corners, mesh.faces);
+                    polygons.add(corners, i);
                 }
             }
         } else {
@@ -343,12 +361,8 @@ TriangleMesh readPly(std::istream& in, const std::string& name) {
         }
     }
     if (!sawVertex) throwFileError(name, "no vertex element");
-    for (std::size_t i = 0; i < mesh.faces.size(); ++i)
-        for (int k = 0; k < 3; ++k)
-            if (mesh.faces[i][k] >= static_cast<int>(mesh.positions.size()))
-                throwFileError(name, "triangle " + std::to_string(i) + " refers to vertex " +
-                                         std::to_string(mesh.faces[i][k]) + " but there are " +
-                                         std::to_string(mesh.positions.size()));
+    polygons.requireIndicesBelow(mesh.positions.size(), name);
+    polygons.triangulate(mesh, name);
     for (Vec3& n : mesh.normals)
         if (n.norm() > 0.0) n.normalize();
     detail::finishRead(mesh, name);
