@@ -102,6 +102,7 @@
 #include <tuple>
 
 #include "core/error.h"
+#include "forensic/anatomical_frame.h"
 #include "forensic/dowel_placement.h"
 #include "forensic/frankfurt_horizontal.h"
 #include "forensic/projection_rays.h"
@@ -244,8 +245,49 @@ constexpr double kGonionLateralFractionEar = 0.25;
 // The grid point is refined to the skull vertex furthest down and back within this distance. [tuned]
 constexpr double kGonionRefineMm = 6.0;
 
+// A rule that found no bone for `landmark`: caught where the landmark, and those that need it, can be left out.
+struct RuleFailure : Error {
+    RuleFailure(const std::string& landmark, const std::string& what)
+        : Error("Rhine placement: " + landmark + ": " + what), landmark(landmark), reason(what) {}
+    std::string landmark, reason;
+};
+
 [[noreturn]] void fail(const std::string& landmark, const std::string& what) {
-    throw Error("Rhine placement: " + landmark + ": " + what);
+    throw RuleFailure(landmark, what);
+}
+
+// The landmarks left out so far, each once, with the reason.
+struct Skips {
+    std::vector<SkippedLandmark> list;
+
+    bool has(const std::string& name) const {
+        return std::any_of(list.begin(), list.end(), [&](const SkippedLandmark& k) { return k.name == name; });
+    }
+    void add(const std::string& name, const std::string& reason) {
+        if (!has(name)) list.push_back({name, reason});
+    }
+    // `names` left out because `on` was.
+    void dependents(std::initializer_list<std::string> names, const std::string& on) {
+        for (const std::string& name : names) add(name, "depends on " + on);
+    }
+};
+
+// The rule's result, or nothing with the failure recorded in `skips` (the landmark the failure names).
+template <class Rule>
+auto attempt(Skips& skips, Rule&& rule) -> std::optional<decltype(rule())> {
+    try {
+        return rule();
+    } catch (const RuleFailure& f) {
+        skips.add(f.landmark, f.reason);
+        return std::nullopt;
+    }
+}
+
+// `hit`, or nothing with `name` left out for `what`.
+std::optional<Vec3> found(const std::optional<Vec3>& hit, const std::string& name, const std::string& what,
+                          Skips& skips) {
+    if (!hit) skips.add(name, what);
+    return hit;
 }
 
 // printf-style text of the method descriptions and errors; `f` takes doubles only.
@@ -406,18 +448,21 @@ Vec3 findMenton(const ProjectionRays& F, double yANS) {
 }
 
 // The incisal edges' heights: the maxilla runs down the profile from ANS, the mandible up from menton, each until
-// the profile jumps back; a gap between them is an open mouth (the incisal edges).
+// the profile jumps back; a gap between them is an open mouth (the incisal edges). Without a mandible (no
+// menton) the upper edge is where the maxilla's run ends and there is no lower edge.
 struct IncisalEdges {
-    bool open = false;
+    bool open = false, mandible = true;
     double upperY = 0, lowerY = 0;
 };
 
-IncisalEdges findIncisalEdges(const Profile& P, int ians, const Vec3& menton) {
+IncisalEdges findIncisalEdges(const Profile& P, int ians, const std::optional<Vec3>& mentonFound) {
     const int n = int(P.y.size());
     const double yANS = P.y[ians];
-    const double L = yANS - menton.y();
     int iUpper = ians;
     while (iUpper + 1 < n && !std::isnan(P.z[iUpper + 1]) && P.z[iUpper + 1] >= P.z[iUpper] - kProfileJumpMm) ++iUpper;
+    if (!mentonFound) return {false, false, P.y[iUpper], kNaN};
+    const Vec3& menton = *mentonFound;
+    const double L = yANS - menton.y();
     int iLower = std::max(P.near(menton.y()), 0);
     while (iLower - 1 > iUpper && !std::isnan(P.z[iLower - 1]) && P.z[iLower - 1] >= P.z[iLower] - kProfileJumpMm)
         --iLower;
@@ -433,24 +478,42 @@ struct LowerFace {
     int midPhiltrum = -1, upperLip = -1, lowerLip = -1, mentalEminence = -1, chinLipFold = -1;
 };
 
-LowerFace findLowerFace(const Profile& P, double yANS, const Vec3& menton, const IncisalEdges& edges) {
+// Missing indices (-1) are left out in `skips`: the chin's landmarks without a menton.
+LowerFace findLowerFace(const Profile& P, double yANS, const std::optional<Vec3>& menton, const IncisalEdges& edges,
+                        Skips& skips) {
+    auto at = [&](const std::string& name, double h) {
+        return attempt(skips, [&] { return P.at(name, h); }).value_or(-1);
+    };
     const double yProsthion =
         edges.upperY + std::min(kProsthionAboveEdgeMm, kProsthionFraction * (yANS - edges.upperY));
-    const double yInfradentale =
-        edges.lowerY - std::min(kInfradentaleBelowEdgeMm, kInfradentaleFraction * (edges.lowerY - menton.y()));
     LowerFace f;
-    f.midPhiltrum = P.at("mid-philtrum", midway(yANS, yProsthion));
-    f.upperLip = P.at("upper-lip-margin", yProsthion);
-    f.lowerLip = P.at("lower-lip-margin", yInfradentale);
-    f.mentalEminence = P.extreme(menton.y(), menton.y() + kMentalEminenceFraction * (yInfradentale - menton.y()), true);
-    if (f.mentalEminence < 0) fail("mental-eminence", "no chin on the midline profile");
+    f.midPhiltrum = at("mid-philtrum", midway(yANS, yProsthion));
+    f.upperLip = at("upper-lip-margin", yProsthion);
+    if (!menton) {
+        skips.dependents({"lower-lip-margin", "chin-lip-fold", "mental-eminence"}, "beneath-chin");
+        return f;
+    }
+    const double yMenton = menton->y();
+    const double yInfradentale =
+        edges.lowerY - std::min(kInfradentaleBelowEdgeMm, kInfradentaleFraction * (edges.lowerY - yMenton));
+    f.lowerLip = at("lower-lip-margin", yInfradentale);
+    f.mentalEminence = P.extreme(yMenton, yMenton + kMentalEminenceFraction * (yInfradentale - yMenton), true);
+    if (f.mentalEminence < 0) skips.add("mental-eminence", "no chin on the midline profile");
+    if (f.lowerLip < 0 || f.mentalEminence < 0) {
+        skips.dependents({"chin-lip-fold"}, f.lowerLip < 0 ? "lower-lip-margin" : "mental-eminence");
+        return f;
+    }
     f.chinLipFold = P.extreme(P.y[f.mentalEminence] + kStep, P.y[f.lowerLip], false);
-    if (f.chinLipFold < 0) fail("chin-lip-fold", "no bone between mental eminence and lower-lip-margin");
+    if (f.chinLipFold < 0) skips.add("chin-lip-fold", "no bone between mental eminence and lower-lip-margin");
     return f;
 }
 
+// The midline dowels found (indices >= 0, a menton), in the DowelSet's order.
 void appendMidline(std::vector<Placed>& out, const Profile& P, const UpperFace& u, const LowerFace& l,
-                   const Vec3& menton, const IncisalEdges& edges) {
+                   const std::optional<Vec3>& menton, const IncisalEdges& edges) {
+    auto push = [&](const char* name, int i, const std::string& method) {
+        if (i >= 0) out.push_back({name, P.point[i], method});
+    };
     out.push_back({"supraglabella", P.point[u.supraglabella],
                    fmt("midline profile %g mm above glabella", kSupraglabellaAboveMm)});
     out.push_back({"glabella", P.point[u.glabella],
@@ -458,47 +521,60 @@ void appendMidline(std::vector<Placed>& out, const Profile& P, const UpperFace& 
     out.push_back(
         {"nasion", P.point[u.nasion], "most posterior midline profile point between end-of-nasals and glabella"});
     out.push_back({"end-of-nasals", P.point[u.endOfNasals], "last midline profile point before the nasal aperture"});
-    const std::string bite = edges.open ? "open mouth, incisal edges from the profile"
-                                        : fmt("closed mouth, bite at %g of ANS-menton", kClosedBiteFraction);
-    out.push_back({"mid-philtrum", P.point[l.midPhiltrum], "midline profile halfway between ANS and upper-lip-margin"});
-    out.push_back(
-        {"upper-lip-margin", P.point[l.upperLip],
-         fmt("midline profile up to %g mm above the upper incisal edge (", kProsthionAboveEdgeMm) + bite + ")"});
-    out.push_back(
-        {"lower-lip-margin", P.point[l.lowerLip],
-         fmt("midline profile up to %g mm below the lower incisal edge (", kInfradentaleBelowEdgeMm) + bite + ")"});
-    out.push_back(
-        {"chin-lip-fold", P.point[l.chinLipFold], "most posterior midline profile point above mental eminence"});
-    out.push_back({"mental-eminence", P.point[l.mentalEminence], "most anterior midline profile point above menton"});
-    out.push_back(
-        {"beneath-chin", menton, fmt("lowest hit of upward midline rays under the front %g mm", kMentonSearchMm)});
+    const std::string bite = !edges.mandible ? "no mandible, the upper incisal edge where the maxilla's profile ends"
+                             : edges.open    ? "open mouth, incisal edges from the profile"
+                                             : fmt("closed mouth, bite at %g of ANS-menton", kClosedBiteFraction);
+    push("mid-philtrum", l.midPhiltrum, "midline profile halfway between ANS and upper-lip-margin");
+    push("upper-lip-margin", l.upperLip,
+         fmt("midline profile up to %g mm above the upper incisal edge (", kProsthionAboveEdgeMm) + bite + ")");
+    push("lower-lip-margin", l.lowerLip,
+         fmt("midline profile up to %g mm below the lower incisal edge (", kInfradentaleBelowEdgeMm) + bite + ")");
+    push("chin-lip-fold", l.chinLipFold, "most posterior midline profile point above mental eminence");
+    push("mental-eminence", l.mentalEminence, "most anterior midline profile point above menton");
+    if (menton)
+        out.push_back(
+            {"beneath-chin", *menton, fmt("lowest hit of upward midline rays under the front %g mm", kMentonSearchMm)});
 }
 
-// What the bilateral rules take from the midline, local.
+// What the bilateral rules take from the midline, local; what is missing is nothing.
 struct Midline {
     double nasionY = 0, nasionZ = 0;
-    double biteY = 0, lowerEdgeY = 0;  // the upper and lower incisal edges' heights
+    std::optional<double> biteY;       // the upper incisal edge's height
+    std::string noBite;                // why there is no bite height, as a skip reason
     double incisorZ = 0;               // the profile's depth at the bite height
-    Vec3 menton = Vec3::Zero();
+    std::optional<double> lowerEdgeY;  // the lower incisal edge's height (with a mandible)
+    std::optional<Vec3> menton;
 };
 
-// The ten midline dowels, appended to `out`.
-Midline placeMidline(const ProjectionRays& F, std::vector<Placed>& out) {
+// The ten midline dowels, or those the bone allows, appended to `out`; the others left out in `skips`. Throws
+// when the upper face (nasion) is not found: nothing else can be.
+Midline placeMidline(const ProjectionRays& F, std::vector<Placed>& out, Skips& skips) {
     const Profile P = scanProfile(F);
     const UpperFace u = findUpperFace(P);
-    const int ians = findNasalSpine(P, u.endOfNasals);
-    const double yANS = P.y[ians];
-    const Vec3 menton = findMenton(F, yANS);
-    const IncisalEdges edges = findIncisalEdges(P, ians, menton);
-    const LowerFace l = findLowerFace(P, yANS, menton, edges);
-    appendMidline(out, P, u, l, menton, edges);
     Midline m;
     m.nasionZ = P.z[u.nasion];
     m.nasionY = P.y[u.nasion];
+    const std::optional<int> ians = attempt(skips, [&] { return findNasalSpine(P, u.endOfNasals); });
+    if (!ians) {
+        skips.dependents({"upper-lip-margin", "lower-lip-margin", "chin-lip-fold", "mental-eminence", "beneath-chin"},
+                         "mid-philtrum");
+        appendMidline(out, P, u, {}, std::nullopt, {});
+        m.noBite = "depends on mid-philtrum";
+        return m;
+    }
+    const double yANS = P.y[*ians];
+    m.menton = attempt(skips, [&] { return findMenton(F, yANS); });
+    const IncisalEdges edges = findIncisalEdges(P, *ians, m.menton);
+    const LowerFace l = findLowerFace(P, yANS, m.menton, edges, skips);
+    appendMidline(out, P, u, l, m.menton, edges);
+    if (m.menton) m.lowerEdgeY = edges.lowerY;
+    const int incisor = P.near(edges.upperY);
+    if (incisor < 0) {
+        m.noBite = "no incisors on the midline profile at the bite height";
+        return m;
+    }
     m.biteY = edges.upperY;
-    m.lowerEdgeY = edges.lowerY;
-    m.incisorZ = P.z[P.at("occlusal-line", edges.upperY)];
-    m.menton = menton;
+    m.incisorZ = P.z[incisor];
     return m;
 }
 
@@ -539,16 +615,16 @@ OrbitOutline findOrbit(const ProjectionRays& F, int s, double width, const Midli
     return {xc, uMed, uLat, yTop, yBot};
 }
 
-// Around the orbit: the brow ridge and the rim below it, the frontal eminence, the lateral orbit rim.
+// Around the orbit: the brow ridge and the rim below it, the frontal eminence, the lateral orbit rim; those not
+// found are left out in `skips`.
 struct Orbital {
-    Vec3 supraorbital, suborbital, frontalEminence, lateralOrbit;
+    std::optional<Vec3> supraorbital, suborbital, frontalEminence, lateralOrbit;
 };
 
-Orbital findOrbital(const ProjectionRays& F, int s, const OrbitOutline& o, double nasionZ) {
+Orbital findOrbital(const ProjectionRays& F, int s, const OrbitOutline& o, double nasionZ, Skips& skips) {
     const std::string sfx = sideSuffix(s);
     auto need = [&](const std::optional<Vec3>& h, const std::string& name, const std::string& what) {
-        if (!h) fail(name + sfx, what);
-        return *h;
+        return found(h, name + sfx, what, skips);
     };
     const double yc = midway(o.top, o.bottom);
     std::optional<Vec3> so, sub;
@@ -563,8 +639,11 @@ Orbital findOrbital(const ProjectionRays& F, int s, const OrbitOutline& o, doubl
     Orbital r;
     r.supraorbital = need(so, "supraorbital", "no brow ridge above the orbit");
     r.suborbital = need(sub, "suborbital", "no rim below the orbit");
-    r.frontalEminence = need(F.front(s * kFrontalEminenceLateralFraction * o.centre, so->y() + kFrontalEminenceAboveMm),
-                             "frontal-eminence", "no frontal bone");
+    if (so)
+        r.frontalEminence = need(F.front(s * kFrontalEminenceLateralFraction * o.centre, so->y() + kFrontalEminenceAboveMm),
+                                 "frontal-eminence", "no frontal bone");
+    else
+        skips.dependents({"frontal-eminence" + sfx}, "supraorbital" + sfx);
     const auto rim = F.front(s * o.lateral, yc);
     const double zRim = rim ? rim->z() : nasionZ - kRimBehindNasionMm;
     r.lateralOrbit = need(F.cast(Vec3(s * (o.lateral + kLateralOrbitRayStartMm), yc - kLateralOrbitBelowMm,
@@ -690,31 +769,27 @@ std::pair<int, int> findRamus(const BiteScan& scan, int s, const Bite& bite, con
     return {ra, rp};
 }
 
-// Over the second molar, in front of the ramus: the maxilla above the bite and the mandible below it.
-struct Molars {
-    Vec3 supra, sub;
-    double supraY = 0, subY = 0;
-};
+// Over the second molar (depth zM2, in front of the ramus): the maxilla above the bite, halfway between the upper
+// gum line and the cheekbone's lower border (the definition's "about halfway"); its height in `y`.
+Vec3 findSupraM2(const ProjectionRays& F, int s, const BiteScan& scan, double zM2, const Bite& bite,
+                 const Vec3& inferiorMalar, double& y) {
+    auto nearTeeth = [&](const Vec3& q) { return s * q.x() < scan.teethW + kNearTeethMm; };
+    y = midway(bite.at(zM2) + kGumLineMm, inferiorMalar.y());
+    const auto h = F.lateral(s, y, zM2, nearTeeth);
+    if (!h) fail(std::string("supra-m2") + sideSuffix(s), "no maxilla above the second molar");
+    return *h;
+}
 
-Molars findMolars(const ProjectionRays& F, int s, const BiteScan& scan, int ramusFront, const Bite& bite,
-                  double lowerEdgeY, const Vec3& inferiorMalar) {
-    const std::string sfx = sideSuffix(s);
-    auto need = [&](const std::optional<Vec3>& h, const std::string& name, const std::string& what) {
-        if (!h) fail(name + sfx, what);
-        return *h;
-    };
-    const double zM2 = scan.z[ramusFront] + kSecondMolarBeforeRamusMm;
-    const double wTeeth = scan.teethW;
-    auto nearTeeth = [&](const Vec3& q) { return s * q.x() < wTeeth + kNearTeethMm; };
-    Molars m;
-    // halfway between the upper gum line and the cheekbone's lower border (the definition's "about halfway")
-    m.supraY = midway(bite.at(zM2) + kGumLineMm, inferiorMalar.y());
-    m.supra = need(F.lateral(s, m.supraY, zM2, nearTeeth), "supra-m2", "no maxilla above the second molar");
-    const Vec3 border = need(F.below(s * wTeeth, zM2), "sub-m2", "no mandible under the second molar");
-    // halfway between the lower gum line and the mandible's lower border
-    m.subY = midway(lowerEdgeY + bite.rise * (bite.incisorZ - zM2) - kGumLineMm, border.y());
-    m.sub = need(F.lateral(s, m.subY, zM2), "sub-m2", "no mandible below the second molar");
-    return m;
+// There, the mandible below the bite, halfway between the lower gum line and the mandible's lower border.
+Vec3 findSubM2(const ProjectionRays& F, int s, const BiteScan& scan, double zM2, const Bite& bite, double lowerEdgeY,
+               double& y) {
+    const std::string name = std::string("sub-m2") + sideSuffix(s);
+    const auto border = F.below(s * scan.teethW, zM2);
+    if (!border) fail(name, "no mandible under the second molar");
+    y = midway(lowerEdgeY + bite.rise * (bite.incisorZ - zM2) - kGumLineMm, border->y());
+    const auto h = F.lateral(s, y, zM2);
+    if (!h) fail(name, "no mandible below the second molar");
+    return *h;
 }
 
 // ==== gonion rule
@@ -722,13 +797,14 @@ Molars findMolars(const ProjectionRays& F, int s, const BiteScan& scan, int ramu
 // In the side projection, the bone seen below the bite and behind the chin that lies furthest down and back (the
 // outer edge of the angle), refined on the mesh near it: the vertex furthest down and back within kGonionRefineMm
 // (exact under any rigid pre-transform, where the grid is not).
-Vec3 findGonion(const ProjectionRays& F, int s, double width, const Midline& m, const std::optional<Vec3>& ear) {
+Vec3 findGonion(const ProjectionRays& F, int s, double width, const Vec3& menton, double biteY,
+                const std::optional<Vec3>& ear) {
     const mesh::AxisBox& box = F.box();
     std::optional<Vec3> go;
-    const double z0 = ear ? ear->z() : std::max(box.min.z(), m.menton.z() - kGonionMaxBehindMentonMm);
-    const double z1 = ear ? ear->z() + kRamusReachMm : m.menton.z() - kGonionMinBehindMentonMm;
+    const double z0 = ear ? ear->z() : std::max(box.min.z(), menton.z() - kGonionMaxBehindMentonMm);
+    const double z1 = ear ? ear->z() + kRamusReachMm : menton.z() - kGonionMinBehindMentonMm;
     const double lateralMin = (ear ? kGonionLateralFractionEar : kGonionLateralFraction) * width;
-    for (double y = m.menton.y() - kGonionBelowMentonMm; y <= m.biteY - kGonionBelowBiteMm; y += kGridStep)
+    for (double y = menton.y() - kGonionBelowMentonMm; y <= biteY - kGonionBelowBiteMm; y += kGridStep)
         for (double z = z0; z <= z1; z += kGridStep) {
             const auto h = F.lateral(s, y, z);
             if (!h || s * h->x() < lateralMin) continue;
@@ -749,86 +825,167 @@ Vec3 findGonion(const ProjectionRays& F, int s, double width, const Midline& m, 
 
 // ==== one side
 
-// The eleven dowels of side s in the order of the DowelSet; `orbit` receives the orbit found.
-std::vector<Placed> placeSide(const ProjectionRays& F, int s, double width, const Midline& m,
-                              const std::optional<Vec3>& ear, OrbitOutline& orbit) {
-    const std::string sfx = sideSuffix(s);
-    orbit = findOrbit(F, s, width, m);
-    const OrbitOutline& o = orbit;
-    const Orbital orb = findOrbital(F, s, o, m.nasionZ);
-    const Vec3 im = findInferiorMalar(F, s, o, orb.suborbital);
-    const Vec3 zy = findZygion(F, s, o, orb.lateralOrbit, ear);
-    const Vec3 sg = findSupraglenoid(F, s, zy, ear);
-    const Bite bite{m.biteY, m.incisorZ, ear ? std::tan(kOcclusalCantDeg * M_PI / 180.0) : 0.0};
-    const BiteScan scan = scanBite(F, s, bite);
-    const auto [ra, rp] = findRamus(scan, s, bite, ear);
-    const double zRamus = midway(scan.z[ra], scan.z[rp]);
-    const auto olHit = F.lateral(s, bite.at(zRamus), zRamus);
-    if (!olHit) fail("occlusal-line" + sfx, "no ramus");
-    const Vec3 ol = *olHit;
-    const Molars molars = findMolars(F, s, scan, ra, bite, m.lowerEdgeY, im);
-    const Vec3 go = findGonion(F, s, width, m, ear);
+// The bilateral landmarks in the order of the DowelSet (each side's pair together).
+enum SideLandmark {
+    kFrontalEminence, kSupraorbital, kSuborbital, kInferiorMalar, kLateralOrbit, kZygomaticArch, kSupraglenoid,
+    kGonion, kSupraM2, kOcclusalLine, kSubM2, kSideLandmarkCount
+};
+constexpr std::array<const char*, kSideLandmarkCount> kSideNames{
+    "frontal-eminence", "supraorbital", "suborbital", "inferior-malar", "lateral-orbit", "zygomatic-arch",
+    "supraglenoid",     "gonion",       "supra-m2",   "occlusal-line",  "sub-m2"};
 
-    std::vector<Placed> p;
-    p.push_back({"frontal-eminence" + sfx, orb.frontalEminence,
-                 fmt("frontal bone %g mm above supraorbital, %.1f mm lateral", kFrontalEminenceAboveMm,
-                     kFrontalEminenceLateralFraction * o.centre)});
-    p.push_back({"supraorbital" + sfx, orb.supraorbital,
-                 fmt("most anterior point within %g mm above the orbit (top %.1f mm) at x %.1f", kBrowReachMm, o.top,
-                     o.centre)});
-    p.push_back({"suborbital" + sfx, orb.suborbital,
-                 fmt("most anterior point within %g mm below the orbit (bottom %.1f mm) at x %.1f", kRimReachMm,
-                     o.bottom, o.centre)});
-    p.push_back({"inferior-malar" + sfx, im,
-                 fmt("last zygomatic point before the rays jump behind it, x %.1f", midway(o.centre, o.lateral))});
-    p.push_back({"lateral-orbit" + sfx, orb.lateralOrbit,
-                 fmt("45-degree ray %g mm below the orbit centre at the lateral rim (%.1f mm)", kLateralOrbitBelowMm,
-                     o.lateral)});
-    p.push_back({"zygomatic-arch" + sfx, zy,
-                 ear ? "most lateral hit of lateral rays midway between lateral-orbit and the ear opening"
-                     : "most lateral hit of lateral rays around the orbit-floor level"});
-    p.push_back({"supraglenoid" + sfx, sg,
-                 ear ? fmt("lateral surface %g mm above and %g mm in front of porion (the arch root)",
-                           kSupraglenoidAbovePorionMm, kSupraglenoidBeforePorionMm)
-                     : fmt("lateral surface %g mm above and %g mm behind zygion", kSupraglenoidAboveZygionMm,
-                           kSupraglenoidBehindZygionMm)});
-    p.push_back({"gonion" + sfx, go,
-                 ear ? "side projection: furthest down-and-back on the lateral mandible in front of the ear opening"
-                     : "side projection: furthest down-and-back on the lateral mandible below the bite"});
-    p.push_back({"supra-m2" + sfx, molars.supra,
-                 fmt("maxilla over the second molar (%g mm before the ramus), height %.1f", kSecondMolarBeforeRamusMm,
-                     molars.supraY)});
-    p.push_back({"occlusal-line" + sfx, ol, fmt("middle of the ramus at the bite height %.1f", ol.y())});
-    p.push_back({"sub-m2" + sfx, molars.sub, fmt("mandible under the second molar, height %.1f", molars.subY)});
+using SidePlacement = std::array<std::optional<Placed>, kSideLandmarkCount>;
+
+// The bite, ramus and molar dowels of side s (occlusal-line, supra-m2, sub-m2) into `p`; left out in `skips` where
+// the bite, the ramus, the cheekbone or the mandible is missing.
+void placeBiteSide(const ProjectionRays& F, int s, const Midline& m, const std::optional<Vec3>& ear,
+                   const std::optional<Vec3>& inferiorMalar, SidePlacement& p, Skips& skips) {
+    const std::string sfx = sideSuffix(s);
+    if (!m.biteY) {
+        skips.add("occlusal-line" + sfx, m.noBite);
+        skips.dependents({"supra-m2" + sfx, "sub-m2" + sfx}, "occlusal-line" + sfx);
+        return;
+    }
+    const Bite bite{*m.biteY, m.incisorZ, ear ? std::tan(kOcclusalCantDeg * M_PI / 180.0) : 0.0};
+    const auto scan = attempt(skips, [&] { return scanBite(F, s, bite); });
+    const auto ramus = scan ? attempt(skips, [&] { return findRamus(*scan, s, bite, ear); }) : std::nullopt;
+    if (!ramus) {
+        skips.dependents({"supra-m2" + sfx, "sub-m2" + sfx}, "occlusal-line" + sfx);
+        return;
+    }
+    const auto [ra, rp] = *ramus;
+    const double zRamus = midway(scan->z[ra], scan->z[rp]);
+    if (const auto ol = found(F.lateral(s, bite.at(zRamus), zRamus), "occlusal-line" + sfx, "no ramus", skips))
+        p[kOcclusalLine] = {"occlusal-line" + sfx, *ol, fmt("middle of the ramus at the bite height %.1f", ol->y())};
+    const double zM2 = scan->z[ra] + kSecondMolarBeforeRamusMm;
+    double y = 0;
+    if (!inferiorMalar)
+        skips.dependents({"supra-m2" + sfx}, "inferior-malar" + sfx);
+    else if (const auto h = attempt(skips, [&] { return findSupraM2(F, s, *scan, zM2, bite, *inferiorMalar, y); }))
+        p[kSupraM2] = {"supra-m2" + sfx, *h,
+                       fmt("maxilla over the second molar (%g mm before the ramus), height %.1f",
+                           kSecondMolarBeforeRamusMm, y)};
+    if (!m.lowerEdgeY)
+        skips.dependents({"sub-m2" + sfx}, "beneath-chin");
+    else if (const auto h = attempt(skips, [&] { return findSubM2(F, s, *scan, zM2, bite, *m.lowerEdgeY, y); }))
+        p[kSubM2] = {"sub-m2" + sfx, *h, fmt("mandible under the second molar, height %.1f", y)};
+}
+
+// The eleven dowels of side s in the order of the DowelSet, those the bone allows; the others left out in
+// `skips`. `orbit` receives the orbit found, if any (without it nothing on the side is placed).
+SidePlacement placeSide(const ProjectionRays& F, int s, double width, const Midline& m, const std::optional<Vec3>& ear,
+                        std::optional<OrbitOutline>& orbit, Skips& skips) {
+    const std::string sfx = sideSuffix(s);
+    SidePlacement p;
+    orbit = attempt(skips, [&] { return findOrbit(F, s, width, m); });
+    if (!orbit) {
+        const std::string failed = skips.list.back().name;
+        for (const char* name : kSideNames) skips.add(name + sfx, "depends on " + failed);
+        return p;
+    }
+    const OrbitOutline& o = *orbit;
+    const Orbital orb = findOrbital(F, s, o, m.nasionZ, skips);
+    std::optional<Vec3> im, zy, sg;
+    if (orb.suborbital) im = attempt(skips, [&] { return findInferiorMalar(F, s, o, *orb.suborbital); });
+    else skips.dependents({"inferior-malar" + sfx}, "suborbital" + sfx);
+    if (orb.lateralOrbit) zy = attempt(skips, [&] { return findZygion(F, s, o, *orb.lateralOrbit, ear); });
+    else skips.dependents({"zygomatic-arch" + sfx}, "lateral-orbit" + sfx);
+    if (zy) sg = attempt(skips, [&] { return findSupraglenoid(F, s, *zy, ear); });
+    else skips.dependents({"supraglenoid" + sfx}, "zygomatic-arch" + sfx);
+    placeBiteSide(F, s, m, ear, im, p, skips);
+    std::optional<Vec3> go;
+    if (m.menton && m.biteY) go = attempt(skips, [&] { return findGonion(F, s, width, *m.menton, *m.biteY, ear); });
+    else skips.dependents({"gonion" + sfx}, m.menton ? "occlusal-line" + sfx : std::string("beneath-chin"));
+
+    auto put = [&](SideLandmark k, const std::optional<Vec3>& at, const std::string& method) {
+        if (at) p[k] = Placed{kSideNames[k] + sfx, *at, method};
+    };
+    put(kFrontalEminence, orb.frontalEminence,
+        fmt("frontal bone %g mm above supraorbital, %.1f mm lateral", kFrontalEminenceAboveMm,
+            kFrontalEminenceLateralFraction * o.centre));
+    put(kSupraorbital, orb.supraorbital,
+        fmt("most anterior point within %g mm above the orbit (top %.1f mm) at x %.1f", kBrowReachMm, o.top,
+            o.centre));
+    put(kSuborbital, orb.suborbital,
+        fmt("most anterior point within %g mm below the orbit (bottom %.1f mm) at x %.1f", kRimReachMm, o.bottom,
+            o.centre));
+    put(kInferiorMalar, im,
+        fmt("last zygomatic point before the rays jump behind it, x %.1f", midway(o.centre, o.lateral)));
+    put(kLateralOrbit, orb.lateralOrbit,
+        fmt("45-degree ray %g mm below the orbit centre at the lateral rim (%.1f mm)", kLateralOrbitBelowMm,
+            o.lateral));
+    put(kZygomaticArch, zy,
+        ear ? "most lateral hit of lateral rays midway between lateral-orbit and the ear opening"
+            : "most lateral hit of lateral rays around the orbit-floor level");
+    put(kSupraglenoid, sg,
+        ear ? fmt("lateral surface %g mm above and %g mm in front of porion (the arch root)", kSupraglenoidAbovePorionMm,
+                  kSupraglenoidBeforePorionMm)
+            : fmt("lateral surface %g mm above and %g mm behind zygion", kSupraglenoidAboveZygionMm,
+                  kSupraglenoidBehindZygionMm));
+    put(kGonion, go,
+        ear ? "side projection: furthest down-and-back on the lateral mandible in front of the ear opening"
+            : "side projection: furthest down-and-back on the lateral mandible below the bite");
     return p;
 }
 
 // The rules in one frame; also what the Frankfurt horizontal is estimated from.
 struct Pass {
     std::vector<Placed> out;
-    std::array<OrbitOutline, 2> orbit;  // [0] the left (+x), [1] the right
+    Skips skips;
+    std::array<OrbitOutline, 2> orbit;  // [0] the left (+x), [1] the right; a side without, the other's
     double nasionZ = 0;
 };
 
 // `porion` (local, per side; from the Frankfurt estimate once the frame is level) anchors the rules of the
-// arch, the jaw joint and the ramus where it is known (see the header comment).
+// arch, the jaw joint and the ramus where it is known (see the header comment). Throws without nasion or an orbit.
 Pass runRules(const ProjectionRays& F, const std::array<std::optional<Vec3>, 2>& porion = {}) {
     Pass pass;
     const mesh::AxisBox& box = F.box();
     const double width = box.max.x() - box.min.x();
-    const Midline m = placeMidline(F, pass.out);
+    const Midline m = placeMidline(F, pass.out, pass.skips);
     pass.nasionZ = m.nasionZ;
-    std::array<std::vector<Placed>, 2> sides;
+    std::array<SidePlacement, 2> sides;
+    std::array<std::optional<OrbitOutline>, 2> orbits;
     for (int side = 0; side < 2; ++side)
-        sides[side] = placeSide(F, side == 0 ? 1 : -1, width, m, porion[side], pass.orbit[side]);
-    for (std::size_t k = 0; k < sides[0].size(); ++k) {
-        pass.out.push_back(sides[0][k]);
-        pass.out.push_back(sides[1][k]);
-    }
+        sides[side] = placeSide(F, side == 0 ? 1 : -1, width, m, porion[side], orbits[side], pass.skips);
+    if (!orbits[0] && !orbits[1])
+        throw Error("Rhine placement: too little of the skull to orient it: no orbit on either side (" +
+                    pass.skips.list.back().reason + ")");
+    for (int side = 0; side < 2; ++side) pass.orbit[side] = orbits[side] ? *orbits[side] : *orbits[1 - side];
+    for (std::size_t k = 0; k < kSideLandmarkCount; ++k)
+        for (const SidePlacement& placed : sides)
+            if (placed[k]) pass.out.push_back(*placed[k]);
     return pass;
 }
 
+// The catalogue's order of `names`' position: the midline, then the pairs.
+int catalogueIndex(const std::string& name) {
+    static const std::array<const char*, 10> kMidline{
+        "supraglabella",    "glabella",         "nasion",        "end-of-nasals",   "mid-philtrum",
+        "upper-lip-margin", "lower-lip-margin", "chin-lip-fold", "mental-eminence", "beneath-chin"};
+    for (std::size_t i = 0; i < kMidline.size(); ++i)
+        if (name == kMidline[i]) return int(i);
+    for (std::size_t k = 0; k < kSideLandmarkCount; ++k)
+        for (int side = 0; side < 2; ++side)
+            if (name == kSideNames[k] + std::string(sideSuffix(side == 0 ? 1 : -1)))
+                return int(kMidline.size() + 2 * k + side);
+    return int(kMidline.size() + 2 * kSideLandmarkCount);
+}
+
+// The first landmark `later` leaves out that `earlier` placed, as a failure text; empty when none.
+std::string lostLandmark(const Pass& earlier, const Pass& later) {
+    for (const SkippedLandmark& k : later.skips.list)
+        if (!earlier.skips.has(k.name)) return "Rhine placement: " + k.name + ": " + k.reason;
+    return {};
+}
+
 }  // namespace
+
+std::string describeSkipped(const std::vector<SkippedLandmark>& skipped) {
+    std::string text;
+    for (const SkippedLandmark& k : skipped) text += (text.empty() ? "" : ", ") + k.name + " (" + k.reason + ")";
+    return text;
+}
 
 DowelSet placeRhineDowels(const SkullModel& skull, const RhinePlacementOptions& options, RhinePlacementReport* report) {
     SymmetryPlaneOptions so;
@@ -856,17 +1013,29 @@ DowelSet placeRhineDowels(const SkullModel& skull, const RhinePlacementOptions& 
         for (int side = 0; side < 2; ++side)
             if (!ear[side] && ear[1 - side])
                 ear[side] = Vec3(-ear[1 - side]->x(), ear[1 - side]->y(), ear[1 - side]->z());
+        // The estimate alone (no tilt asked for) must not lose a landmark the input frame places.
+        std::string lost;
         try {
-            pass = runRules(ProjectionRays(skull, frame), ear);
-            fh.applied = fh.found;
+            Pass turned = runRules(ProjectionRays(skull, frame), ear);
+            lost = lostLandmark(pass, turned);
+            if (lost.empty() || options.frankfurtTiltDeg != 0.0) {
+                pass = std::move(turned);
+                fh.applied = fh.found;
+            }
         } catch (const Error& e) {
-            // The estimate alone (no tilt asked for) must not lose a placement the input frame gives.
             if (options.frankfurtTiltDeg != 0.0) throw;
+            lost = e.what();
+        }
+        if (!fh.applied && options.frankfurtTiltDeg == 0.0) {
             frame = input;
-            fh.failure = e.what();
+            fh.failure = lost;
         }
     }
     const std::vector<Placed>& out = pass.out;
+    std::vector<SkippedLandmark> skipped = pass.skips.list;
+    std::stable_sort(skipped.begin(), skipped.end(), [](const SkippedLandmark& a, const SkippedLandmark& b) {
+        return catalogueIndex(a.name) < catalogueIndex(b.name);
+    });
 
     DowelSet set;
     set.landmarkSet = "rhine";
@@ -880,6 +1049,9 @@ DowelSet placeRhineDowels(const SkullModel& skull, const RhinePlacementOptions& 
     po.normalRadiusMm = options.normalRadiusMm;
     po.context = "Rhine placement";
     const PlacementReport pr = placeDowels(skull, set, po);
+    if (!anatomicalFrameFromDowels(set))
+        throw Error("Rhine placement: too little of the skull to orient it from the dowels placed; not placed: " +
+                    describeSkipped(skipped));
     if (report) {
         report->planeNormal = frame.rotation.row(0).transpose();  // local x axis in skull coordinates
         report->planeOffset = -frame.translation.x();
@@ -889,6 +1061,7 @@ DowelSet placeRhineDowels(const SkullModel& skull, const RhinePlacementOptions& 
         report->methods.clear();
         for (const Placed& p : out) report->methods.push_back(p.method);
         report->snapDistanceMm = pr.snapDistanceMm;
+        report->skipped = std::move(skipped);
     }
     return set;
 }

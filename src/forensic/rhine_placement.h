@@ -32,20 +32,34 @@ struct RhinePlacementOptions {
     double frankfurtTiltDeg = 0.0;
 };
 
-// How each landmark was found, and the fitted symmetry plane (skull coordinates).
+// A landmark the placement left out: its rule found no bone (a skull without mandible, nasal bones, an arch),
+// or it needs a landmark that was left out, which the reason names ("depends on beneath-chin").
+struct SkippedLandmark {
+    std::string name;    // as in rhine.json, with its -l/-r suffix
+    std::string reason;  // what the rule did not find
+};
+
+// "beneath-chin (no mandible under the front of the skull), gonion-l (depends on beneath-chin)": the list as
+// one line of text, empty when nothing was left out.
+std::string describeSkipped(const std::vector<SkippedLandmark>& skipped);
+
+// How each landmark was found, what was left out, and the fitted symmetry plane (skull coordinates).
 struct RhinePlacementReport {
     Vec3 planeNormal = Vec3::UnitX();    // unit normal of the mid-sagittal plane, towards the subject's left
     double planeOffset = 0.0;            // plane: planeNormal · p = planeOffset, mm
     double symmetryRmsMm = 0.0;          // RMS distance of reflected vertices to the skull after the fit
     std::vector<std::string> methods;    // per dowel (same order as the DowelSet): the rule that placed it
     std::vector<double> snapDistanceMm;  // per dowel: how far the rule's point moved to reach the skull
+    std::vector<SkippedLandmark> skipped;  // the landmarks not placed, in the catalogue's order
     FrankfurtEstimate frankfurt;
     AnatomicalFrame frame;  // the frame the landmarks were located in (symmetry plane x = 0, Frankfurt-level)
 };
 
 // Places the 32 Rhine dowels (names as in rhine.json, landmarkSet "rhine") on the skull, bases on the
-// surface and directions the stable skull normal; positions in skull coordinates. Throws Error naming the
-// landmark when a rule finds no bone (e.g. a skull without mandible, or in a frame far from the options').
+// surface and directions the stable skull normal; positions in skull coordinates. A landmark whose rule finds
+// no bone is left out, with those that need it, and listed in the report's `skipped`. Throws Error when too
+// little is left to orient the skull: no nasion on the midline profile, no orbit, or no dowels that
+// anatomicalFrameFromDowels can orient (e.g. a skull in a frame far from the options').
 // Cost: a few hundred thousand ray casts, well under a second on a 100k-triangle skull.
 DowelSet placeRhineDowels(const SkullModel& skull, const RhinePlacementOptions& options = {},
                           RhinePlacementReport* report = nullptr);

@@ -51,8 +51,9 @@ CylinderFrame cylinderFrameFromDowels(const mesh::TriangleMesh& skull, const for
     const std::optional<AnatomicalFrame> R = forensic::anatomicalFrameFromDowels(dowels);
     if (!R)
         throw Error(
-            "cylinder method: the dowels do not orient the skull (a -l/-r pair, a brow point such as glabella "
-            "and a chin point such as mental-eminence are needed)");
+            "cylinder method: the dowels do not orient the skull (a -l/-r pair and, for up, a chin and a brow point "
+            "such as mental-eminence and glabella, porion and orbitale, a brow point and upper-lip-margin, or "
+            "supraglenoid and suborbital are needed)");
     Vec3 sum = Vec3::Zero();
     int count = 0;
     for (const forensic::Dowel& d : dowels.dowels) {

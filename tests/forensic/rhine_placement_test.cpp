@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <set>
 
@@ -21,6 +22,7 @@
 #include "mesh/test_meshes.h"
 #include "volume/read_volume.h"
 #include "volume/tissue_surface.h"
+#include "incomplete_skull.h"
 #include "shared_data.h"
 
 using namespace likeness;
@@ -216,7 +218,7 @@ TEST_CASE("Rhine placement on the CGAL sample skull (segmented from skull_2.9.in
     }
 }
 
-TEST_CASE("Rhine placement names the landmark when a rule finds no bone", "[rhine]") {
+TEST_CASE("Rhine placement fails naming the landmark when too little is left to orient the skull", "[rhine]") {
     const SkullModel sphere(mesh::test::icosphere(4, 80.0));
     CHECK_THROWS_WITH(placeRhineDowels(sphere), Catch::Contains("Rhine placement: "));
 }
@@ -289,4 +291,72 @@ TEST_CASE("Without an ear opening (the smoothed mean skull) the frame's own pitc
     CHECK(m.mean < 3.5);
     CHECK(m.max < 8.0);
     CHECK(m.midlineMax < 3.0);
+}
+
+namespace {
+
+// The mean skull, whole and with `part` cut away, and its whole-skull placement.
+struct CutSkull {
+    DowelSet whole;
+    std::unique_ptr<SkullModel> cut;
+};
+
+CutSkull meanSkullWithout(likeness::testing::MissingPart part) {
+    const std::string path = likeness::testing::sharedDataFile("mean-skull-skin/skull.obj");
+    mesh::TriangleMesh mesh = mesh::readMesh(path);
+    CutSkull c;
+    c.whole = placeRhineDowels(SkullModel(mesh));
+    c.cut = std::make_unique<SkullModel>(likeness::testing::withoutPart(std::move(mesh), c.whole, part));
+    return c;
+}
+
+}  // namespace
+
+TEST_CASE("Rhine placement on the mean skull without mandible places what the bone allows and says what it left out",
+          "[rhine][incomplete][shared]") {
+    const CutSkull c = meanSkullWithout(likeness::testing::MissingPart::Mandible);
+    RhinePlacementReport report;
+    const DowelSet set = placeRhineDowels(*c.cut, {}, &report);
+    std::printf("no mandible: %zu dowels placed; not placed: %s\n", set.dowels.size(), describeSkipped(report.skipped).c_str());
+    REQUIRE(set.dowels.size() + report.skipped.size() == 32);
+    std::set<std::string> skipped;
+    for (const SkippedLandmark& k : report.skipped) {
+        skipped.insert(k.name);
+        CHECK_FALSE(k.reason.empty());
+        CHECK_FALSE(set.find(k.name));
+    }
+    // Measured: 24 placed; the chin's four, the gonions and sub-m2 left out. The cut keeps the rami above the
+    // occlusal plane, where occlusal-line is placed (15-17 mm higher than on the whole skull, as the bite height
+    // rises with the upper incisors' cut crowns).
+    CHECK(set.dowels.size() == 24);
+    for (const char* name : {"beneath-chin", "mental-eminence", "chin-lip-fold", "lower-lip-margin", "gonion-l",
+                             "gonion-r", "sub-m2-l", "sub-m2-r"})
+        CHECK(skipped.count(name) == 1);
+    CHECK(report.skipped.front().name == "lower-lip-margin");  // the catalogue's order
+    for (const SkippedLandmark& k : report.skipped)
+        if (k.name == "beneath-chin") CHECK(k.reason == "no mandible under the front of the skull");
+        else if (k.name == "mental-eminence" || k.name == "gonion-l") CHECK(k.reason == "depends on beneath-chin");
+    // The rest stands where the whole skull's placement put it (measured: within 2.6 mm, most within 0.6).
+    for (const Dowel& d : set.dowels) {
+        INFO(d.name);
+        if (d.name.rfind("occlusal-line", 0) != 0) CHECK((d.position - c.whole.find(d.name)->position).norm() < 3.0);
+    }
+}
+
+TEST_CASE("Rhine placement on the mean skull without nasal bones, a zygomatic arch or teeth", "[rhine][incomplete][shared]") {
+    using likeness::testing::MissingPart;
+    for (const auto& [part, label] : {std::pair{MissingPart::NasalBones, "no nasal bones"},
+                                      std::pair{MissingPart::LeftZygomaticArch, "no left zygomatic arch"},
+                                      std::pair{MissingPart::Teeth, "edentulous"}}) {
+        INFO(label);
+        const CutSkull c = meanSkullWithout(part);
+        RhinePlacementReport report;
+        const DowelSet set = placeRhineDowels(*c.cut, {}, &report);
+        std::printf("%s: %zu dowels placed; not placed: %s\n", label, set.dowels.size(), describeSkipped(report.skipped).c_str());
+        for (const Dowel& d : set.dowels) {
+            const double moved = (d.position - c.whole.find(d.name)->position).norm();
+            if (moved > 3.0) std::printf("  %s moved %.1f mm\n", d.name.c_str(), moved);
+        }
+        CHECK(set.dowels.size() + report.skipped.size() == 32);
+    }
 }
