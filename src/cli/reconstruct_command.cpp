@@ -19,6 +19,7 @@
 #include "reconstruction/face_uncertainty.h"
 #include "reconstruction/load_case.h"
 #include "reconstruction/make_method.h"
+#include "reconstruction/missing_landmarks.h"
 #include "reconstruction/reconstruction_report.h"
 #include "reconstruction/template_library.h"
 
@@ -105,6 +106,9 @@ int runReconstruct(const ReconstructArgs& a) {
     const reconstruction::Case c = reconstruction::loadCase(in);
     const std::unique_ptr<methods::ReconstructionMethod> method = reconstruction::makeMethod(c);
     std::printf("%s\n", method->setupSummary().c_str());
+    const std::string missing = reconstruction::missingLandmarksSummary(reconstruction::missingLandmarks(c.dowels),
+                                                                        c.dowels, methods::methodName(c.method));
+    if (!missing.empty()) std::printf("%s\n", missing.c_str());
     std::vector<methods::MethodFace> faces;
     for (const reconstruction::DepthVariant& v : c.variants) {
         faces.push_back(method->face(v.depths));

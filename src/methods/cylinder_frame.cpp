@@ -48,7 +48,7 @@ CylinderFrame centredCylinderFrame(const mesh::TriangleMesh& skull, const Anatom
 }
 
 CylinderFrame cylinderFrameFromDowels(const mesh::TriangleMesh& skull, const forensic::DowelSet& dowels) {
-    const std::optional<AnatomicalFrame> R = forensic::anatomicalFrameFromDowels(dowels);
+    const std::optional<forensic::DowelOrientation> R = forensic::orientFromDowels(dowels);
     if (!R)
         throw Error(
             "cylinder method: the dowels do not orient the skull (a -l/-r pair and, for up, a chin and a brow point "
@@ -68,7 +68,9 @@ CylinderFrame cylinderFrameFromDowels(const mesh::TriangleMesh& skull, const for
             ++count;
         }
     }
-    return centredCylinderFrame(skull, *R, sum / count);  // count >= 1: the frame needed a pair
+    CylinderFrame frame = centredCylinderFrame(skull, R->frame, sum / count);  // count >= 1: the frame needed a pair
+    frame.upFrom = R->upFrom;
+    return frame;
 }
 
 }  // namespace likeness::methods

@@ -2,6 +2,8 @@
 // Where the projection cylinder of seed 001's method stands: a vertical axis through the skull and the
 // direction the face looks, giving every point a height and an angle around the axis.
 
+#include <string>
+
 #include "core/anatomical_frame.h"
 #include "core/types.h"
 #include "forensic/dowel.h"
@@ -15,6 +17,9 @@ namespace likeness::methods {
 struct CylinderFrame {
     AnatomicalFrame axes;
     Vec3 origin = Vec3::Zero();
+    // What set up (forensic::DowelOrientation::upFrom, e.g. "upper teeth" on a skull without mandible);
+    // empty when the axes were given.
+    std::string upFrom;
 
     // The frame of axis origin `origin` and directions `up`, `anterior` (unit, orthogonal).
     static CylinderFrame fromAxes(const Vec3& origin, const Vec3& up, const Vec3& anterior);
@@ -36,8 +41,8 @@ CylinderFrame centredCylinderFrame(const mesh::TriangleMesh& skull, const Anatom
                                    const Vec3& midline);
 
 // centredCylinderFrame with the orientation of anatomicalFrameFromDowels and the midline through the mean
-// of the named midline dowels and of the bilateral pairs' midpoints. Throws Error when the dowels lack a
-// bilateral pair, a brow or a chin point.
+// of the named midline dowels and of the bilateral pairs' midpoints; `upFrom` says which rule set up. Throws
+// Error when the dowels do not orient the skull (no bilateral pair, or none of the up rules' dowels).
 CylinderFrame cylinderFrameFromDowels(const mesh::TriangleMesh& skull, const forensic::DowelSet& dowels);
 
 }  // namespace likeness::methods

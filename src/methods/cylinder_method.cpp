@@ -402,6 +402,7 @@ Json CylinderMethod::setupReport() const {
     const CylinderReport& r = report_;
     return {{"axis_origin", vec3ToJson(frame_.origin)},
             {"up", vec3ToJson(frame_.up())},
+            {"up_from", frame_.upFrom},
             {"anterior", vec3ToJson(frame_.anterior())},
             {"radius_mm", r.radiusMm},
             {"columns", r.columns},
@@ -421,11 +422,14 @@ Json CylinderMethod::setupReport() const {
 
 std::string CylinderMethod::setupSummary() const {
     const CylinderReport& r = report_;
+    const std::string up = frame_.upFrom.empty() || frame_.upFrom == "chin"
+                               ? std::string()
+                               : "; up from the " + frame_.upFrom + " (no chin dowel)";
     return printfString(
-        "reconstruct (cylinder): %zu dowels (%d left, %d right, %d midline); %d columns x %d rows (%d neck) + "
+        "reconstruct (cylinder): %zu dowels (%d left, %d right, %d midline)%s; %d columns x %d rows (%d neck) + "
         "%d cap rings, radius %.0f mm; %d of %d rays met bone, %d holes filled; projection %.1f ms, fill %.1f ms",
-        dowels_.size(), r.leftDowels, r.rightDowels, r.midlineDowels, r.columns, r.rows, r.neckRows, r.capRings,
-        r.radiusMm, r.hits, r.headVertices, r.holesFilled, r.projectMs, r.fillMs);
+        dowels_.size(), r.leftDowels, r.rightDowels, r.midlineDowels, up.c_str(), r.columns, r.rows, r.neckRows,
+        r.capRings, r.radiusMm, r.hits, r.headVertices, r.holesFilled, r.projectMs, r.fillMs);
 }
 
 std::string CylinderMethod::faceSummary(const MethodFace& face) const {

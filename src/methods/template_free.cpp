@@ -40,9 +40,11 @@ TemplateFreeReconstructor::TemplateFreeReconstructor(const forensic::SkullModel&
         bool present = true;
         for (int k = 0; k < 3; ++k) {
             auto it = byName.find(t[k]);
-            if (it == byName.end())
+            if (it == byName.end()) {
                 present = false;
-            else
+                std::vector<std::string>& missing = report_.missingLandmarks;
+                if (std::find(missing.begin(), missing.end(), t[k]) == missing.end()) missing.push_back(t[k]);
+            } else
                 idx[k] = it->second;
         }
         if (present)
@@ -235,6 +237,7 @@ Json TemplateFreeReconstructor::setupReport() const {
             {"fill_holes", options_.fillHoles},
             {"network_triangles", r.networkTriangles},
             {"dropped_triangles", r.droppedTriangles},
+            {"missing_landmarks", r.missingLandmarks},
             {"flipped_network", r.flippedNetwork},
             {"landmarks", r.landmarks},
             {"edge_points", r.edgePoints},
@@ -248,11 +251,17 @@ Json TemplateFreeReconstructor::setupReport() const {
 
 std::string TemplateFreeReconstructor::setupSummary() const {
     const TemplateFreeReport& r = report_;
-    return printfString(
+    std::string line = printfString(
         "reconstruct (template-free): %d network triangles (%zu dropped), LOD %d: %d edge + %d interior points, "
         "%d projected, %d rejected by d_max %.1f mm (%d holes, %d filled); set-up %.1f ms",
         r.networkTriangles, r.droppedTriangles.size(), options_.levelOfDetail, r.edgePoints, r.interiorPoints,
         r.projected, r.rejected, options_.maxProjectionMm, r.holes, r.filled, r.setupMs);
+    if (!r.missingLandmarks.empty()) {
+        std::string names;
+        for (const std::string& n : r.missingLandmarks) names += (names.empty() ? "" : ", ") + n;
+        line += "\n  left out: the network triangles at " + names + " (no dowel there); the face ends at their edge";
+    }
+    return line;
 }
 
 std::string TemplateFreeReconstructor::faceSummary(const MethodFace& face) const {

@@ -38,6 +38,7 @@ struct TemplateFreeOptions {
 struct TemplateFreeReport {
     int networkTriangles = 0;                   // triangles used
     std::vector<std::string> droppedTriangles;  // "a, b, c" for triangles naming a landmark without a dowel
+    std::vector<std::string> missingLandmarks;  // the network's landmarks without a dowel, in network order
     bool flippedNetwork = false;                // the network faced into the skull (a mirrored scan) and was turned
     int landmarks = 0;                          // network corners (dowels)
     int edgePoints = 0, interiorPoints = 0;     // intermediate points generated

@@ -6,6 +6,7 @@ add_library(likeness_reconstruction
   face_uncertainty.cpp
   load_case.cpp
   make_method.cpp
+  missing_landmarks.cpp
   reconstruction_report.cpp
   template_library.cpp
 )

@@ -3,6 +3,7 @@
 #include "core/error.h"
 #include "core/sha256.h"
 #include "reconstruction/face_uncertainty.h"
+#include "reconstruction/missing_landmarks.h"
 
 namespace likeness::reconstruction {
 namespace {
@@ -76,6 +77,7 @@ Json reconstructionReport(const Case& c, const methods::ReconstructionMethod& me
                 {"method", methods::methodName(c.method)},
                 {"inputs", inputsJson(c)},
                 {"setup", method.setupReport()},
+                {"missing_landmarks", missingLandmarks(c.dowels)},
                 {"setup_ms", method.setupMs()}};
     Json dowels = Json::array();
     for (std::size_t i = 0; i < c.dowels.dowels.size(); ++i) dowels.push_back(dowelJson(c, method, faces, i));
