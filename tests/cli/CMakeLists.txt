@@ -25,18 +25,21 @@ if(LIKENESS_CLI)
   else()
     likeness_left_out(likeness_cli_segment "likeness segment on headsq/quarter.nhdr")
   endif()
-  # place and reconstruct on the mean skull without its mandible, cut by a helper.
+  # place and reconstruct on the mean skull with a part cut away by a helper.
   add_executable(likeness_test_cut_skull cut_skull.cpp)
   target_link_libraries(likeness_test_cut_skull PRIVATE likeness_test_main likeness::forensic likeness::mesh)
-  if(LIKENESS_HAVE_SHARED_DATA)
-    add_test(NAME likeness_cli_place_incomplete COMMAND ${CMAKE_COMMAND} -DLIKENESS=$<TARGET_FILE:likeness>
-             -DCUT=$<TARGET_FILE:likeness_test_cut_skull> -DSKULL=${LIKENESS_SHARED_DATA}/mean-skull-skin/skull.obj
-             -DMETHODS=hspline,template-free,cylinder -DOUT=${CMAKE_CURRENT_BINARY_DIR}/place_incomplete
-             -P ${CMAKE_CURRENT_SOURCE_DIR}/run_place_incomplete.cmake)
-    set_tests_properties(likeness_cli_place_incomplete PROPERTIES LABELS "cli;shared")
-  else()
-    likeness_left_out(likeness_cli_place_incomplete "likeness place on mean-skull-skin without its mandible")
-  endif()
+  foreach(part IN ITEMS mandible nasal-bones left-zygomatic-arch teeth)
+    if(LIKENESS_HAVE_SHARED_DATA)
+      add_test(NAME likeness_cli_place_incomplete_${part} COMMAND ${CMAKE_COMMAND} -DLIKENESS=$<TARGET_FILE:likeness>
+               -DCUT=$<TARGET_FILE:likeness_test_cut_skull> -DSKULL=${LIKENESS_SHARED_DATA}/mean-skull-skin/skull.obj
+               -DPART=${part} -DMETHODS=hspline,template-free,cylinder
+               -DOUT=${CMAKE_CURRENT_BINARY_DIR}/place_incomplete_${part}
+               -P ${CMAKE_CURRENT_SOURCE_DIR}/run_place_incomplete.cmake)
+      set_tests_properties(likeness_cli_place_incomplete_${part} PROPERTIES LABELS "cli;shared")
+    else()
+      likeness_left_out(likeness_cli_place_incomplete_${part} "likeness place on mean-skull-skin without ${part}")
+    endif()
+  endforeach()
   # The default template from the CGAL sample head (Debian libcgal-demo), when LIKENESS_CGAL_HEAD names it.
   set(LIKENESS_CGAL_HEAD "" CACHE FILEPATH "CGAL's data/meshes/head.off, for the default template test")
   add_test(NAME likeness_cli_template_build COMMAND ${CMAKE_COMMAND} -DLIKENESS=$<TARGET_FILE:likeness>

@@ -1,6 +1,7 @@
-# `likeness place` and `likeness reconstruct` on the mean skull without its mandible (the whole skull's
-# placement sets the cut, tests/incomplete_skull.h): place exits 0, writes the dowels it placed and prints the
-# landmarks it left out with the reason; each method gives a face and says what it left out.
+# `likeness place` and `likeness reconstruct` on the mean skull without PART (mandible, nasal-bones,
+# left-zygomatic-arch, teeth; the whole skull's placement sets the cut, tests/incomplete_skull.h): place exits
+# 0 and writes the dowels it placed, and each method gives a face. Without the mandible place prints the
+# landmarks it left out with the reason, and each method says what it left out.
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT})
 function(run what)
@@ -13,23 +14,30 @@ function(run what)
 endfunction()
 
 run("likeness place (whole skull)" ${LIKENESS} place --skull ${SKULL} --out ${OUT}/whole.json)
-run("the cut" ${CUT} ${SKULL} ${OUT}/whole.json mandible ${OUT}/no-mandible.ply)
-run("likeness place (no mandible)" ${LIKENESS} place --skull ${OUT}/no-mandible.ply --out ${OUT}/no-mandible.json)
-if(NOT out MATCHES "not placed: [^\n]*beneath-chin \\(no mandible under the front of the skull\\)")
-  message(FATAL_ERROR "place does not say that beneath-chin was not placed, and why")
-endif()
-if(NOT out MATCHES "gonion-l \\(depends on beneath-chin\\)")
-  message(FATAL_ERROR "place does not say that gonion-l depends on beneath-chin")
-endif()
-if(NOT out MATCHES "wrote 24 dowels to")
-  message(FATAL_ERROR "place did not write the 24 dowels the bone allows")
+run("the cut" ${CUT} ${SKULL} ${OUT}/whole.json ${PART} ${OUT}/cut.ply)
+run("likeness place (no ${PART})" ${LIKENESS} place --skull ${OUT}/cut.ply --out ${OUT}/cut.json)
+set(mandible FALSE)
+if(PART STREQUAL "mandible")
+  set(mandible TRUE)
+  if(NOT out MATCHES "not placed: [^\n]*beneath-chin \\(no mandible under the front of the skull\\)")
+    message(FATAL_ERROR "place does not say that beneath-chin was not placed, and why")
+  endif()
+  if(NOT out MATCHES "gonion-l \\(depends on beneath-chin\\)")
+    message(FATAL_ERROR "place does not say that gonion-l depends on beneath-chin")
+  endif()
+  if(NOT out MATCHES "wrote 24 dowels to")
+    message(FATAL_ERROR "place did not write the 24 dowels the bone allows")
+  endif()
 endif()
 string(REPLACE "," ";" methods "${METHODS}")
 foreach(method IN LISTS methods)
-  run("likeness reconstruct --method ${method}" ${LIKENESS} reconstruct --skull ${OUT}/no-mandible.ply
-      --dowels ${OUT}/no-mandible.json --method ${method} --out ${OUT}/${method}.ply)
-  if(NOT EXISTS ${OUT}/${method}-normal.ply)
+  run("likeness reconstruct --method ${method}" ${LIKENESS} reconstruct --skull ${OUT}/cut.ply
+      --dowels ${OUT}/cut.json --method ${method} --variants normal --out ${OUT}/${method}.ply)
+  if(NOT EXISTS ${OUT}/${method}.ply)
     message(FATAL_ERROR "reconstruct --method ${method} wrote no face")
+  endif()
+  if(NOT mandible)
+    continue()
   endif()
   if(NOT out MATCHES "no dowel for 8 of rhine's landmarks \\([^)]*\\): lower-lip-margin, chin-lip-fold, mental-eminence, beneath-chin")
     message(FATAL_ERROR "reconstruct --method ${method} does not say which landmarks have no dowel")
