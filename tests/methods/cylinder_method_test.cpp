@@ -302,7 +302,14 @@ TEST_CASE("the cylinder stands in the mid-sagittal plane, oriented by the named 
         CHECK(f.angle(ds.dowels[2].position) == Approx(kPi / 2));
         CHECK(f.angle(ds.dowels[3].position) == Approx(-kPi / 2));
         CHECK(f.height(ds.dowels[0].position) == Approx(100.0));
+        CHECK(f.upFrom == "chin");
     }
+    // Without a chin (a skull without mandible) the upper teeth set up.
+    DowelSet noChin = dowels;
+    noChin.dowels[1].name = "upper-lip-margin";
+    const CylinderFrame upper = cylinderFrameFromDowels(skull, noChin);
+    CHECK(upper.upFrom == "upper teeth");
+    CHECK((upper.up() - Vec3::UnitY()).norm() < 1e-12);
     dowels.dowels.pop_back();  // no bilateral pair: no orientation
     CHECK_THROWS_AS(cylinderFrameFromDowels(skull, dowels), Error);
 }

@@ -215,6 +215,8 @@ TEST_CASE("Template-free: a mirrored skull turns the network round; missing land
     const TemplateFreeReconstructor partial(skull, fewer, c.network, options);
     CHECK(!partial.report().droppedTriangles.empty());
     CHECK(partial.report().networkTriangles + static_cast<int>(partial.report().droppedTriangles.size()) == 32);
+    CHECK(partial.report().missingLandmarks == std::vector<std::string>{c.dowels.front().name});
+    CHECK_THAT(partial.setupSummary(), Catch::Contains("left out: the network triangles at " + c.dowels.front().name));
     CHECK_THROWS_WITH(TemplateFreeReconstructor(skull, {}, c.network, options), Catch::Contains("sphere network"));
 }
 
