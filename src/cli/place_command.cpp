@@ -129,8 +129,7 @@ int runPlace(const PlaceOptions& o) {
         std::printf("%-20s %8.2f %8.2f %8.2f  snap %.2f  %s\n", d.name.c_str(), d.position.x(), d.position.y(),
                     d.position.z(), report.snapDistanceMm[i], report.methods[i].c_str());
     }
-    if (!report.skipped.empty())
-        std::printf("not placed: %s\n", forensic::describeSkipped(report.skipped).c_str());
+    if (!report.skipped.empty()) std::printf("not placed: %s\n", forensic::describeSkipped(report.skipped).c_str());
     std::printf("wrote %zu dowels to %s\n", set.dowels.size(), o.out.c_str());
     if (!o.projections.empty()) {
         std::filesystem::create_directories(o.projections);

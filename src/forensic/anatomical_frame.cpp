@@ -35,7 +35,9 @@ constexpr std::array<UpRule, 4> kUpRules{{
     // The Frankfurt horizontal's stand-in from Rhine's and Manhein's points: the arch roots just in front of and
     // above the ear openings, the infraorbital rims just below and in front of orbitale: 4.7 degrees from the
     // chin rule's up on the mean skull.
-    {"Frankfurt (arch roots)", true, {"supraglenoid-l", "supraglenoid-r", "root-of-zygoma-l", "root-of-zygoma-r"},
+    {"Frankfurt (arch roots)",
+     true,
+     {"supraglenoid-l", "supraglenoid-r", "root-of-zygoma-l", "root-of-zygoma-r"},
      {"suborbital-l", "suborbital-r", "", ""}},
 }};
 

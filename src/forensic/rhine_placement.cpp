@@ -640,8 +640,9 @@ Orbital findOrbital(const ProjectionRays& F, int s, const OrbitOutline& o, doubl
     r.supraorbital = need(so, "supraorbital", "no brow ridge above the orbit");
     r.suborbital = need(sub, "suborbital", "no rim below the orbit");
     if (so)
-        r.frontalEminence = need(F.front(s * kFrontalEminenceLateralFraction * o.centre, so->y() + kFrontalEminenceAboveMm),
-                                 "frontal-eminence", "no frontal bone");
+        r.frontalEminence =
+            need(F.front(s * kFrontalEminenceLateralFraction * o.centre, so->y() + kFrontalEminenceAboveMm),
+                 "frontal-eminence", "no frontal bone");
     else
         skips.dependents({"frontal-eminence" + sfx}, "supraorbital" + sfx);
     const auto rim = F.front(s * o.lateral, yc);
@@ -827,8 +828,18 @@ Vec3 findGonion(const ProjectionRays& F, int s, double width, const Vec3& menton
 
 // The bilateral landmarks in the order of the DowelSet (each side's pair together).
 enum SideLandmark {
-    kFrontalEminence, kSupraorbital, kSuborbital, kInferiorMalar, kLateralOrbit, kZygomaticArch, kSupraglenoid,
-    kGonion, kSupraM2, kOcclusalLine, kSubM2, kSideLandmarkCount
+    kFrontalEminence,
+    kSupraorbital,
+    kSuborbital,
+    kInferiorMalar,
+    kLateralOrbit,
+    kZygomaticArch,
+    kSupraglenoid,
+    kGonion,
+    kSupraM2,
+    kOcclusalLine,
+    kSubM2,
+    kSideLandmarkCount
 };
 constexpr std::array<const char*, kSideLandmarkCount> kSideNames{
     "frontal-eminence", "supraorbital", "suborbital", "inferior-malar", "lateral-orbit", "zygomatic-arch",
@@ -862,9 +873,9 @@ void placeBiteSide(const ProjectionRays& F, int s, const Midline& m, const std::
     if (!inferiorMalar)
         skips.dependents({"supra-m2" + sfx}, "inferior-malar" + sfx);
     else if (const auto h = attempt(skips, [&] { return findSupraM2(F, s, *scan, zM2, bite, *inferiorMalar, y); }))
-        p[kSupraM2] = {"supra-m2" + sfx, *h,
-                       fmt("maxilla over the second molar (%g mm before the ramus), height %.1f",
-                           kSecondMolarBeforeRamusMm, y)};
+        p[kSupraM2] = {
+            "supra-m2" + sfx, *h,
+            fmt("maxilla over the second molar (%g mm before the ramus), height %.1f", kSecondMolarBeforeRamusMm, y)};
     if (!m.lowerEdgeY)
         skips.dependents({"sub-m2" + sfx}, "beneath-chin");
     else if (const auto h = attempt(skips, [&] { return findSubM2(F, s, *scan, zM2, bite, *m.lowerEdgeY, y); }))
@@ -886,16 +897,24 @@ SidePlacement placeSide(const ProjectionRays& F, int s, double width, const Midl
     const OrbitOutline& o = *orbit;
     const Orbital orb = findOrbital(F, s, o, m.nasionZ, skips);
     std::optional<Vec3> im, zy, sg;
-    if (orb.suborbital) im = attempt(skips, [&] { return findInferiorMalar(F, s, o, *orb.suborbital); });
-    else skips.dependents({"inferior-malar" + sfx}, "suborbital" + sfx);
-    if (orb.lateralOrbit) zy = attempt(skips, [&] { return findZygion(F, s, o, *orb.lateralOrbit, ear); });
-    else skips.dependents({"zygomatic-arch" + sfx}, "lateral-orbit" + sfx);
-    if (zy) sg = attempt(skips, [&] { return findSupraglenoid(F, s, *zy, ear); });
-    else skips.dependents({"supraglenoid" + sfx}, "zygomatic-arch" + sfx);
+    if (orb.suborbital)
+        im = attempt(skips, [&] { return findInferiorMalar(F, s, o, *orb.suborbital); });
+    else
+        skips.dependents({"inferior-malar" + sfx}, "suborbital" + sfx);
+    if (orb.lateralOrbit)
+        zy = attempt(skips, [&] { return findZygion(F, s, o, *orb.lateralOrbit, ear); });
+    else
+        skips.dependents({"zygomatic-arch" + sfx}, "lateral-orbit" + sfx);
+    if (zy)
+        sg = attempt(skips, [&] { return findSupraglenoid(F, s, *zy, ear); });
+    else
+        skips.dependents({"supraglenoid" + sfx}, "zygomatic-arch" + sfx);
     placeBiteSide(F, s, m, ear, im, p, skips);
     std::optional<Vec3> go;
-    if (m.menton && m.biteY) go = attempt(skips, [&] { return findGonion(F, s, width, *m.menton, *m.biteY, ear); });
-    else skips.dependents({"gonion" + sfx}, m.menton ? "occlusal-line" + sfx : std::string("beneath-chin"));
+    if (m.menton && m.biteY)
+        go = attempt(skips, [&] { return findGonion(F, s, width, *m.menton, *m.biteY, ear); });
+    else
+        skips.dependents({"gonion" + sfx}, m.menton ? "occlusal-line" + sfx : std::string("beneath-chin"));
 
     auto put = [&](SideLandmark k, const std::optional<Vec3>& at, const std::string& method) {
         if (at) p[k] = Placed{kSideNames[k] + sfx, *at, method};
@@ -904,8 +923,7 @@ SidePlacement placeSide(const ProjectionRays& F, int s, double width, const Midl
         fmt("frontal bone %g mm above supraorbital, %.1f mm lateral", kFrontalEminenceAboveMm,
             kFrontalEminenceLateralFraction * o.centre));
     put(kSupraorbital, orb.supraorbital,
-        fmt("most anterior point within %g mm above the orbit (top %.1f mm) at x %.1f", kBrowReachMm, o.top,
-            o.centre));
+        fmt("most anterior point within %g mm above the orbit (top %.1f mm) at x %.1f", kBrowReachMm, o.top, o.centre));
     put(kSuborbital, orb.suborbital,
         fmt("most anterior point within %g mm below the orbit (bottom %.1f mm) at x %.1f", kRimReachMm, o.bottom,
             o.centre));
@@ -918,8 +936,8 @@ SidePlacement placeSide(const ProjectionRays& F, int s, double width, const Midl
         ear ? "most lateral hit of lateral rays midway between lateral-orbit and the ear opening"
             : "most lateral hit of lateral rays around the orbit-floor level");
     put(kSupraglenoid, sg,
-        ear ? fmt("lateral surface %g mm above and %g mm in front of porion (the arch root)", kSupraglenoidAbovePorionMm,
-                  kSupraglenoidBeforePorionMm)
+        ear ? fmt("lateral surface %g mm above and %g mm in front of porion (the arch root)",
+                  kSupraglenoidAbovePorionMm, kSupraglenoidBeforePorionMm)
             : fmt("lateral surface %g mm above and %g mm behind zygion", kSupraglenoidAboveZygionMm,
                   kSupraglenoidBehindZygionMm));
     put(kGonion, go,

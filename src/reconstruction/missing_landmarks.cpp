@@ -26,8 +26,8 @@ std::string missingLandmarksSummary(const std::vector<std::string>& missing, con
     const std::string there = method == "hspline"         ? "the template and its prior shape the face there"
                               : method == "template-free" ? "the network triangles at them are left out"
                                                           : "the face there comes from the dowels around";
-    return "  no dowel for " + std::to_string(missing.size()) + " of " + dowels.landmarkSet + "'s landmarks (" +
-           there + "): " + names;
+    return "  no dowel for " + std::to_string(missing.size()) + " of " + dowels.landmarkSet + "'s landmarks (" + there +
+           "): " + names;
 }
 
 }  // namespace likeness::reconstruction

@@ -23,8 +23,8 @@ int main(int argc, char** argv) {
     }
     try {
         const likeness::forensic::DowelSet whole = likeness::forensic::readDowelFile(argv[2]);
-        likeness::mesh::writeMesh(argv[4], likeness::testing::withoutPart(likeness::mesh::readMesh(argv[1]), whole,
-                                                                          parts.at(argv[3])));
+        likeness::mesh::writeMesh(
+            argv[4], likeness::testing::withoutPart(likeness::mesh::readMesh(argv[1]), whole, parts.at(argv[3])));
     } catch (const likeness::Error& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return 1;

@@ -100,9 +100,10 @@ TEST_CASE("Without a chin, up is the normal of the Frankfurt horizontal through 
 
 // Measured: up 3.9 degrees from the whole skull's on the skull without mandible (by the upper teeth), 4.7 by the
 // arch roots; anterior the same, left unchanged.
-TEST_CASE("Without a chin on the mean skull, up from the upper teeth or the arch roots is the whole skull's within "
-          "a few degrees",
-          "[anatomical_frame][incomplete][shared]") {
+TEST_CASE(
+    "Without a chin on the mean skull, up from the upper teeth or the arch roots is the whole skull's within "
+    "a few degrees",
+    "[anatomical_frame][incomplete][shared]") {
     const std::string path = likeness::testing::sharedDataFile("mean-skull-skin/skull.obj");
     mesh::TriangleMesh mesh = mesh::readMesh(path);
     RhinePlacementReport report;
@@ -115,7 +116,8 @@ TEST_CASE("Without a chin on the mean skull, up from the upper teeth or the arch
     const SkullModel noMandible(likeness::testing::withoutPart(mesh, whole, likeness::testing::MissingPart::Mandible));
     const std::vector<std::pair<std::string, DowelSet>> cases{
         {"upper teeth", placeRhineDowels(noMandible)},
-        {"Frankfurt (arch roots)", without(whole, {"mental-eminence", "beneath-chin", "upper-lip-margin", "mid-philtrum"})}};
+        {"Frankfurt (arch roots)",
+         without(whole, {"mental-eminence", "beneath-chin", "upper-lip-margin", "mid-philtrum"})}};
     for (const auto& [rule, set] : cases) {
         INFO(rule);
         const std::optional<DowelOrientation> o = orientFromDowels(set);

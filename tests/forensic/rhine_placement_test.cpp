@@ -18,12 +18,12 @@
 #include "forensic/dowel_file.h"
 #include "forensic/landmark_picks.h"
 #include "forensic/rhine_placement.h"
+#include "incomplete_skull.h"
 #include "mesh/mesh_reader.h"
 #include "mesh/test_meshes.h"
+#include "shared_data.h"
 #include "volume/read_volume.h"
 #include "volume/tissue_surface.h"
-#include "incomplete_skull.h"
-#include "shared_data.h"
 
 using namespace likeness;
 using namespace likeness::forensic;
@@ -317,7 +317,8 @@ TEST_CASE("Rhine placement on the mean skull without mandible places what the bo
     const CutSkull c = meanSkullWithout(likeness::testing::MissingPart::Mandible);
     RhinePlacementReport report;
     const DowelSet set = placeRhineDowels(*c.cut, {}, &report);
-    std::printf("no mandible: %zu dowels placed; not placed: %s\n", set.dowels.size(), describeSkipped(report.skipped).c_str());
+    std::printf("no mandible: %zu dowels placed; not placed: %s\n", set.dowels.size(),
+                describeSkipped(report.skipped).c_str());
     REQUIRE(set.dowels.size() + report.skipped.size() == 32);
     std::set<std::string> skipped;
     for (const SkippedLandmark& k : report.skipped) {
@@ -334,8 +335,10 @@ TEST_CASE("Rhine placement on the mean skull without mandible places what the bo
         CHECK(skipped.count(name) == 1);
     CHECK(report.skipped.front().name == "lower-lip-margin");  // the catalogue's order
     for (const SkippedLandmark& k : report.skipped)
-        if (k.name == "beneath-chin") CHECK(k.reason == "no mandible under the front of the skull");
-        else if (k.name == "mental-eminence" || k.name == "gonion-l") CHECK(k.reason == "depends on beneath-chin");
+        if (k.name == "beneath-chin")
+            CHECK(k.reason == "no mandible under the front of the skull");
+        else if (k.name == "mental-eminence" || k.name == "gonion-l")
+            CHECK(k.reason == "depends on beneath-chin");
     // The rest stands where the whole skull's placement put it (measured: within 2.6 mm, most within 0.6).
     for (const Dowel& d : set.dowels) {
         INFO(d.name);
@@ -343,7 +346,8 @@ TEST_CASE("Rhine placement on the mean skull without mandible places what the bo
     }
 }
 
-TEST_CASE("Rhine placement on the mean skull without nasal bones, a zygomatic arch or teeth", "[rhine][incomplete][shared]") {
+TEST_CASE("Rhine placement on the mean skull without nasal bones, a zygomatic arch or teeth",
+          "[rhine][incomplete][shared]") {
     using likeness::testing::MissingPart;
     for (const auto& [part, label] : {std::pair{MissingPart::NasalBones, "no nasal bones"},
                                       std::pair{MissingPart::LeftZygomaticArch, "no left zygomatic arch"},
@@ -352,7 +356,8 @@ TEST_CASE("Rhine placement on the mean skull without nasal bones, a zygomatic ar
         const CutSkull c = meanSkullWithout(part);
         RhinePlacementReport report;
         const DowelSet set = placeRhineDowels(*c.cut, {}, &report);
-        std::printf("%s: %zu dowels placed; not placed: %s\n", label, set.dowels.size(), describeSkipped(report.skipped).c_str());
+        std::printf("%s: %zu dowels placed; not placed: %s\n", label, set.dowels.size(),
+                    describeSkipped(report.skipped).c_str());
         for (const Dowel& d : set.dowels) {
             const double moved = (d.position - c.whole.find(d.name)->position).norm();
             if (moved > 3.0) std::printf("  %s moved %.1f mm\n", d.name.c_str(), moved);
