@@ -58,10 +58,13 @@ if(LIKENESS_CLI)
   set_tests_properties(likeness_cli_segment_dicom PROPERTIES LABELS cli)
   add_test(NAME likeness_cli_segment_missing_file COMMAND likeness segment --ct /nonexistent/ct.nhdr --bone 300 --skull x.ply)
   set_tests_properties(likeness_cli_segment_missing_file PROPERTIES WILL_FAIL TRUE LABELS cli)
-  # Running out of memory is a plain one-line error, not an "internal error".
-  add_test(NAME likeness_cli_segment_no_memory COMMAND ${CMAKE_COMMAND} -DLIKENESS=$<TARGET_FILE:likeness>
-           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/segment_no_memory -P ${CMAKE_CURRENT_SOURCE_DIR}/run_segment_no_memory.cmake)
-  set_tests_properties(likeness_cli_segment_no_memory PROPERTIES LABELS cli)
+  # Running out of memory is a plain one-line error, not an "internal error". Not under AddressSanitizer:
+  # it cannot start with the address space capped.
+  if(NOT LIKENESS_SANITIZE)
+    add_test(NAME likeness_cli_segment_no_memory COMMAND ${CMAKE_COMMAND} -DLIKENESS=$<TARGET_FILE:likeness>
+             -DOUT=${CMAKE_CURRENT_BINARY_DIR}/segment_no_memory -P ${CMAKE_CURRENT_SOURCE_DIR}/run_segment_no_memory.cmake)
+    set_tests_properties(likeness_cli_segment_no_memory PROPERTIES LABELS cli)
+  endif()
   # A data file longer than its header declares is read with a warning.
   add_test(NAME likeness_cli_segment_trailing_bytes COMMAND ${CMAKE_COMMAND} -DLIKENESS=$<TARGET_FILE:likeness>
            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/segment_trailing_bytes -P ${CMAKE_CURRENT_SOURCE_DIR}/run_segment_trailing_bytes.cmake)

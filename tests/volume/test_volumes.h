@@ -67,9 +67,15 @@ struct ScratchDir {
 
 // Caps this process's address space at its current size + `extraBytes` while alive: a reader that
 // would allocate gigabytes then fails fast with std::bad_alloc instead of eating the machine's memory.
+// Under AddressSanitizer, which reserves terabytes of shadow and dies rather than throw when a mapping
+// fails, it does nothing: the plain build's run of the same tests keeps the cap.
 struct AddressSpaceLimit {
     rlimit saved{};
     explicit AddressSpaceLimit(std::size_t extraBytes) {
+#ifdef __SANITIZE_ADDRESS__
+        (void)extraBytes;
+        return;
+#endif
         getrlimit(RLIMIT_AS, &saved);
         std::size_t pages = 0;
         std::ifstream("/proc/self/statm") >> pages;
@@ -78,7 +84,11 @@ struct AddressSpaceLimit {
         if (saved.rlim_max != RLIM_INFINITY && capped.rlim_cur > saved.rlim_max) capped.rlim_cur = saved.rlim_max;
         setrlimit(RLIMIT_AS, &capped);
     }
-    ~AddressSpaceLimit() { setrlimit(RLIMIT_AS, &saved); }
+    ~AddressSpaceLimit() {
+#ifndef __SANITIZE_ADDRESS__
+        setrlimit(RLIMIT_AS, &saved);
+#endif
+    }
     AddressSpaceLimit(const AddressSpaceLimit&) = delete;
     AddressSpaceLimit& operator=(const AddressSpaceLimit&) = delete;
 };
