@@ -41,6 +41,12 @@ function(likeness_module target folder)
     file(CREATE_LINK ${PROJECT_SOURCE_DIR}/src/${folder} ${root}/${folder} SYMBOLIC)
   endif()
   target_include_directories(${target} PUBLIC ${root})
+  # With -DLIKENESS_FUZZ=ON and Clang every library gets libFuzzer's coverage instrumentation, so the
+  # tests/fuzz targets see every branch of the readers they drive (executables are left alone).
+  get_target_property(type ${target} TYPE)
+  if(LIKENESS_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND type MATCHES "LIBRARY$")
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
+  endif()
 endfunction()
 add_subdirectory(src)
 

@@ -32,6 +32,3 @@ likeness_module(likeness_mesh mesh)
 target_link_libraries(likeness_mesh
   PUBLIC likeness::core
   PRIVATE TinyGLTF::TinyGLTF meshoptimizer::meshoptimizer)
-if(LIKENESS_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  target_compile_options(likeness_mesh PRIVATE -fsanitize=fuzzer-no-link)  # coverage for tests/fuzz
-endif()

@@ -1,18 +1,41 @@
-# libFuzzer targets for the mesh readers: obj_fuzz, stl_fuzz, ply_fuzz, off_fuzz, gltf_fuzz.
-# Built only with Clang and -DLIKENESS_FUZZ=ON (the mesh library is then instrumented too):
+# libFuzzer targets for every reader (tools/fuzz.sh builds and runs them all and prints a table):
+#   meshes:  obj_fuzz stl_fuzz ply_fuzz off_fuzz gltf_fuzz (streams, likeness::mesh)
+#   volumes: nrrd_fuzz nhdr_fuzz mha_fuzz mhd_fuzz inr_fuzz inrgz_fuzz dicom_fuzz (files through
+#            volume::readVolume, written to /tmp/likeness-fuzz-<pid>/ by fuzz_input.h), gzip_fuzz
+#   JSON/CSV: dowels_fuzz skin_landmarks_fuzz landmark_picks_fuzz reference_network_fuzz
+#            tissue_depth_csv_fuzz growth_landmarks_fuzz growth_weights_fuzz growth_atlas_fuzz
+#            template_fuzz project_fuzz
+# Built only with Clang and -DLIKENESS_FUZZ=ON (likeness_module then instruments every library):
 #   CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DLIKENESS_FUZZ=ON -DLIKENESS_SANITIZE=ON -DLIKENESS_BENCH=OFF
-#   cmake --build build-fuzz --target obj_fuzz stl_fuzz ply_fuzz off_fuzz gltf_fuzz
+#   cmake --build build-fuzz --target obj_fuzz
 #   ./build-fuzz/bin/obj_fuzz tests/data/mesh/broken/obj_nan.obj          # replay one input
 #   mkdir -p corpus/obj && ./build-fuzz/bin/obj_fuzz -max_total_time=300 corpus/obj tests/data/mesh/broken
-# Seeds are the broken-file corpus in tests/data/mesh/broken/; a finding is written as crash-<sha1>.
-# LIKENESS_FUZZ is declared in the top-level CMakeLists.txt (src/mesh reads it too).
+# Seeds: tests/data, assets and tests/fuzz/corpus/<target>/ (tools/fuzz.sh gathers them); a finding is
+# written as crash-<sha1> (or leak-, oom-, timeout-).
+# LIKENESS_FUZZ is declared in the top-level CMakeLists.txt.
 if(NOT LIKENESS_FUZZ OR NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   return()
 endif()
 
+function(likeness_fuzz_target name)
+  add_executable(${name}_fuzz ${name}_fuzz.cpp)
+  target_link_libraries(${name}_fuzz PRIVATE ${ARGN} likeness::options)
+  target_include_directories(${name}_fuzz PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(${name}_fuzz PRIVATE -fsanitize=fuzzer)
+  target_link_options(${name}_fuzz PRIVATE -fsanitize=fuzzer)
+endfunction()
+
 foreach(reader obj stl ply off gltf)
-  add_executable(${reader}_fuzz ${reader}_fuzz.cpp)
-  target_link_libraries(${reader}_fuzz PRIVATE likeness::mesh likeness::options)
-  target_compile_options(${reader}_fuzz PRIVATE -fsanitize=fuzzer)
-  target_link_options(${reader}_fuzz PRIVATE -fsanitize=fuzzer)
+  likeness_fuzz_target(${reader} likeness::mesh)
 endforeach()
+foreach(reader nrrd nhdr mha mhd inr inrgz dicom gzip)
+  likeness_fuzz_target(${reader} likeness::volume)
+endforeach()
+foreach(reader dowels skin_landmarks landmark_picks reference_network tissue_depth_csv)
+  likeness_fuzz_target(${reader} likeness::forensic)
+endforeach()
+foreach(reader growth_landmarks growth_weights growth_atlas)
+  likeness_fuzz_target(${reader} likeness::growth)
+endforeach()
+likeness_fuzz_target(template likeness::methods)
+likeness_fuzz_target(project likeness::project)
