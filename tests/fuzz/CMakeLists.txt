@@ -39,3 +39,9 @@ foreach(reader growth_landmarks growth_weights growth_atlas)
 endforeach()
 likeness_fuzz_target(template likeness::methods)
 likeness_fuzz_target(project likeness::project)
+
+# Seeds the repository has no file for, written by tools/fuzz.sh before fuzzing.
+add_executable(write_fuzz_seeds write_fuzz_seeds.cpp)
+target_link_libraries(write_fuzz_seeds PRIVATE likeness::project likeness::methods likeness::forensic likeness::spline likeness_test_dicom ZLIB::ZLIB
+                                               likeness::options)
+target_include_directories(write_fuzz_seeds PRIVATE ${PROJECT_SOURCE_DIR}/tests/volume)
