@@ -48,6 +48,43 @@ const gdcm::Tag kIntercept(0x0028, 0x1052);
 const gdcm::Tag kSlope(0x0028, 0x1053);
 const gdcm::Tag kPixelData(0x7fe0, 0x0010);
 
+// Why the file meta information (group 0002, explicit VR little endian after the "DICM" preamble) of
+// `file` is broken, or empty when it is sound or the file has no preamble. GDCM asserts (aborts) on a
+// meta group that runs past the end of the file, so such files never reach it.
+std::string brokenFileMeta(const std::string& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::string bytes(132, '\0');
+    if (!in.read(bytes.data(), 132) || bytes.compare(128, 4, "DICM") != 0) return {};
+    in.seekg(0, std::ios::end);
+    const auto size = static_cast<std::uint64_t>(in.tellg());
+    std::uint64_t at = 132;
+    const auto u16 = [](const unsigned char* b) { return std::uint32_t(b[0]) | std::uint32_t(b[1]) << 8; };
+    for (;;) {
+        unsigned char head[12];
+        in.clear();
+        in.seekg(static_cast<std::streamoff>(at));
+        if (!in.read(reinterpret_cast<char*>(head), 8)) {
+            if (at == 132) return "no file meta information after the DICM preamble";
+            return {};  // a file of meta information only: GDCM reads it and finds no image
+        }
+        if (u16(head) != 0x0002) return {};  // the data set starts
+        const char vr[3] = {char(head[4]), char(head[5]), 0};
+        if (vr[0] < 'A' || vr[0] > 'Z' || vr[1] < 'A' || vr[1] > 'Z')
+            return "file meta element at byte " + std::to_string(at) + " has no explicit VR";
+        std::uint64_t length = u16(head + 6), header = 8;
+        static const char* const kLong[] = {"OB", "OD", "OF", "OL", "OV", "OW", "SQ", "SV", "UC", "UN", "UR", "UT", "UV"};
+        if (std::any_of(std::begin(kLong), std::end(kLong), [&](const char* l) { return std::strcmp(l, vr) == 0; })) {
+            if (!in.read(reinterpret_cast<char*>(head + 8), 4))
+                return "file meta element at byte " + std::to_string(at) + " is cut short";
+            length = u16(head + 8) | std::uint64_t(u16(head + 10)) << 16;
+            header = 12;
+        }
+        if (length == 0xffffffffu || at + header + length > size)
+            return "file meta element at byte " + std::to_string(at) + " runs past the end of the file";
+        at += header + length;
+    }
+}
+
 struct Slice {
     std::string file;
     Vec3 position;
@@ -187,6 +224,15 @@ Volume readDicomSeries(const std::string& path, const DicomSeriesOptions& option
         if (e.is_regular_file(ec)) files.push_back(e.path().string());
     if (ec) throwFileError(where, "cannot list the folder: " + ec.message());
     if (files.empty()) throwFileError(where, "empty folder (expected DICOM slice files)");
+    // Files whose meta information is broken are left out (like other files that are no DICOM image).
+    const std::size_t listed = files.size();
+    std::erase_if(files, [](const std::string& f) {
+        const std::string why = brokenFileMeta(f);
+        if (!why.empty()) logWarning(f + ": not read as DICOM: " + why);
+        return !why.empty();
+    });
+    if (files.empty())
+        throwFileError(where, "no DICOM image files among its " + std::to_string(listed) + " files");
     std::sort(files.begin(), files.end());
 
     gdcm::Trace::WarningOff();  // GDCM's own stderr chatter; our errors name the problem
