@@ -30,8 +30,12 @@ all=(obj_fuzz stl_fuzz ply_fuzz off_fuzz gltf_fuzz
      growth_landmarks_fuzz growth_weights_fuzz growth_atlas_fuzz template_fuzz project_fuzz)
 if [ $# -gt 0 ]; then targets=("$@"); else targets=("${all[@]}"); fi
 
-CXX=clang++ CC=clang cmake -S . -B "$build" -G Ninja -DLIKENESS_FUZZ=ON -DLIKENESS_SANITIZE=ON \
-  -DLIKENESS_BENCH=OFF -DLIKENESS_STUDIO=OFF >/dev/null
+mkdir -p "$build"
+if ! CXX=clang++ CC=clang cmake -S . -B "$build" -G Ninja -DLIKENESS_FUZZ=ON -DLIKENESS_SANITIZE=ON \
+  -DLIKENESS_BENCH=OFF -DLIKENESS_STUDIO=OFF >"$build/fuzz-configure.log" 2>&1; then
+  cat "$build/fuzz-configure.log" >&2
+  exit 2
+fi
 nice cmake --build "$build" -j "$jobs" --target "${targets[@]}" write_fuzz_seeds
 
 work="$build/fuzz"

@@ -50,7 +50,7 @@ const gdcm::Tag kPixelData(0x7fe0, 0x0010);
 
 // Why the file meta information (group 0002, explicit VR little endian after the "DICM" preamble) of
 // `file` is broken, or empty when it is sound or the file has no preamble. GDCM asserts (aborts) on a
-// meta group that runs past the end of the file, so such files never reach it.
+// meta group that runs past the end of the file or names an unknown VR, so such files never reach it.
 std::string brokenFileMeta(const std::string& file) {
     std::ifstream in(file, std::ios::binary);
     std::string bytes(132, '\0');
@@ -69,8 +69,11 @@ std::string brokenFileMeta(const std::string& file) {
         }
         if (u16(head) != 0x0002) return {};  // the data set starts
         const char vr[3] = {char(head[4]), char(head[5]), 0};
-        if (vr[0] < 'A' || vr[0] > 'Z' || vr[1] < 'A' || vr[1] > 'Z')
-            return "file meta element at byte " + std::to_string(at) + " has no explicit VR";
+        static const std::string kVrs = "AE AS AT CS DA DS DT FD FL IS LO LT OB OD OF OL OV OW PN SH SL SQ SS ST SV TM "
+                                        "UC UI UL UN UR US UT UV";
+        if (vr[0] < 'A' || vr[0] > 'Z' || vr[1] < 'A' || vr[1] > 'Z' || kVrs.find(vr) == std::string::npos ||
+            kVrs.find(vr) % 3 != 0)
+            return "file meta element at byte " + std::to_string(at) + " has no known explicit VR";
         std::uint64_t length = u16(head + 6), header = 8;
         static const char* const kLong[] = {"OB", "OD", "OF", "OL", "OV", "OW", "SQ", "SV", "UC", "UN", "UR", "UT", "UV"};
         if (std::any_of(std::begin(kLong), std::end(kLong), [&](const char* l) { return std::strcmp(l, vr) == 0; })) {

@@ -195,14 +195,17 @@ TEST_CASE("a DICOM slice whose pixel data length lies or is cut short is refused
 
 TEST_CASE("a DICOM file whose meta information runs past its end is left out, not handed to GDCM",
           "[volume][dicom][broken]") {
-    // Found by dicom_fuzz: GDCM asserts (aborts the process) on this file's group 0002 element length.
-    const ScratchDir dir("dicom_meta");
-    std::ifstream in(std::string(LIKENESS_SOURCE_DIR) + "/tests/data/volume/broken/dicom_meta_past_end.dcm",
-                     std::ios::binary);
-    REQUIRE(in);
-    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const std::string file = dir.write("slice.dcm", bytes);
-    CHECK_THROWS_WITH(readVolume(file), Contains(dir.path.string()) && Contains("no DICOM image files"));
+    // Found by dicom_fuzz: GDCM asserts (aborts the process) on these files' group 0002: an element
+    // length past the end of the file, an unknown VR ("UJ").
+    for (const char* name : {"dicom_meta_past_end.dcm", "dicom_meta_unknown_vr.dcm"}) {
+        INFO(name);
+        const ScratchDir dir("dicom_meta");
+        std::ifstream in(std::string(LIKENESS_SOURCE_DIR) + "/tests/data/volume/broken/" + name, std::ios::binary);
+        REQUIRE(in);
+        const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        const std::string file = dir.write("slice.dcm", bytes);
+        CHECK_THROWS_WITH(readVolume(file), Contains(dir.path.string()) && Contains("no DICOM image files"));
+    }
 }
 
 TEST_CASE("a DICOM series of 65535 x 65535 slices is refused as implausibly large", "[volume][dicom][limits]") {
