@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -58,6 +59,8 @@ std::string brokenFileMeta(const std::string& file) {
     in.seekg(0, std::ios::end);
     const auto size = static_cast<std::uint64_t>(in.tellg());
     std::uint64_t at = 132;
+    std::string syntax;
+    static const char* const kLong[] = {"OB", "OD", "OF", "OL", "OV", "OW", "SQ", "SV", "UC", "UN", "UR", "UT", "UV"};
     const auto u16 = [](const unsigned char* b) { return std::uint32_t(b[0]) | std::uint32_t(b[1]) << 8; };
     for (;;) {
         unsigned char head[12];
@@ -67,7 +70,7 @@ std::string brokenFileMeta(const std::string& file) {
             if (at == 132) return "no file meta information after the DICM preamble";
             return {};  // a file of meta information only: GDCM reads it and finds no image
         }
-        if (u16(head) != 0x0002) return {};  // the data set starts
+        if (u16(head) != 0x0002) break;  // the data set starts
         const char vr[3] = {char(head[4]), char(head[5]), 0};
         static const std::string kVrs = "AE AS AT CS DA DS DT FD FL IS LO LT OB OD OF OL OV OW PN SH SL SQ SS ST SV TM "
                                         "UC UI UL UN UR US UT UV";
@@ -75,7 +78,6 @@ std::string brokenFileMeta(const std::string& file) {
             kVrs.find(vr) % 3 != 0)
             return "file meta element at byte " + std::to_string(at) + " has no known explicit VR";
         std::uint64_t length = u16(head + 6), header = 8;
-        static const char* const kLong[] = {"OB", "OD", "OF", "OL", "OV", "OW", "SQ", "SV", "UC", "UN", "UR", "UT", "UV"};
         if (std::any_of(std::begin(kLong), std::end(kLong), [&](const char* l) { return std::strcmp(l, vr) == 0; })) {
             if (!in.read(reinterpret_cast<char*>(head + 8), 4))
                 return "file meta element at byte " + std::to_string(at) + " is cut short";
@@ -84,6 +86,43 @@ std::string brokenFileMeta(const std::string& file) {
         }
         if (length == 0xffffffffu || at + header + length > size)
             return "file meta element at byte " + std::to_string(at) + " runs past the end of the file";
+        if (u16(head + 2) == 0x0010 && length < 256) {  // Transfer Syntax UID
+            syntax.assign(length, '\0');
+            in.seekg(static_cast<std::streamoff>(at + header));
+            in.read(syntax.data(), static_cast<std::streamsize>(length));
+            while (!syntax.empty() && (syntax.back() == '\0' || syntax.back() == ' ')) syntax.pop_back();
+        }
+        at += header + length;
+    }
+    // The data set's top-level elements up to the pixel data (whose length is checked later): GDCM
+    // allocates a value of the declared length before reading it, so a length past the end of the file
+    // is refused here. Big-endian and deflated data sets, and undefined lengths (sequences), end the walk.
+    if (syntax == "1.2.840.10008.1.2.2" || syntax == "1.2.840.10008.1.2.1.99") return {};
+    const bool implicitVr = syntax == "1.2.840.10008.1.2";
+    for (;;) {
+        unsigned char head[12];
+        in.clear();
+        in.seekg(static_cast<std::streamoff>(at));
+        if (!in.read(reinterpret_cast<char*>(head), 8)) return {};
+        const std::uint32_t group = u16(head), element = u16(head + 2);
+        if ((group == 0x7fe0 && element == 0x0010) || group == 0xfffe) return {};
+        std::uint64_t length = u16(head + 4) | std::uint64_t(u16(head + 6)) << 16, header = 8;
+        if (!implicitVr) {
+            const char vr[3] = {char(head[4]), char(head[5]), 0};
+            length = u16(head + 6);
+            if (std::any_of(std::begin(kLong), std::end(kLong), [&](const char* l) { return std::strcmp(l, vr) == 0; })) {
+                if (!in.read(reinterpret_cast<char*>(head + 8), 4)) return {};
+                length = u16(head + 8) | std::uint64_t(u16(head + 10)) << 16;
+                header = 12;
+            }
+        }
+        if (length == 0xffffffffu) return {};
+        if (at + header + length > size) {
+            char tag[16];
+            std::snprintf(tag, sizeof tag, "(%04x,%04x)", unsigned(group), unsigned(element));
+            return "data element " + std::string(tag) + " at byte " + std::to_string(at) + " declares " +
+                   std::to_string(length) + " bytes, past the end of the file";
+        }
         at += header + length;
     }
 }
