@@ -77,6 +77,12 @@ std::string brokenFileMeta(const std::string& file) {
         if (vr[0] < 'A' || vr[0] > 'Z' || vr[1] < 'A' || vr[1] > 'Z' || kVrs.find(vr) == std::string::npos ||
             kVrs.find(vr) % 3 != 0)
             return "file meta element at byte " + std::to_string(at) + " has no known explicit VR";
+        // The meta elements' VRs are fixed by the standard (PS3.10 7.1); GDCM asserts on others.
+        static const std::map<std::uint32_t, std::string> kMetaVr = {
+            {0x0000, "UL"}, {0x0001, "OB"}, {0x0002, "UI"}, {0x0003, "UI"}, {0x0010, "UI"}, {0x0012, "UI"},
+            {0x0013, "SH"}, {0x0016, "AE"}, {0x0017, "AE"}, {0x0018, "AE"}, {0x0100, "UI"}, {0x0102, "OB"}};
+        if (const auto it = kMetaVr.find(u16(head + 2)); it != kMetaVr.end() && it->second != vr)
+            return "file meta element at byte " + std::to_string(at) + " has VR " + vr + ", not " + it->second;
         std::uint64_t length = u16(head + 6), header = 8;
         if (std::any_of(std::begin(kLong), std::end(kLong), [&](const char* l) { return std::strcmp(l, vr) == 0; })) {
             if (!in.read(reinterpret_cast<char*>(head + 8), 4))

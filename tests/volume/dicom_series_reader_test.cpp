@@ -193,12 +193,13 @@ TEST_CASE("a DICOM slice whose pixel data length lies or is cut short is refused
     CHECK_THROWS_WITH(readDicomSeries(root + "/small"), Contains("IM0000") && Contains("(64 missing)"));
 }
 
-TEST_CASE("a DICOM file whose meta information or an element runs past its end is left out, not handed to GDCM",
+TEST_CASE("a DICOM file with broken meta information or an element past its end is left out, not given to GDCM",
           "[volume][dicom][broken]") {
     // Found by dicom_fuzz: GDCM asserts (aborts the process) on these files' group 0002: an element
-    // length past the end of the file, an unknown VR ("UJ"); and a data set element declaring 3.4 GB,
-    // which GDCM allocated before reading.
-    for (const char* name : {"dicom_meta_past_end.dcm", "dicom_meta_unknown_vr.dcm", "dicom_element_past_end.dcm"}) {
+    // length past the end of the file, an unknown VR ("UJ"), a group length with VR OF, not UL; and a
+    // data set element declaring 3.4 GB, which GDCM allocated before reading.
+    for (const char* name : {"dicom_meta_past_end.dcm", "dicom_meta_unknown_vr.dcm", "dicom_meta_wrong_vr.dcm",
+                             "dicom_element_past_end.dcm"}) {
         INFO(name);
         const ScratchDir dir("dicom_meta");
         std::ifstream in(std::string(LIKENESS_SOURCE_DIR) + "/tests/data/volume/broken/" + name, std::ios::binary);
