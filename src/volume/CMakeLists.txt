@@ -10,6 +10,7 @@ add_library(likeness_volume
   nrrd_reader.cpp
   metaimage_reader.cpp
   inr_reader.cpp
+  dicom_file_check.cpp
   dicom_series_reader.cpp
   read_volume.cpp
   extract_isosurface.cpp

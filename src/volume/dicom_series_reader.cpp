@@ -27,6 +27,7 @@
 
 #include "core/error.h"
 #include "core/log.h"
+#include "volume/dicom_file_check.h"
 #include "volume/header_fields.h"
 #include "volume/volume_limits.h"
 
@@ -48,90 +49,6 @@ const gdcm::Tag kPixelSpacing(0x0028, 0x0030);
 const gdcm::Tag kIntercept(0x0028, 0x1052);
 const gdcm::Tag kSlope(0x0028, 0x1053);
 const gdcm::Tag kPixelData(0x7fe0, 0x0010);
-
-// Why the file meta information (group 0002, explicit VR little endian after the "DICM" preamble) of
-// `file` is broken, or empty when it is sound or the file has no preamble. GDCM asserts (aborts) on a
-// meta group that runs past the end of the file or names an unknown VR, so such files never reach it.
-std::string brokenFileMeta(const std::string& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::string bytes(132, '\0');
-    if (!in.read(bytes.data(), 132) || bytes.compare(128, 4, "DICM") != 0) return {};
-    in.seekg(0, std::ios::end);
-    const auto size = static_cast<std::uint64_t>(in.tellg());
-    std::uint64_t at = 132;
-    std::string syntax;
-    static const char* const kLong[] = {"OB", "OD", "OF", "OL", "OV", "OW", "SQ", "SV", "UC", "UN", "UR", "UT", "UV"};
-    const auto u16 = [](const unsigned char* b) { return std::uint32_t(b[0]) | std::uint32_t(b[1]) << 8; };
-    for (;;) {
-        unsigned char head[12];
-        in.clear();
-        in.seekg(static_cast<std::streamoff>(at));
-        if (!in.read(reinterpret_cast<char*>(head), 8)) {
-            if (at == 132) return "no file meta information after the DICM preamble";
-            return {};  // a file of meta information only: GDCM reads it and finds no image
-        }
-        if (u16(head) != 0x0002) break;  // the data set starts
-        const char vr[3] = {char(head[4]), char(head[5]), 0};
-        static const std::string kVrs = "AE AS AT CS DA DS DT FD FL IS LO LT OB OD OF OL OV OW PN SH SL SQ SS ST SV TM "
-                                        "UC UI UL UN UR US UT UV";
-        if (vr[0] < 'A' || vr[0] > 'Z' || vr[1] < 'A' || vr[1] > 'Z' || kVrs.find(vr) == std::string::npos ||
-            kVrs.find(vr) % 3 != 0)
-            return "file meta element at byte " + std::to_string(at) + " has no known explicit VR";
-        // The meta elements' VRs are fixed by the standard (PS3.10 7.1); GDCM asserts on others.
-        static const std::map<std::uint32_t, std::string> kMetaVr = {
-            {0x0000, "UL"}, {0x0001, "OB"}, {0x0002, "UI"}, {0x0003, "UI"}, {0x0010, "UI"}, {0x0012, "UI"},
-            {0x0013, "SH"}, {0x0016, "AE"}, {0x0017, "AE"}, {0x0018, "AE"}, {0x0100, "UI"}, {0x0102, "OB"}};
-        if (const auto it = kMetaVr.find(u16(head + 2)); it != kMetaVr.end() && it->second != vr)
-            return "file meta element at byte " + std::to_string(at) + " has VR " + vr + ", not " + it->second;
-        std::uint64_t length = u16(head + 6), header = 8;
-        if (std::any_of(std::begin(kLong), std::end(kLong), [&](const char* l) { return std::strcmp(l, vr) == 0; })) {
-            if (!in.read(reinterpret_cast<char*>(head + 8), 4))
-                return "file meta element at byte " + std::to_string(at) + " is cut short";
-            length = u16(head + 8) | std::uint64_t(u16(head + 10)) << 16;
-            header = 12;
-        }
-        if (length == 0xffffffffu || at + header + length > size)
-            return "file meta element at byte " + std::to_string(at) + " runs past the end of the file";
-        if (u16(head + 2) == 0x0010 && length < 256) {  // Transfer Syntax UID
-            syntax.assign(length, '\0');
-            in.seekg(static_cast<std::streamoff>(at + header));
-            in.read(syntax.data(), static_cast<std::streamsize>(length));
-            while (!syntax.empty() && (syntax.back() == '\0' || syntax.back() == ' ')) syntax.pop_back();
-        }
-        at += header + length;
-    }
-    // The data set's top-level elements up to the pixel data (whose length is checked later): GDCM
-    // allocates a value of the declared length before reading it, so a length past the end of the file
-    // is refused here. Big-endian and deflated data sets, and undefined lengths (sequences), end the walk.
-    if (syntax == "1.2.840.10008.1.2.2" || syntax == "1.2.840.10008.1.2.1.99") return {};
-    const bool implicitVr = syntax == "1.2.840.10008.1.2";
-    for (;;) {
-        unsigned char head[12];
-        in.clear();
-        in.seekg(static_cast<std::streamoff>(at));
-        if (!in.read(reinterpret_cast<char*>(head), 8)) return {};
-        const std::uint32_t group = u16(head), element = u16(head + 2);
-        if ((group == 0x7fe0 && element == 0x0010) || group == 0xfffe) return {};
-        std::uint64_t length = u16(head + 4) | std::uint64_t(u16(head + 6)) << 16, header = 8;
-        if (!implicitVr) {
-            const char vr[3] = {char(head[4]), char(head[5]), 0};
-            length = u16(head + 6);
-            if (std::any_of(std::begin(kLong), std::end(kLong), [&](const char* l) { return std::strcmp(l, vr) == 0; })) {
-                if (!in.read(reinterpret_cast<char*>(head + 8), 4)) return {};
-                length = u16(head + 8) | std::uint64_t(u16(head + 10)) << 16;
-                header = 12;
-            }
-        }
-        if (length == 0xffffffffu) return {};
-        if (at + header + length > size) {
-            char tag[16];
-            std::snprintf(tag, sizeof tag, "(%04x,%04x)", unsigned(group), unsigned(element));
-            return "data element " + std::string(tag) + " at byte " + std::to_string(at) + " declares " +
-                   std::to_string(length) + " bytes, past the end of the file";
-        }
-        at += header + length;
-    }
-}
 
 struct Slice {
     std::string file;
@@ -275,7 +192,7 @@ Volume readDicomSeries(const std::string& path, const DicomSeriesOptions& option
     // Files whose meta information is broken are left out (like other files that are no DICOM image).
     const std::size_t listed = files.size();
     std::erase_if(files, [](const std::string& f) {
-        const std::string why = brokenFileMeta(f);
+        const std::string why = detail::brokenDicomFile(f);
         if (!why.empty()) logWarning(f + ": not read as DICOM: " + why);
         return !why.empty();
     });

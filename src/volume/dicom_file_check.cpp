@@ -1,0 +1,137 @@
+#include "volume/dicom_file_check.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <string_view>
+
+namespace likeness::volume::detail {
+namespace {
+
+// The VRs of PS3.5 6.2, and those with a 4-byte length after two reserved bytes (PS3.5 7.1.2).
+constexpr std::string_view kVrs = "AE AS AT CS DA DS DT FD FL IS LO LT OB OD OF OL OV OW PN SH SL SQ SS ST SV TM "
+                                  "UC UI UL UN UR US UT UV";
+constexpr std::string_view kLongVrs = "OB OD OF OL OV OW SQ SV UC UN UR UT UV";
+
+bool listed(std::string_view list, std::string_view vr) {
+    const auto at = list.find(vr);
+    return vr.size() == 2 && at != std::string_view::npos && at % 3 == 0;
+}
+
+std::uint32_t u16(const unsigned char* b) { return std::uint32_t(b[0]) | std::uint32_t(b[1]) << 8; }
+std::uint32_t u32(const unsigned char* b) { return u16(b) | u16(b + 2) << 16; }
+
+// One element's tag, VR (explicit only) and length, and the bytes before its value.
+struct ElementHead {
+    std::uint32_t group = 0, element = 0;
+    std::string vr;
+    std::uint64_t length = 0, header = 8;
+};
+
+class Walk {
+public:
+    explicit Walk(const std::string& file) : in_(file, std::ios::binary) {
+        in_.seekg(0, std::ios::end);
+        size_ = in_.good() ? static_cast<std::uint64_t>(in_.tellg()) : 0;
+    }
+    std::uint64_t size() const { return size_; }
+
+    // The element at `at` (false when fewer than 8 bytes are left; a long explicit VR cut short
+    // reads as length 0xffffffff, which the caller refuses).
+    bool head(std::uint64_t at, bool explicitVr, ElementHead& e) {
+        unsigned char b[12];
+        if (!read(at, b, 8)) return false;
+        e.group = u16(b);
+        e.element = u16(b + 2);
+        e.vr = explicitVr ? std::string{char(b[4]), char(b[5])} : std::string();
+        e.length = explicitVr ? u16(b + 6) : u32(b + 4);
+        e.header = 8;
+        if (explicitVr && listed(kLongVrs, e.vr)) {
+            e.length = read(at + 8, b + 8, 4) ? u32(b + 8) : 0xffffffffu;
+            e.header = 12;
+        }
+        return true;
+    }
+
+    bool read(std::uint64_t at, unsigned char* out, std::size_t n) {
+        in_.clear();
+        in_.seekg(static_cast<std::streamoff>(at));
+        return static_cast<bool>(in_.read(reinterpret_cast<char*>(out), static_cast<std::streamsize>(n)));
+    }
+
+    std::string text(std::uint64_t at, std::uint64_t n) {
+        std::string s(n, '\0');
+        read(at, reinterpret_cast<unsigned char*>(s.data()), n);
+        while (!s.empty() && (s.back() == '\0' || s.back() == ' ')) s.pop_back();
+        return s;
+    }
+
+private:
+    std::ifstream in_;
+    std::uint64_t size_ = 0;
+};
+
+std::string where(const char* what, std::uint64_t at) { return std::string(what) + " at byte " + std::to_string(at); }
+
+// The file meta group from `at`; leaves `at` at the data set and `syntax` holding the Transfer Syntax UID.
+std::string brokenMeta(Walk& walk, std::uint64_t& at, std::string& syntax) {
+    // The meta elements' VRs are fixed by the standard (PS3.10 7.1); GDCM asserts on others.
+    static const std::map<std::uint32_t, std::string> kMetaVr = {
+        {0x0000, "UL"}, {0x0001, "OB"}, {0x0002, "UI"}, {0x0003, "UI"}, {0x0010, "UI"}, {0x0012, "UI"},
+        {0x0013, "SH"}, {0x0016, "AE"}, {0x0017, "AE"}, {0x0018, "AE"}, {0x0100, "UI"}, {0x0102, "OB"}};
+    const std::uint64_t start = at;
+    ElementHead e;
+    while (walk.head(at, true, e) && e.group == 0x0002) {
+        if (!listed(kVrs, e.vr)) return where("file meta element", at) + " has no known explicit VR";
+        if (const auto it = kMetaVr.find(e.element); it != kMetaVr.end() && it->second != e.vr)
+            return where("file meta element", at) + " has VR " + e.vr + ", not " + it->second;
+        if (e.length == 0xffffffffu || at + e.header + e.length > walk.size())
+            return where("file meta element", at) + " runs past the end of the file";
+        if (e.element == 0x0010 && e.length < 256) syntax = walk.text(at + e.header, e.length);
+        at += e.header + e.length;
+    }
+    if (at == start && start == 132 && walk.size() < start + 8) return "no file meta information after the DICM preamble";
+    return {};
+}
+
+// The data set's top-level elements from `at` up to the pixel data, whose length the reader checks
+// itself. GDCM allocates a value of the declared length before reading it.
+std::string brokenDataSet(Walk& walk, std::uint64_t at, bool explicitVr) {
+    ElementHead e;
+    while (walk.head(at, explicitVr, e)) {
+        if ((e.group == 0x7fe0 && e.element == 0x0010) || e.group == 0xfffe) return {};
+        if (e.length == 0xffffffffu) return {};
+        if (at + e.header + e.length > walk.size()) {
+            char tag[16];
+            std::snprintf(tag, sizeof tag, "(%04x,%04x)", unsigned(e.group), unsigned(e.element));
+            return "data element " + std::string(tag) + " at byte " + std::to_string(at) + " declares " +
+                   std::to_string(e.length) + " bytes, past the end of the file";
+        }
+        at += e.header + e.length;
+    }
+    return {};
+}
+
+}  // namespace
+
+std::string brokenDicomFile(const std::string& file) {
+    Walk walk(file);
+    unsigned char start[132];
+    const bool preamble = walk.read(0, start, 132) && std::string_view(reinterpret_cast<char*>(start) + 128, 4) == "DICM";
+    std::uint64_t at = preamble ? 132 : 0;
+    std::string syntax;
+    ElementHead first;
+    const bool meta = preamble || (walk.head(0, true, first) && first.group == 0x0002);
+    if (meta) {
+        if (std::string why = brokenMeta(walk, at, syntax); !why.empty()) return why;
+        if (syntax == "1.2.840.10008.1.2.2" || syntax == "1.2.840.10008.1.2.1.99") return {};
+        return brokenDataSet(walk, at, syntax != "1.2.840.10008.1.2");
+    }
+    // No preamble and no meta group (an ACR-NEMA style data set): GDCM guesses the VR from the first element.
+    if (!walk.head(0, true, first)) return {};
+    return brokenDataSet(walk, 0, listed(kVrs, first.vr));
+}
+
+}  // namespace likeness::volume::detail
