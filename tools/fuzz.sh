@@ -9,7 +9,8 @@
 #   build-fuzz/bin/<target> <file>
 # The file-reading targets write their input to $TMPDIR/likeness-fuzz-<pid>/ (here build-fuzz/fuzz/tmp).
 # Every run is limited to -rss_limit_mb=2048 (an allocation past it is a finding) and -timeout=20.
-# Environment: BUILD (default build-fuzz), JOBS (build jobs, default 2).
+# Environment: BUILD (default build-fuzz; build-sanitize, as tools/sanitize.sh configures it, also works),
+# JOBS (build jobs, default 2), PARALLEL (targets fuzzed at once, default the number of cores).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
@@ -18,6 +19,7 @@ seconds=${1:-30}
 case $seconds in '' | *[!0-9]*) echo "fuzz.sh: SECONDS must be a number, not '$seconds'" >&2; exit 2 ;; esac
 build=${BUILD:-build-fuzz}
 jobs=${JOBS:-2}
+parallel=${PARALLEL:-$(nproc)}
 
 if ! command -v clang++ >/dev/null 2>&1; then
   echo "fuzz.sh: clang++ not found; install it first (Debian 12: apt-get install clang)" >&2
@@ -39,66 +41,48 @@ fi
 nice cmake --build "$build" -j "$jobs" --target "${targets[@]}" write_fuzz_seeds
 
 work="$build/fuzz"
-generated="$work/seeds"
-rm -rf "$generated"
-"$build/bin/write_fuzz_seeds" "$generated" assets
+seeds="$work/seeds"
+tests/fuzz/gather_seeds.sh "$build/bin/write_fuzz_seeds" "$seeds" "${targets[@]}"
 
-# The seed folders of a target: the repository's own files, the committed corpus and the generated seeds.
-seeds() {
-  local name=${1%_fuzz}
-  case $name in
-    obj | stl | ply | off) echo tests/data/mesh/broken ;;
-    gltf) echo tests/data/mesh/broken ;;
-    dowels) echo tests/data/forensic/one-on-cgal-skull.json tests/data/forensic/off-skull.json \
-                 assets/cases/cgal-skull/dowels.json ;;
-    skin_landmarks) echo assets/templates/cgal-head-landmarks.json assets/templates/ict-head-landmarks.json \
-                         assets/templates/makehuman-head-landmarks.json ;;
-    landmark_picks) echo tests/data/forensic/manual-landmarks ;;
-    reference_network) echo assets/networks ;;
-    tissue_depth_csv) echo assets/tissue-depth ;;
-    growth_landmarks) echo assets/cases/cgal-skull/growth-landmarks.json ;;
-    growth_atlas) echo assets/growth/riolo.json ;;
-  esac
-  [ -d "tests/fuzz/corpus/$name" ] && echo "tests/fuzz/corpus/$name"
-  [ -d "$generated/$name" ] && echo "$generated/$name"
-  return 0
-}
-
-found=0
-rows=()
-for t in "${targets[@]}"; do
-  corpus="$work/corpus/$t"
-  findings="$work/findings/$t"
-  log="$work/logs/$t.log"
-  mkdir -p "$corpus" "$findings" "$work/logs" "$work/tmp"
-  # libFuzzer takes folders; single seed files are copied into a folder of their own.
-  single="$work/single/$t"
-  rm -rf "$single"
-  mkdir -p "$single"
-  dirs=()
-  for s in $(seeds "$t"); do
-    if [ -d "$s" ]; then dirs+=("$s"); else cp "$s" "$single/"; fi
-  done
-  dirs+=("$single")
+# One target: its row of the table in $work/logs/<target>.row, and a line in <target>.found on a finding.
+fuzz_one() {
+  local t=$1 corpus="$work/corpus/$1" findings="$work/findings/$1" log="$work/logs/$1.log"
+  mkdir -p "$corpus" "$findings" "$work/tmp"
+  rm -f "$work/logs/$t.found"
+  local before after new status=0 execs rate
   before=$(find "$findings" -type f | wc -l)
-  status=0
   TMPDIR="$work/tmp" nice "$build/bin/$t" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=20 -print_final_stats=1 \
-    -artifact_prefix="$findings/" "$corpus" "${dirs[@]}" >"$log" 2>&1 || status=$?
+    -artifact_prefix="$findings/" "$corpus" "$seeds/$t" >"$log" 2>&1 || status=$?
   after=$(find "$findings" -type f | wc -l)
   new=$((after - before))
   [ "$status" -ne 0 ] && [ "$new" -eq 0 ] && new=1  # died without an artifact (e.g. at startup)
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
-  execs=${execs:-0}
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
-  rows+=("$(printf '%-24s %12s %10s %9s' "$t" "$execs" "${rate:-?}" "$new")")
+  printf '%-24s %12s %10s %9s\n' "$t" "${execs:-0}" "${rate:-?}" "$new" >"$work/logs/$t.row"
   if [ "$new" -gt 0 ]; then
-    found=1
     echo "fuzz.sh: $t: finding(s) in $findings (log: $log)" >&2
+    echo "$new" >"$work/logs/$t.found"
   fi
-done
+}
 
+mkdir -p "$work/logs"
+running=0
+for t in "${targets[@]}"; do
+  if [ "$running" -ge "$parallel" ]; then
+    wait -n || true
+    running=$((running - 1))
+  fi
+  fuzz_one "$t" &
+  running=$((running + 1))
+done
+wait
+
+found=0
 printf '%-24s %12s %10s %9s\n' target execs execs/s findings
-printf '%s\n' "${rows[@]}"
-echo "($seconds s per target; corpora in $work/corpus)"
+for t in "${targets[@]}"; do
+  cat "$work/logs/$t.row"
+  [ -f "$work/logs/$t.found" ] && found=1
+done
+echo "($seconds s per target, $parallel at a time; corpora in $work/corpus)"
 rm -rf "$work/tmp"
 exit "$found"

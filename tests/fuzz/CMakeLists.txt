@@ -23,6 +23,7 @@ function(likeness_fuzz_target name)
   target_include_directories(${name}_fuzz PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${name}_fuzz PRIVATE -fsanitize=fuzzer)
   target_link_options(${name}_fuzz PRIVATE -fsanitize=fuzzer)
+  set_property(GLOBAL APPEND PROPERTY likeness_fuzz_targets ${name}_fuzz)
 endfunction()
 
 foreach(reader obj stl ply off gltf)
@@ -40,8 +41,22 @@ endforeach()
 likeness_fuzz_target(template likeness::methods)
 likeness_fuzz_target(project likeness::project)
 
-# Seeds the repository has no file for, written by tools/fuzz.sh before fuzzing.
+# Seeds the repository has no file for, written by gather_seeds.sh (tools/fuzz.sh, the replay tests).
 add_executable(write_fuzz_seeds write_fuzz_seeds.cpp)
 target_link_libraries(write_fuzz_seeds PRIVATE likeness::project likeness::methods likeness::forensic likeness::spline likeness_test_dicom ZLIB::ZLIB
                                                likeness::options)
 target_include_directories(write_fuzz_seeds PRIVATE ${PROJECT_SOURCE_DIR}/tests/volume)
+
+# Replay tests: every target runs once over all its seeds (no mutation, -runs=0), so each seed and each
+# fixed finding in tests/fuzz/corpus is a regression test under the sanitizers of this build.
+get_property(targets GLOBAL PROPERTY likeness_fuzz_targets)
+set(seeds ${CMAKE_BINARY_DIR}/fuzz-replay/seeds)
+add_test(NAME likeness_fuzz_gather_seeds
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gather_seeds.sh $<TARGET_FILE:write_fuzz_seeds> ${seeds} ${targets})
+set_tests_properties(likeness_fuzz_gather_seeds PROPERTIES FIXTURES_SETUP likeness_fuzz_seeds)
+foreach(target IN LISTS targets)
+  add_test(NAME likeness_fuzz_replay_${target}
+           COMMAND ${target} -runs=0 -rss_limit_mb=2048 -timeout=20 ${seeds}/${target})
+  set_tests_properties(likeness_fuzz_replay_${target} PROPERTIES FIXTURES_REQUIRED likeness_fuzz_seeds
+                       ENVIRONMENT TMPDIR=${CMAKE_BINARY_DIR}/fuzz-replay)
+endforeach()
