@@ -75,9 +75,9 @@ int runGrow(const GrowArgs& a) {
     Stopwatch total;
     if (a.weights.empty() == !(a.autoRadius > 0.0)) throw Error("give either --weights W or --auto-weights RADIUS_MM");
     for (const auto& [flag, age] : {std::pair{"--from-age", a.fromAge}, std::pair{"--to-age", a.toAge}})
-        if (!(age >= 0.0 && age <= growth::kMaxAgeYears))
-            throw Error(std::string(flag) + " must be an age from 0 to " + std::to_string(int(growth::kMaxAgeYears)) +
-                        " years (got " + std::to_string(age) + ")");
+        if (!growth::plausibleAge(age))
+            throw Error(std::string(flag) + " must be an age " + growth::ageRangeText() + " (got " +
+                        std::to_string(age) + ")");
     OutputSet outputs({a.mesh, a.landmarks, a.weights});
     const std::string stagedMesh = outputs.stage(a.out);
     const std::string stagedWeights = a.weightsOut.empty() ? std::string() : outputs.stage(a.weightsOut);

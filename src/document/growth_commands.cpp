@@ -344,8 +344,8 @@ std::unique_ptr<Command> setGrowthAges(const project::GrowthAges& ages, std::uin
         "Age " + ageText(ages.from) + " to " + ageText(ages.to) + " years", &project::GrowthPart::ages,
         [=](const Document&, const project::GrowthPart&) {
             for (double age : {ages.from, ages.to})
-                if (!(age >= 0.0 && age <= growth::kMaxAgeYears))
-                    throw Error("growth ages must be from 0 to " + std::to_string(int(growth::kMaxAgeYears)) + " years");
+                if (!growth::plausibleAge(age))
+                    throw Error("growth ages must be " + growth::ageRangeText());
             return ages;
         },
         drag ? "ages:" + std::to_string(drag) : "");

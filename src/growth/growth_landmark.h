@@ -11,11 +11,16 @@
 
 namespace likeness::growth {
 
-// A landmark's position (mm, mesh coordinates) at an age (years).
 // The oldest age growth takes or gives, years: past a human life an age is a typing mistake (an age of
 // 1e308 made infinite vertices).
 constexpr double kMaxAgeYears = 120.0;
 
+// Whether `years` is an age growth takes: 0 to kMaxAgeYears (false for NaN); every reader of an age checks it.
+inline bool plausibleAge(double years) { return years >= 0.0 && years <= kMaxAgeYears; }
+// "from 0 to 120 years", for the messages refusing an age.
+inline std::string ageRangeText() { return "from 0 to " + std::to_string(int(kMaxAgeYears)) + " years"; }
+
+// A landmark's position (mm, mesh coordinates) at an age (years).
 struct Keyframe {
     double age = 0.0;
     Vec3 position = Vec3::Zero();

@@ -66,8 +66,8 @@ GrowthLandmarkSet readGrowthLandmarks(const std::string& path) {
             const std::string at = where + " keyframe " + std::to_string(k);
             if (!keys[k].is_object()) throw Error(at + ": expected an object {\"age\", \"position\"}");
             const Json& age = requireField(keys[k], "age", at);
-            if (!age.is_number() || !(age.get<double>() >= 0.0 && age.get<double>() <= kMaxAgeYears))
-                throw Error(at + ": 'age' must be a number of years from 0 to " + std::to_string(int(kMaxAgeYears)));
+            if (!age.is_number() || !plausibleAge(age.get<double>()))
+                throw Error(at + ": 'age' must be a number of years " + ageRangeText());
             Keyframe key;
             key.age = age.get<double>();
             key.position = vec3FromJson(requireField(keys[k], "position", at), at + " position");

@@ -159,8 +159,8 @@ GrowthPart growthFromJson(const Reader& r, const std::string& folder) {
     g.ages.from = age.number("from");
     g.ages.to = age.number("to");
     for (const char* field : {"from", "to"})
-        if (!(age.number(field) >= 0.0 && age.number(field) <= growth::kMaxAgeYears))
-            age.failField(field, "must be an age from 0 to " + std::to_string(int(growth::kMaxAgeYears)) + " years");
+        if (!growth::plausibleAge(age.number(field)))
+            age.failField(field, "must be an age " + growth::ageRangeText());
     if (r.has("original_skull"))
         g.originalSkull = skullFromJson(r.object("original_skull"), folder);
     else

@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "document/case_document.h"
+#include "project/project.h"
 #include "render/standard_view.h"
 #include "studio/headless_render.h"
 #include "studio/studio_app.h"
@@ -27,9 +28,10 @@ struct Args {
 };
 
 void parseSize(const std::string& text, int& width, int& height) {
-    if (std::sscanf(text.c_str(), "%dx%d", &width, &height) != 2 || width < 16 || height < 16 || width > 8192 ||
-        height > 8192)
-        throw Error("--size '" + text + "': expected WxH, e.g. 1280x800 (16..8192 each)");
+    constexpr int kMax = project::kMaxImageSide;
+    if (std::sscanf(text.c_str(), "%dx%d", &width, &height) != 2 || width < 16 || height < 16 || width > kMax ||
+        height > kMax)
+        throw Error("--size '" + text + "': expected WxH, e.g. 1280x800 (16.." + std::to_string(kMax) + " each)");
 }
 
 document::Document startingDocument(const std::string& project) {
