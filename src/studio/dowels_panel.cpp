@@ -143,6 +143,13 @@ void StepPanels::drawDowels(StudioApp& app) {
                 ImGui::TextWrapped("No Frankfurt horizontal (%s): the skull's own orientation was kept (tilt %.1f); "
                                    "check the side view and correct with the tilt.",
                                    fh.failure.empty() ? "no ear opening found" : fh.failure.c_str(), placement.tilt);
+            // An incomplete skull (no mandible, nasal bones or arch): what was left out and why; those
+            // dowels can still be placed by hand.
+            if (!placement.report.skipped.empty()) {
+                ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), "Not placed (%zu):", placement.report.skipped.size());
+                for (const forensic::SkippedLandmark& k : placement.report.skipped)
+                    ImGui::BulletText("%s: %s", k.name.c_str(), k.reason.c_str());
+            }
             const char* names[4] = {"porion left", "porion right", "orbitale left", "orbitale right"};
             const std::optional<Vec3>* points[4] = {&fh.porion[0], &fh.porion[1], &fh.orbitale[0], &fh.orbitale[1]};
             for (int k = 0; k < 4; ++k)

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "forensic/dowel_file.h"
+#include "forensic/rhine_placement.h"
 #include "spline/control_net.h"
 #include "document/case_commands.h"
 #include "document/dowel_commands.h"
@@ -102,6 +103,8 @@ void runScript(StudioWindow& window, StudioApp& app, const std::string& path, co
                 result->ready = result->applied = true;
                 run(document::placeAutomatically(result->dowels));
                 s.autoPlacement = result;
+                if (options.verbose && !result->report.skipped.empty())
+                    std::printf("  not placed: %s\n", forensic::describeSkipped(result->report.skipped).c_str());
             } else if (op == "place") {
                 run(document::placeDowel(c.at("name").get<std::string>(), vec3Of(c.at("point"), context)));
             } else if (op == "step") {
