@@ -10,6 +10,12 @@
 
 namespace likeness::evaluation {
 
+namespace {
+// At most this many samples per spacing² of a triangle's area (n² ≤ 8 area / spacing², rounded up): a
+// triangle up to about 4 times longer than wide is split by its longest edge alone.
+constexpr double kMaxSamplesPerArea = 8.0;
+}  // namespace
+
 SurfaceSamples sampleSurface(const mesh::TriangleMesh& mesh, const SurfaceSampleOptions& options) {
     if (!(options.spacing > 0.0)) throw Error("surface sampling: spacing must be positive");
     SurfaceSamples s;
@@ -22,7 +28,10 @@ SurfaceSamples sampleSurface(const mesh::TriangleMesh& mesh, const SurfaceSample
         if (!(area > 0.0)) continue;
         const Vec3 normal = cross.normalized();
         const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
-        const int n = std::clamp(static_cast<int>(std::ceil(longest / options.spacing)), 1, options.maxSplit);
+        // A sliver's split follows its area, not its length (n² samples for a 200 mm hair of a triangle).
+        const double byLength = std::ceil(longest / options.spacing);
+        const double byArea = std::ceil(std::sqrt(kMaxSamplesPerArea * area) / options.spacing);
+        const int n = static_cast<int>(std::clamp(std::min(byLength, byArea), 1.0, double(options.maxSplit)));
         const double weight = area / (static_cast<double>(n) * n);
         const Vec3 du = (b - a) / n, dv = (c - a) / n;
         // Sub-triangle (i, j) pointing like the face has its centroid at (i + 1/3, j + 1/3) in (du, dv) steps;

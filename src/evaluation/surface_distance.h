@@ -10,9 +10,11 @@
 namespace likeness::evaluation {
 
 struct SurfaceSampleOptions {
-    // Each triangle is split into n x n congruent sub-triangles, n = ceil(longest edge / spacing) (mm, > 0),
-    // and sampled at their centroids, each weighted by its area (a midpoint rule whose error shrinks with
-    // spacing²). 1 mm gives ~2 samples per mm² on a coarse mesh and one per triangle on a fine one.
+    // Each triangle is split into n x n congruent sub-triangles, n = ceil(longest edge / spacing) (mm, > 0)
+    // but at most ceil(sqrt(8 area) / spacing), and sampled at their centroids, each weighted by its area (a
+    // midpoint rule whose error shrinks with spacing²). 1 mm gives ~2 samples per mm² on a coarse mesh and
+    // one per triangle on a fine one. The area bound keeps a sliver (more than about 4 times longer than
+    // wide) from taking (length / spacing)² samples: the count stays proportional to the area.
     double spacing = 1.0;
     int maxSplit = 256;  // cap on n for huge triangles
 };
@@ -24,7 +26,8 @@ struct SurfaceSamples {
     std::vector<double> areas;  // #S, mm²; they sum to the mesh area (degenerate triangles give none)
 };
 
-// Samples every non-degenerate triangle of `mesh` as described in SurfaceSampleOptions. O(area / spacing²).
+// Samples every non-degenerate triangle of `mesh` as described in SurfaceSampleOptions. O(area / spacing²
+// + triangles).
 SurfaceSamples sampleSurface(const mesh::TriangleMesh& mesh, const SurfaceSampleOptions& options = {});
 
 // Keeps the samples for which keep[i] is true (keep has #S entries).

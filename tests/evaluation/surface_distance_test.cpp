@@ -36,6 +36,20 @@ TEST_CASE("surface samples carry the exact area and lie on their triangles", "[f
     CHECK_THROWS(sampleSurface(sphere, SurfaceSampleOptions{0.0, 16}));
 }
 
+TEST_CASE("a sliver is sampled by its area, not its length", "[forensic][sampling]") {
+    // 200 mm long, 0.01 mm wide: split by length it took 200 x 200 samples for 1 mm² (a comb of such
+    // triangles made eval use gigabytes).
+    mesh::TriangleMesh sliver;
+    sliver.positions = {{0, 0, 0}, {200, 0, 0}, {0, 0.01, 0}};
+    sliver.faces = {{0, 1, 2}};
+    const SurfaceSamples s = sampleSurface(sliver, SurfaceSampleOptions{});
+    CHECK(s.points.size() == 9);  // n = ceil(sqrt(8 x 1 mm²) / 1 mm) = 3
+    CHECK(std::accumulate(s.areas.begin(), s.areas.end(), 0.0) == Approx(1.0).epsilon(1e-12));
+    Vec3 centroid = Vec3::Zero();
+    for (std::size_t i = 0; i < s.points.size(); ++i) centroid += s.areas[i] * s.points[i];
+    CHECK((centroid - Vec3(200.0 / 3.0, 0.01 / 3.0, 0.0)).norm() < 1e-9);
+}
+
 TEST_CASE("signed distances follow the reference normal", "[forensic][distance]") {
     // A unit square in the plane z = 0 (normal +z) and points above and below it.
     mesh::TriangleMesh plane;
