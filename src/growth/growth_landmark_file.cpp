@@ -20,7 +20,7 @@ const GrowthLandmark* GrowthLandmarkSet::find(const std::string& name) const {
     return nullptr;
 }
 
-GrowthLandmarkSet readGrowthLandmarks(const std::string& path) {
+GrowthLandmarkSet readGrowthLandmarks(const std::string& path, EmptyLandmarks empty) {
     const Json doc = readJsonFile(path);
     requireFormat(doc, kFormat, path);
     if (doc.contains("units") && doc["units"] != "mm")
@@ -37,7 +37,8 @@ GrowthLandmarkSet readGrowthLandmarks(const std::string& path) {
         set.interpolation = parseInterpolation(doc["interpolation"].get<std::string>(), path);
     }
     const Json& list = requireField(doc, "landmarks", path);
-    if (!list.is_array() || list.empty()) throw Error(path + ": 'landmarks' must be a non-empty array");
+    if (!list.is_array() || (list.empty() && empty == EmptyLandmarks::Refused))
+        throw Error(path + ": 'landmarks' must be a non-empty array");
     std::set<std::string> names;
     for (std::size_t i = 0; i < list.size(); ++i) {
         const Json& e = list[i];

@@ -21,10 +21,14 @@ struct GrowthLandmarkSet {
     const GrowthLandmark* find(const std::string& name) const;
 };
 
+// Whether a landmark file may list no landmarks: the files `likeness grow` and the weights take need one at
+// least; a project's own file holds none while its Growth workspace has none yet.
+enum class EmptyLandmarks { Refused, Allowed };
+
 // Reads and checks a landmark file: unique non-empty names, vertex indices >= 0, at least one keyframe
 // with finite positions and strictly ascending ages, positive radii. Throws Error naming the file,
 // the landmark and the field.
-GrowthLandmarkSet readGrowthLandmarks(const std::string& path);
+GrowthLandmarkSet readGrowthLandmarks(const std::string& path, EmptyLandmarks empty = EmptyLandmarks::Refused);
 
 // Saves atomically (the previous file survives a failed write).
 void writeGrowthLandmarks(const std::string& path, const GrowthLandmarkSet& set);

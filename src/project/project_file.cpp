@@ -486,7 +486,8 @@ void writeGrowthFiles(const GrowthPart& growth, const std::string& context, cons
 }
 
 void readGrowthFiles(GrowthPart& growth) {
-    if (!growth.landmarksFile.empty()) growth.landmarks = growth::readGrowthLandmarks(growth.landmarksFile);
+    if (!growth.landmarksFile.empty())  // the workspace may have no landmarks yet
+        growth.landmarks = growth::readGrowthLandmarks(growth.landmarksFile, growth::EmptyLandmarks::Allowed);
     if (!growth.weightsFile.empty() && fs::exists(growth.weightsFile))
         growth.layers.weights = growth::readGrowthWeights(growth.weightsFile);
     growth.layers.revision = nextGrowthRevision();

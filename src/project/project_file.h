@@ -46,8 +46,9 @@ std::uint64_t nextGrowthRevision();
 // Saves the growth part's landmarks and weights to its files (atomically), naming `meshName` (the mesh
 // they belong to) in them. Throws Error naming `context` when a file is not named.
 void writeGrowthFiles(const GrowthPart& growth, const std::string& context, const std::string& meshName);
-// Reads the growth part's landmarks and weights from its files (a weights file not written yet leaves the
-// layers empty) and gives the layers a fresh revision. Throws Error naming the file.
+// Reads the growth part's landmarks (none is fine: a workspace without landmarks yet) and weights from its files
+// (a weights file not written yet leaves the layers empty) and gives the layers a fresh revision. Throws Error
+// naming the file.
 void readGrowthFiles(GrowthPart& growth);
 // Where a project at `projectPath` keeps its growth `kind` ("landmarks", "weights") by default:
 // <folder>/<name>.growth-<kind>.json, the name without .likeness.json.

@@ -1,5 +1,5 @@
 // The Growth workspace's document side: the growth part round-trips in the project file with its landmark
-// and weight files, a brush stroke is one undo step that undo reverts exactly, the grown skull equals the
+// and weight files (also with no landmark yet), a brush stroke is one undo step that undo reverts exactly, the grown skull equals the
 // growth module's own result, and "use the grown skull" is undone back to the original skull.
 #include <catch2/catch.hpp>
 
@@ -96,6 +96,22 @@ TEST_CASE("the growth part saves with the project and loads back to the same byt
     // A project without a growth part has no "growth" key (older projects read as before).
     Project plain = sphereProject(tmp);
     CHECK(projectText(plain, tmp.path().string()).find("\"growth\"") == std::string::npos);
+}
+
+TEST_CASE("a Growth workspace with no landmarks yet saves and reopens", "[studio][growth]") {
+    TempFolder tmp("growth_empty");
+    Document document(sphereProject(tmp));
+    CommandStack stack(document);
+    stack.execute(startGrowth(std::nullopt));
+    const std::string path = tmp.file("empty.likeness.json");
+    stack.save(path);
+    const Document reopened = Document::open(path);
+    REQUIRE(reopened.project().growth);
+    CHECK(reopened.project().growth->landmarks.landmarks.empty());
+    CHECK(reopened.savedForm() == document.savedForm());
+    // The landmark files `likeness grow` takes still need landmarks.
+    CHECK_THROWS_WITH(growth::readGrowthLandmarks(tmp.file("empty.growth-landmarks.json")),
+                      Catch::Contains("'landmarks' must be a non-empty array"));
 }
 
 TEST_CASE("a brush stroke is one undo step and undo restores the weights exactly", "[studio][growth]") {
