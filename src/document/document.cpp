@@ -61,6 +61,13 @@ struct Keyed {
     }
 };
 
+// Growth files not named yet go next to the project file at `path`.
+void nameGrowthFiles(project::Project& p, const std::string& path) {
+    if (!p.growth) return;
+    if (p.growth->landmarksFile.empty()) p.growth->landmarksFile = project::defaultGrowthFile(path, "landmarks");
+    if (p.growth->weightsFile.empty()) p.growth->weightsFile = project::defaultGrowthFile(path, "weights");
+}
+
 std::string meshKey(const project::MeshSource& m) {
     return Json{m.path, m.scale}.dump();
 }
@@ -132,20 +139,23 @@ Document Document::open(const std::string& path) {
 }
 
 void Document::save(const std::string& path) {
-    // Growth files not named yet go next to the project.
     project::Project saved = project_;
-    if (saved.growth) {
-        if (saved.growth->landmarksFile.empty())
-            saved.growth->landmarksFile = project::defaultGrowthFile(path, "landmarks");
-        if (saved.growth->weightsFile.empty()) saved.growth->weightsFile = project::defaultGrowthFile(path, "weights");
-    }
+    nameGrowthFiles(saved, path);
     project::writeProject(path, saved);
     project_ = std::move(saved);
     path_ = fs::absolute(path).lexically_normal().string();
 }
 
 std::string Document::savedForm() const {
-    return project::projectText(project_, path_.empty() ? fs::current_path().string() : project::projectFolder(path_));
+    if (path_.empty()) return project::projectText(project_, fs::current_path().string());
+    const auto& g = project_.growth;
+    if (!g || (!g->landmarksFile.empty() && !g->weightsFile.empty()))
+        return project::projectText(project_, project::projectFolder(path_));
+    // Its growth files named as save() names them (an undo or redo may bring back a growth part from before
+    // the save that named them).
+    project::Project saved = project_;
+    nameGrowthFiles(saved, path_);
+    return project::projectText(saved, project::projectFolder(path_));
 }
 
 void Document::loadSkull(const project::SkullSource& source) const {

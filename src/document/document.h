@@ -62,8 +62,8 @@ class Document {
     static Document open(const std::string& path);
     // Saves atomically to `path`, which becomes the document's path. Throws Error; the old file is then intact.
     void save(const std::string& path);
-    // The text save() writes to path() (relative to the current folder when there is no path yet): the
-    // form undo, redo and round trips are compared in.
+    // The text save() writes to path() (relative to the current folder when there is no path yet), growth
+    // files not named yet named as save() names them: the form undo, redo and round trips are compared in.
     std::string savedForm() const;
     const std::string& path() const { return path_; }
 

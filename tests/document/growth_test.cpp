@@ -1,5 +1,6 @@
 // The Growth workspace's document side: the growth part round-trips in the project file with its landmark
-// and weight files (also with no landmark yet), a brush stroke is one undo step that undo reverts exactly, the grown skull equals the
+// and weight files (also with no landmark yet, and back through undo and redo to a save that named those
+// files), a brush stroke is one undo step that undo reverts exactly, the grown skull equals the
 // growth module's own result, and "use the grown skull" is undone back to the original skull.
 #include <catch2/catch.hpp>
 
@@ -112,6 +113,24 @@ TEST_CASE("a Growth workspace with no landmarks yet saves and reopens", "[studio
     // The landmark files `likeness grow` takes still need landmarks.
     CHECK_THROWS_WITH(growth::readGrowthLandmarks(tmp.file("empty.growth-landmarks.json")),
                       Catch::Contains("'landmarks' must be a non-empty array"));
+}
+
+TEST_CASE("undo and redo back to a save give the saved bytes when the save named the growth files",
+          "[studio][growth]") {
+    TempFolder tmp("growth_names");
+    Document document(sphereProject(tmp));
+    CommandStack stack(document);
+    stack.execute(startGrowth(std::nullopt));
+    const std::string path = tmp.file("named.likeness.json");
+    stack.save(path);  // names the growth files next to the project
+    const std::string saved = readText(path);
+    CHECK(document.savedForm() == saved);
+    stack.undo();
+    stack.redo();  // the growth part as the command made it, before the save named its files
+    CHECK_FALSE(stack.dirty());
+    CHECK(document.savedForm() == saved);
+    stack.save(path);
+    CHECK(readText(path) == saved);
 }
 
 TEST_CASE("a brush stroke is one undo step and undo restores the weights exactly", "[studio][growth]") {
