@@ -501,7 +501,8 @@ class Soak {
         std::cerr << "\nINVARIANT VIOLATED at step " << figures_.steps << " (seed " << options_.seed << ", case "
                   << options_.fixture << "): " << what << "\nreplay: likeness_soak --seed " << options_.seed
                   << " --case " << options_.fixture << " --steps " << figures_.steps + 1
-                  << " --seconds 1e9\nthe steps so far:\n";
+                  << " --seconds 1e9\nthe project files are kept in " << tmp_.path().string()
+                  << "\nthe steps so far:\n";
         for (const std::string& line : log_) std::cerr << "  " << line << "\n";
         std::exit(1);
     }
