@@ -13,7 +13,7 @@ function(likeness_arrow_probe name header allowed)
     set_tests_properties(likeness_arrows_${name} PROPERTIES LABELS arrows)
   else()
     set_tests_properties(likeness_arrows_${name} PROPERTIES LABELS arrows
-                         PASS_REGULAR_EXPRESSION "${header}: No such file or directory")
+                         PASS_REGULAR_EXPRESSION "${header}: No such file or directory|'${header}' file not found")
   endif()
 endfunction()
 
