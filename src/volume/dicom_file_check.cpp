@@ -81,7 +81,6 @@ std::string brokenMeta(Walk& walk, std::uint64_t& at, std::string& syntax) {
     static const std::map<std::uint32_t, std::string> kMetaVr = {
         {0x0000, "UL"}, {0x0001, "OB"}, {0x0002, "UI"}, {0x0003, "UI"}, {0x0010, "UI"}, {0x0012, "UI"},
         {0x0013, "SH"}, {0x0016, "AE"}, {0x0017, "AE"}, {0x0018, "AE"}, {0x0100, "UI"}, {0x0102, "OB"}};
-    const std::uint64_t start = at;
     ElementHead e;
     while (walk.head(at, true, e) && e.group == 0x0002) {
         if (!listed(kVrs, e.vr)) return where("file meta element", at) + " has no known explicit VR";
@@ -92,7 +91,6 @@ std::string brokenMeta(Walk& walk, std::uint64_t& at, std::string& syntax) {
         if (e.element == 0x0010 && e.length < 256) syntax = walk.text(at + e.header, e.length);
         at += e.header + e.length;
     }
-    if (at == start && start == 132 && walk.size() < start + 8) return "no file meta information after the DICM preamble";
     return {};
 }
 
@@ -124,6 +122,8 @@ std::string brokenDicomFile(const std::string& file) {
     std::string syntax;
     ElementHead first;
     const bool meta = preamble || (walk.head(0, true, first) && first.group == 0x0002);
+    if (preamble && !(walk.head(132, true, first) && first.group == 0x0002))
+        return "no file meta information (group 0002) after the DICM preamble";  // GDCM guesses on such files
     if (meta) {
         if (std::string why = brokenMeta(walk, at, syntax); !why.empty()) return why;
         if (syntax == "1.2.840.10008.1.2.2" || syntax == "1.2.840.10008.1.2.1.99") return {};
@@ -131,6 +131,8 @@ std::string brokenDicomFile(const std::string& file) {
     }
     // No preamble and no meta group (an ACR-NEMA style data set): GDCM guesses the VR from the first element.
     if (!walk.head(0, true, first)) return {};
+    if ((first.group & 0x00ff) == 0 && first.group != 0)  // e.g. 0x0800: group 0008 written big-endian
+        return "a big-endian data set without the DICM preamble";
     return brokenDataSet(walk, 0, listed(kVrs, first.vr));
 }
 

@@ -11,6 +11,8 @@ namespace likeness::volume::detail {
 // explicit VR little endian, each element's VR the standard's, no element past the end) and the data
 // set's top-level elements up to the pixel data (no length past the end of the file). A file without the
 // "DICM" preamble is walked from its first byte, with an explicit VR when its first element has one.
+// Refused outright, since GDCM guesses on them (and allocated gigabytes on a guess): a preamble not
+// followed by group 0002, and a data set without the preamble whose first group reads big-endian.
 // Big-endian and deflated data sets and undefined lengths (sequences) end the walk.
 std::string brokenDicomFile(const std::string& file);
 
