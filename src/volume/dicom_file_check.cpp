@@ -117,23 +117,16 @@ std::string brokenDataSet(Walk& walk, std::uint64_t at, bool explicitVr) {
 std::string brokenDicomFile(const std::string& file) {
     Walk walk(file);
     unsigned char start[132];
-    const bool preamble = walk.read(0, start, 132) && std::string_view(reinterpret_cast<char*>(start) + 128, 4) == "DICM";
-    std::uint64_t at = preamble ? 132 : 0;
-    std::string syntax;
+    if (!(walk.read(0, start, 132) && std::string_view(reinterpret_cast<char*>(start) + 128, 4) == "DICM"))
+        return std::string(kNotPart10);  // GDCM guesses the encoding of such files and aborts on some
     ElementHead first;
-    const bool meta = preamble || (walk.head(0, true, first) && first.group == 0x0002);
-    if (preamble && !(walk.head(132, true, first) && first.group == 0x0002))
+    if (!(walk.head(132, true, first) && first.group == 0x0002))
         return "no file meta information (group 0002) after the DICM preamble";  // GDCM guesses on such files
-    if (meta) {
-        if (std::string why = brokenMeta(walk, at, syntax); !why.empty()) return why;
-        if (syntax == "1.2.840.10008.1.2.2" || syntax == "1.2.840.10008.1.2.1.99") return {};
-        return brokenDataSet(walk, at, syntax != "1.2.840.10008.1.2");
-    }
-    // No preamble and no meta group (an ACR-NEMA style data set): GDCM guesses the VR from the first element.
-    if (!walk.head(0, true, first)) return {};
-    if ((first.group & 0x00ff) == 0 && first.group != 0)  // e.g. 0x0800: group 0008 written big-endian
-        return "a big-endian data set without the DICM preamble";
-    return brokenDataSet(walk, 0, listed(kVrs, first.vr));
+    std::uint64_t at = 132;
+    std::string syntax;
+    if (std::string why = brokenMeta(walk, at, syntax); !why.empty()) return why;
+    if (syntax == "1.2.840.10008.1.2.2" || syntax == "1.2.840.10008.1.2.1.99") return {};
+    return brokenDataSet(walk, at, syntax != "1.2.840.10008.1.2");
 }
 
 }  // namespace likeness::volume::detail

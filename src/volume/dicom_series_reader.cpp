@@ -191,11 +191,18 @@ Volume readDicomSeries(const std::string& path, const DicomSeriesOptions& option
     if (files.empty()) throwFileError(where, "empty folder (expected DICOM slice files)");
     // Files whose meta information is broken are left out (like other files that are no DICOM image).
     const std::size_t listed = files.size();
-    std::erase_if(files, [](const std::string& f) {
+    std::size_t notPart10 = 0;
+    std::erase_if(files, [&](const std::string& f) {
         const std::string why = detail::brokenDicomFile(f);
-        if (!why.empty()) logWarning(f + ": not read as DICOM: " + why);
+        if (why == detail::kNotPart10)
+            ++notPart10;
+        else if (!why.empty())
+            logWarning(f + ": not read as DICOM: " + why);
         return !why.empty();
     });
+    if (notPart10 > 0 && !files.empty())
+        logWarning(where + ": " + std::to_string(notPart10) + " of its files are not DICOM Part 10 files (no \"DICM\" "
+                   "at byte 128) and were not read");
     if (files.empty())
         throwFileError(where, "no DICOM image files among its " + std::to_string(listed) + " files");
     std::sort(files.begin(), files.end());
