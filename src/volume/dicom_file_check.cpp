@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <string_view>
 
 namespace likeness::volume::detail {
@@ -61,6 +62,12 @@ public:
         return static_cast<bool>(in_.read(reinterpret_cast<char*>(out), static_cast<std::streamsize>(n)));
     }
 
+    std::uint32_t u32At(std::uint64_t at) {
+        unsigned char b[4] = {0, 0, 0, 0};
+        read(at, b, 4);
+        return u32(b);
+    }
+
     std::string text(std::uint64_t at, std::uint64_t n) {
         std::string s(n, '\0');
         read(at, reinterpret_cast<unsigned char*>(s.data()), n);
@@ -82,6 +89,7 @@ std::string brokenMeta(Walk& walk, std::uint64_t& at, std::string& syntax) {
         {0x0000, "UL"}, {0x0001, "OB"}, {0x0002, "UI"}, {0x0003, "UI"}, {0x0010, "UI"}, {0x0012, "UI"},
         {0x0013, "SH"}, {0x0016, "AE"}, {0x0017, "AE"}, {0x0018, "AE"}, {0x0100, "UI"}, {0x0102, "OB"}};
     ElementHead e;
+    std::optional<std::uint64_t> groupEnd;  // from (0002,0000), the group length
     while (walk.head(at, true, e) && e.group == 0x0002) {
         if (!listed(kVrs, e.vr)) return where("file meta element", at) + " has no known explicit VR";
         if (const auto it = kMetaVr.find(e.element); it != kMetaVr.end() && it->second != e.vr)
@@ -89,8 +97,13 @@ std::string brokenMeta(Walk& walk, std::uint64_t& at, std::string& syntax) {
         if (e.length == 0xffffffffu || at + e.header + e.length > walk.size())
             return where("file meta element", at) + " runs past the end of the file";
         if (e.element == 0x0010 && e.length < 256) syntax = walk.text(at + e.header, e.length);
+        if (e.element == 0x0000 && e.length == 4) groupEnd = at + e.header + walk.u32At(at + e.header);
         at += e.header + e.length;
     }
+    // GDCM reads the group as far as its group length says and asserts when that is not where it ends.
+    if (groupEnd && *groupEnd != at)
+        return "the file meta group length says it ends at byte " + std::to_string(*groupEnd) + ", its elements at " +
+               std::to_string(at);
     return {};
 }
 
