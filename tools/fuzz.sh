@@ -10,7 +10,9 @@
 # The file-reading targets write their input to $TMPDIR/likeness-fuzz-<pid>/ (here build-fuzz/fuzz/tmp).
 # Every run is limited to -rss_limit_mb=2048 (an allocation past it is a finding) and -timeout=20.
 # Environment: BUILD (default build-fuzz; build-sanitize, as tools/sanitize.sh configures it, also works),
-# JOBS (build jobs, default 2), PARALLEL (targets fuzzed at once, default the number of cores).
+# JOBS (build jobs, default 2), PARALLEL (targets fuzzed at once, default the number of cores), FUZZ_SEED
+# (libFuzzer's -seed; default 0, a fresh one each run: with a fixed seed and a fresh corpus a run repeats
+# the same inputs, as far as its time allows).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
@@ -20,6 +22,7 @@ case $seconds in '' | *[!0-9]*) echo "fuzz.sh: SECONDS must be a number, not '$s
 build=${BUILD:-build-fuzz}
 jobs=${JOBS:-2}
 parallel=${PARALLEL:-$(nproc)}
+seed=${FUZZ_SEED:-0}
 
 if ! command -v clang++ >/dev/null 2>&1; then
   echo "fuzz.sh: clang++ not found; install it first (Debian 12: apt-get install clang)" >&2
@@ -51,7 +54,7 @@ fuzz_one() {
   rm -f "$work/logs/$t.found"
   local before after new status=0 execs rate
   before=$(find "$findings" -type f | wc -l)
-  TMPDIR="$work/tmp" nice "$build/bin/$t" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=20 -print_final_stats=1 \
+  TMPDIR="$work/tmp" nice "$build/bin/$t" -max_total_time="$seconds" -seed="$seed" -rss_limit_mb=2048 -timeout=20 -print_final_stats=1 \
     -artifact_prefix="$findings/" "$corpus" "$seeds/$t" >"$log" 2>&1 || status=$?
   after=$(find "$findings" -type f | wc -l)
   new=$((after - before))

@@ -46,6 +46,7 @@ public:
         if (!read(at, b, 8)) return false;
         e.group = u16(b);
         e.element = u16(b + 2);
+        explicitVr = explicitVr && e.group != 0xfffe;  // items and delimiters have no VR
         e.vr = explicitVr ? std::string{char(b[4]), char(b[5])} : std::string();
         e.length = explicitVr ? u16(b + 6) : u32(b + 4);
         e.header = 8;
@@ -100,27 +101,33 @@ std::string brokenMeta(Walk& walk, std::uint64_t& at, std::string& syntax) {
         if (e.element == 0x0000 && e.length == 4) groupEnd = at + e.header + walk.u32At(at + e.header);
         at += e.header + e.length;
     }
-    // GDCM reads the group as far as its group length says and asserts when that is not where it ends.
-    if (groupEnd && *groupEnd != at)
-        return "the file meta group length says it ends at byte " + std::to_string(*groupEnd) + ", its elements at " +
-               std::to_string(at);
+    // GDCM reads the group as far as its group length says and asserts when that is past the end of the
+    // file (a group length off by a few bytes inside the file is common, and GDCM copes with it).
+    if (at + 8 > walk.size()) return "the file ends in its file meta information (no data set follows)";
+    if (groupEnd && *groupEnd + 8 > walk.size())
+        return "the file meta group length says it ends at byte " + std::to_string(*groupEnd) +
+               ", past the end of the file (" + std::to_string(walk.size()) + " bytes)";
     return {};
 }
 
-// The data set's top-level elements from `at` up to the pixel data, whose length the reader checks
-// itself. GDCM allocates a value of the declared length before reading it.
+// The data set's elements from `at` to the end of the file, sequences and items included (walked into,
+// not over), but for the pixel data's length, which the reader checks itself. GDCM allocates a value of
+// the declared length before reading it, anywhere in the file.
 std::string brokenDataSet(Walk& walk, std::uint64_t at, bool explicitVr) {
     ElementHead e;
     while (walk.head(at, explicitVr, e)) {
-        if ((e.group == 0x7fe0 && e.element == 0x0010) || e.group == 0xfffe) return {};
-        if (e.length == 0xffffffffu) return {};
-        if (at + e.header + e.length > walk.size()) {
+        const bool pixels = e.group == 0x7fe0 && e.element == 0x0010;
+        if (pixels && e.length == 0xffffffffu) return {};  // encapsulated fragments: GDCM checks each
+        if (e.vr == "UN" && e.length == 0xffffffffu) return {};  // a sequence in implicit VR inside: not walked
+        const bool into = e.group == 0xfffe || e.length == 0xffffffffu || e.vr == "SQ";
+        if (e.group != 0xfffe && e.length != 0xffffffffu && at + e.header + e.length > walk.size()) {
+            if (pixels) return {};  // the reader names the missing bytes
             char tag[16];
             std::snprintf(tag, sizeof tag, "(%04x,%04x)", unsigned(e.group), unsigned(e.element));
             return "data element " + std::string(tag) + " at byte " + std::to_string(at) + " declares " +
                    std::to_string(e.length) + " bytes, past the end of the file";
         }
-        at += e.header + e.length;
+        at += e.header + (into ? 0 : e.length);
     }
     return {};
 }

@@ -201,11 +201,14 @@ TEST_CASE("a DICOM file with broken meta information or an element past its end 
     // preamble whose first element (explicit VR OW) declares more bytes than the file holds; and a
     // preamble followed by group 0102, not 0002, on which GDCM guessed big-endian and allocated 3.4 GB;
     // a file without the preamble on which GDCM asserted in FileMetaInformation::ReadCompat; and a meta
-    // group whose group length runs past its elements (GDCM asserted in ReadExplicitDataElement).
+    // group whose group length runs past the end of the file, or that ends with the file (GDCM asserted in
+    // ReadExplicitDataElement); an element after the pixel data declaring 3.5 GB; and one declaring 2.5 GB
+    // inside a sequence.
     for (const char* name : {"dicom_meta_past_end.dcm", "dicom_meta_unknown_vr.dcm", "dicom_meta_wrong_vr.dcm",
                              "dicom_element_past_end.dcm", "dicom_no_preamble_past_end.dcm",
                              "dicom_preamble_without_meta.dcm", "dicom_no_preamble_implicit.dcm",
-                             "dicom_meta_group_length.dcm"}) {
+                             "dicom_meta_group_length.dcm", "dicom_meta_to_end.dcm",
+                             "dicom_element_after_pixels.dcm", "dicom_element_in_sequence.dcm"}) {
         INFO(name);
         const ScratchDir dir("dicom_meta");
         std::ifstream in(std::string(LIKENESS_SOURCE_DIR) + "/tests/data/volume/broken/" + name, std::ios::binary);
