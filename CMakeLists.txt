@@ -41,12 +41,32 @@ function(likeness_module target folder)
     file(CREATE_LINK ${PROJECT_SOURCE_DIR}/src/${folder} ${root}/${folder} SYMBOLIC)
   endif()
   target_include_directories(${target} PUBLIC ${root})
-  # With -DLIKENESS_FUZZ=ON and Clang every library gets libFuzzer's coverage instrumentation, so the
-  # tests/fuzz targets see every branch of the readers they drive (executables are left alone).
+  # With -DLIKENESS_FUZZ=ON and Clang the code the tests/fuzz targets drive gets libFuzzer's coverage
+  # instrumentation, so they see every branch of the readers (executables are left alone).
   get_target_property(type ${target} TYPE)
   if(LIKENESS_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND type MATCHES "LIBRARY$")
-    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
+    likeness_fuzz_instrument(${target} ${folder})
   endif()
+endfunction()
+
+# The readers' modules whole, and only the reader files of the modules that compute: instrumenting the
+# fitting, placement and evaluation code would make their tests under the sanitizers half as slow again.
+set(LIKENESS_FUZZ_MODULES core mesh volume growth project)
+set(LIKENESS_FUZZ_FILES forensic/dowel_file.cpp forensic/skin_landmarks.cpp forensic/landmark_picks.cpp
+    forensic/landmark_catalogue.cpp forensic/reference_network.cpp forensic/tissue_depth_table.cpp
+    forensic/tissue_depth_library.cpp spline/surface_json.cpp methods/template_head.cpp)
+function(likeness_fuzz_instrument target folder)
+  if(folder IN_LIST LIKENESS_FUZZ_MODULES)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
+    return()
+  endif()
+  get_target_property(sources ${target} SOURCES)
+  foreach(source IN LISTS sources)
+    get_filename_component(name ${source} NAME)
+    if("${folder}/${name}" IN_LIST LIKENESS_FUZZ_FILES)
+      set_property(SOURCE ${source} APPEND PROPERTY COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+    endif()
+  endforeach()
 endfunction()
 add_subdirectory(src)
 

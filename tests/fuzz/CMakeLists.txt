@@ -5,7 +5,7 @@
 #   JSON/CSV: dowels_fuzz skin_landmarks_fuzz landmark_picks_fuzz reference_network_fuzz
 #            tissue_depth_csv_fuzz growth_landmarks_fuzz growth_weights_fuzz growth_atlas_fuzz
 #            template_fuzz project_fuzz
-# Built only with Clang and -DLIKENESS_FUZZ=ON (likeness_module then instruments every library):
+# Built only with Clang and -DLIKENESS_FUZZ=ON (likeness_module then instruments the readers' code):
 #   CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DLIKENESS_FUZZ=ON -DLIKENESS_SANITIZE=ON -DLIKENESS_BENCH=OFF
 #   cmake --build build-fuzz --target obj_fuzz
 #   ./build-fuzz/bin/obj_fuzz tests/data/mesh/broken/obj_nan.obj          # replay one input
