@@ -33,8 +33,10 @@ Pattern parsePattern(const std::string& pattern, const std::string& file) {
             p.zeroPad = true;
             ++j;
         }
-        while (j < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[j])))
-            p.width = p.width * 10 + (pattern[j++] - '0');
+        while (j < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[j]))) {
+            if (p.width <= 32) p.width = p.width * 10 + (pattern[j] - '0');  // past 32 refused below
+            ++j;
+        }
         if (j >= pattern.size() || (pattern[j] != 'd' && pattern[j] != 'i') || p.width > 32)
             throwFileError(file, "data file pattern '" + pattern + "': only %d, %0<n>d or %<n>d is supported");
         ++conversions;

@@ -127,6 +127,8 @@ TEST_CASE("NRRD header errors name the file and the problem", "[volume][nrrd]") 
     fails("line.nrrd", "NRRD0004\n" + ok + "sizes 2 2 2\n\n", "malformed header line");
     fails("nofile.nhdr", "NRRD0004\n" + ok + "data file: nowhere.raw\n", "nowhere.raw");
     fails("pattern.nhdr", "NRRD0004\n" + ok + "data file: s%s.raw 1 2 1\n", "%d");
+    // A width of 20 digits overflowed the parser's int (found by mha_fuzz under UBSan).
+    fails("width.nhdr", "NRRD0004\n" + ok + "data file: s%6744073709551615d.raw 1 2 1\n", "only %d");
 }
 
 TEST_CASE("the shared CThead and headsq NRRD headers read in place", "[volume][nrrd][shared]") {
